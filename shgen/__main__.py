@@ -1,0 +1,3 @@
+from shgen.cli import main
+
+raise SystemExit(main())

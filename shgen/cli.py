@@ -1,0 +1,85 @@
+"""shgen's command line: bake, emit and validate. Every failure the user can fix is one line
+on stderr and exit code 2; `validate` exits 1 when a snippet disagrees with its reference."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from shgen import __version__
+from shgen.atomic import write_text_atomic
+from shgen.coefficients import CoefficientSet, coefficient_file_text
+from shgen.errors import ShgenError
+from shgen.generate import EmitRequest, snippet_text
+from shgen.inputs import ImageOptions, load_coefficients
+from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, Option
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line and exit code 2 like every other bad input."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        raise ShgenError(f"{self.prog}: {message}")
+
+
+def _add_command(commands: argparse._SubParsersAction, name: str, summary: str, options: tuple[Option, ...]) -> None:
+    parser = commands.add_parser(name, help=summary, description=summary)
+    parser.add_argument("inputs", nargs="+", metavar="INPUT", help="an image, six face images, or a coefficient file")
+    for option in options:
+        option.add_to(parser)
+    parser.add_argument("-o", "--output", required=True, metavar="FILE", help="the file to write")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="shgen", description="Bake SH lighting from environment maps into shader snippets.")
+    parser.add_argument("--version", action="version", version=f"shgen {__version__}")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _add_command(commands, "bake", "project an environment map onto SH and write the coefficients", BAKE_OPTIONS)
+    _add_command(commands, "emit", "write a shader function with every constant folded in", EMIT_OPTIONS)
+    validate = commands.add_parser("validate", help="compile, run and check emitted snippets")
+    validate.add_argument("files", nargs="+", metavar="FILE")
+    return parser
+
+
+def image_options(arguments: argparse.Namespace) -> ImageOptions:
+    return ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite)
+
+
+def resolved_emit_options(arguments: argparse.Namespace, coefficients: CoefficientSet) -> dict[str, object]:
+    values = {option.dest: getattr(arguments, option.dest) for option in EMIT_OPTIONS}
+    values["order"] = coefficients.order
+    values["name"] = arguments.name or DEFAULT_NAMES[arguments.quantity]
+    return values
+
+
+def run_bake(arguments: argparse.Namespace) -> int:
+    coefficients = load_coefficients(arguments.inputs, arguments.order, image_options(arguments))
+    write_text_atomic(Path(arguments.output), coefficient_file_text(coefficients))
+    return 0
+
+
+def run_emit(arguments: argparse.Namespace) -> int:
+    coefficients = load_coefficients(arguments.inputs, arguments.order, image_options(arguments))
+    request = EmitRequest(tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients))
+    write_text_atomic(Path(arguments.output), snippet_text(request, coefficients))
+    return 0
+
+
+def run_validate(arguments: argparse.Namespace) -> int:
+    from shgen.validation.report import validate_files
+
+    return validate_files([Path(f) for f in arguments.files], sys.stdout)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        arguments = build_parser().parse_args(argv)
+        runner = {"bake": run_bake, "emit": run_emit, "validate": run_validate}[arguments.command]
+        return runner(arguments)
+    except ShgenError as error:
+        print(f"shgen: error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130

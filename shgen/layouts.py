@@ -1,0 +1,102 @@
+"""Environment-map layouts: recognise equirect, cross and strip images and cut out cube faces.
+
+Face orientation follows CONVENTIONS.md: every face is stored top row first, as seen in the
+OpenGL cube-map face table, and the faces come in the order +X, -X, +Y, -Y, +Z, -Z.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from shgen.errors import ShgenError
+
+FACE_NAMES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
+LAYOUTS = ("auto", "equirect", "faces", "hcross", "vcross", "hstrip", "vstrip")
+
+# (row, column) of each face, in face order, in units of the face size.
+_HCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3))
+_VCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (3, 1))
+
+
+@dataclass(frozen=True)
+class Equirect:
+    pixels: np.ndarray  # (H, W, 3)
+
+
+@dataclass(frozen=True)
+class CubeMap:
+    faces: tuple[np.ndarray, ...]  # six (N, N, 3) arrays in face order
+
+    @property
+    def size(self) -> int:
+        return int(self.faces[0].shape[0])
+
+
+EnvironmentMap = Equirect | CubeMap
+
+
+def detect_layout(height: int, width: int) -> str:
+    """The single-image layout implied by the image shape."""
+    if width == 2 * height:
+        return "equirect"
+    if width * 3 == height * 4 and width % 4 == 0:
+        return "hcross"
+    if width * 4 == height * 3 and width % 3 == 0:
+        return "vcross"
+    if width == 6 * height:
+        return "hstrip"
+    if height == 6 * width:
+        return "vstrip"
+    raise ShgenError(
+        f"a {width}x{height} image fits no layout: expected an equirect (2:1), a horizontal"
+        " cross (4:3), a vertical cross (3:4) or a strip (6:1 or 1:6)"
+    )
+
+
+def _check_shape(height: int, width: int, layout: str) -> int:
+    """The face size of a single-image cube layout, or an error if the shape does not fit it."""
+    columns, rows = {"hcross": (4, 3), "vcross": (3, 4), "hstrip": (6, 1), "vstrip": (1, 6)}[layout]
+    if width % columns or height % rows or width // columns != height // rows:
+        raise ShgenError(f"a {width}x{height} image does not fit the {layout} layout ({columns}x{rows} faces)")
+    return width // columns
+
+
+def split_single_image(pixels: np.ndarray, layout: str) -> EnvironmentMap:
+    height, width = pixels.shape[:2]
+    if layout == "auto":
+        layout = detect_layout(height, width)
+    if layout == "equirect":
+        if width != 2 * height:
+            raise ShgenError(f"a {width}x{height} image is not an equirect map (width must be twice the height)")
+        return Equirect(pixels)
+    if layout == "faces":
+        raise ShgenError("--layout faces needs six face images, one per file")
+    size = _check_shape(height, width, layout)
+
+    def cell(row: int, column: int) -> np.ndarray:
+        return pixels[row * size : (row + 1) * size, column * size : (column + 1) * size]
+
+    if layout in ("hstrip", "vstrip"):
+        faces = [cell(0, k) if layout == "hstrip" else cell(k, 0) for k in range(6)]
+    else:
+        cells = _HCROSS_CELLS if layout == "hcross" else _VCROSS_CELLS
+        faces = [cell(row, column) for row, column in cells]
+        if layout == "vcross":
+            faces[5] = np.rot90(faces[5], 2)  # -Z hangs below -Y, turned 180 degrees
+    return CubeMap(tuple(np.ascontiguousarray(face) for face in faces))
+
+
+def assemble_faces(faces: list[np.ndarray], names: list[str]) -> CubeMap:
+    """Six separate face images, given in face order."""
+    if len(faces) != 6:
+        raise ShgenError(f"a cube map needs six face images (+X -X +Y -Y +Z -Z), got {len(faces)}")
+    for face, name in zip(faces, names, strict=True):
+        if face.shape[0] != face.shape[1]:
+            raise ShgenError(f"{name}: a cube face must be square, this one is {face.shape[1]}x{face.shape[0]}")
+    sizes = {face.shape[0] for face in faces}
+    if len(sizes) != 1:
+        listing = ", ".join(f"{FACE_NAMES[k]} {f.shape[0]}" for k, f in enumerate(faces))
+        raise ShgenError(f"the six cube faces differ in size ({listing})")
+    return CubeMap(tuple(np.ascontiguousarray(face) for face in faces))

@@ -1,0 +1,22 @@
+"""Every floating-point literal of every language is formatted here."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def float_literal(value: float) -> str:
+    """9 significant digits of the float32 value (reads back exactly), always with a '.' or an
+    exponent so that no language takes it for an integer."""
+    single = np.float32(value)
+    if not np.isfinite(single):
+        raise ValueError(f"{value!r} does not fit a 32-bit float")
+    if single == 0.0:
+        return "0.0"  # no negative zero either
+    text = f"{float(single):.9g}"
+    if "e" in text:
+        mantissa, exponent = text.split("e")
+        if "." not in mantissa:
+            mantissa += ".0"
+        return f"{mantissa}e{int(exponent)}"
+    return text if "." in text else text + ".0"

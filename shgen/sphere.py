@@ -1,0 +1,96 @@
+"""Texel directions and exact texel solid angles, in float64, per CONVENTIONS.md."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+
+def equirect_rows(height: int) -> tuple[np.ndarray, np.ndarray]:
+    """(sin, cos) of each row's centre elevation, top row (looking at +Y) first."""
+    elevation = np.pi * (0.5 - (np.arange(height) + 0.5) / height)
+    return np.sin(elevation), np.cos(elevation)
+
+
+def equirect_azimuths(width: int) -> np.ndarray:
+    """phi = 2 pi (u - 0.5) of each column centre: the centre column looks at +X."""
+    return 2.0 * np.pi * ((np.arange(width) + 0.5) / width - 0.5)
+
+
+def equirect_row_solid_angles(height: int, width: int) -> np.ndarray:
+    """Exact solid angle of one texel in each row: (2 pi / W) (sin b_top - sin b_bottom).
+
+    The difference of sines is taken in product form, 2 cos(mean) sin(half-width), so that
+    thin rows near the poles keep their full relative precision.
+    """
+    rows = np.arange(height)
+    top = np.pi * (0.5 - rows / height)
+    bottom = np.pi * (0.5 - (rows + 1) / height)
+    band = 2.0 * np.cos(0.5 * (top + bottom)) * np.sin(0.5 * (top - bottom))
+    return (2.0 * np.pi / width) * band
+
+
+def equirect_directions(height: int, width: int) -> np.ndarray:
+    """(H, W, 3) unit directions of the texel centres."""
+    sin_b, cos_b = equirect_rows(height)
+    phi = equirect_azimuths(width)
+    x = cos_b[:, None] * np.cos(phi)[None, :]
+    z = cos_b[:, None] * np.sin(phi)[None, :]
+    y = np.broadcast_to(sin_b[:, None], x.shape)
+    return np.stack([x, y, z], axis=-1)
+
+
+# Direction of face texel (a, b) before normalisation, a and b in [-1, 1]: OpenGL's table.
+def face_vector(face: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    one = np.ones_like(a)
+    table = (
+        (one, -b, -a),  # +X
+        (-one, -b, a),  # -X
+        (a, one, b),  # +Y
+        (a, -one, -b),  # -Y
+        (a, -b, one),  # +Z
+        (-a, -b, -one),  # -Z
+    )
+    return np.stack(table[face], axis=-1)
+
+
+@lru_cache(maxsize=8)
+def face_coordinates(size: int) -> tuple[np.ndarray, np.ndarray]:
+    """(a, b) of each texel centre of an N x N face, as (N, N) arrays: a along columns."""
+    centres = 2.0 * (np.arange(size) + 0.5) / size - 1.0
+    b, a = np.meshgrid(centres, centres, indexing="ij")
+    return a, b
+
+
+def cube_face_directions(size: int, face: int) -> np.ndarray:
+    """(N, N, 3) unit directions of the texel centres of one face."""
+    a, b = face_coordinates(size)
+    vector = face_vector(face, a, b)
+    return vector / np.linalg.norm(vector, axis=-1, keepdims=True)
+
+
+def _triangle_solid_angle(p: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.ndarray:
+    """Solid angle of the spherical triangle (p, q, r) (Van Oosterom and Strackee, 1983).
+
+    The triple product is formed from the edge vectors q - p and r - p, which are exact for
+    texel corners, so small texels do not lose their digits to cancellation.
+    """
+    triple = np.einsum("...i,...i->...", p, np.cross(q - p, r - p))
+    lp, lq, lr = (np.linalg.norm(v, axis=-1) for v in (p, q, r))
+    dot = lambda u, v: np.einsum("...i,...i->...", u, v)  # noqa: E731
+    denominator = lp * lq * lr + dot(p, q) * lr + dot(p, r) * lq + dot(q, r) * lp
+    return 2.0 * np.arctan2(np.abs(triple), denominator)
+
+
+@lru_cache(maxsize=8)
+def cube_texel_solid_angles(size: int) -> np.ndarray:
+    """(N, N) exact solid angle of each texel; identical on all six faces; sums to 4 pi / 6."""
+    edges = 2.0 * np.arange(size + 1) / size - 1.0
+    b, a = np.meshgrid(edges, edges, indexing="ij")
+    corner = np.stack([a, b, np.ones_like(a)], axis=-1)  # the face plane z = 1
+    p00, p01 = corner[:-1, :-1], corner[:-1, 1:]
+    p10, p11 = corner[1:, :-1], corner[1:, 1:]
+    angles = _triangle_solid_angle(p00, p01, p11) + _triangle_solid_angle(p00, p11, p10)
+    angles.setflags(write=False)
+    return angles

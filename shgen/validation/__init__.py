@@ -1,0 +1,1 @@
+"""Proof that emitted snippets are right: compile them, run them, compare with numpy."""

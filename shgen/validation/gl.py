@@ -1,0 +1,69 @@
+"""Running GLSL 330 fragment shaders over a grid of normals in moderngl (headless EGL)."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from shgen.errors import ShgenError
+from shgen.validation.tools import ToolFailure
+
+GRID_WIDTH = 64
+_GL_SAMPLER_2D = 0x8B5E
+
+_VERTEX_SHADER = """#version 330
+in vec2 corner;
+void main() { gl_Position = vec4(corner, 0.0, 1.0); }
+"""
+
+
+@lru_cache(maxsize=1)
+def context():  # noqa: ANN201 - moderngl has no type stubs
+    try:
+        import moderngl
+    except ImportError as error:
+        raise ShgenError(f"moderngl is not installed (pip install moderngl): {error}") from None
+    try:
+        return moderngl.create_standalone_context(require=330, backend="egl")
+    except Exception as error:  # moderngl raises plain Exceptions for context failures
+        raise ShgenError(
+            "cannot create a headless OpenGL 3.3 context through EGL (install libegl1 libegl-mesa0"
+            f" libgl1-mesa-dri): {' '.join(str(error).split())}"
+        ) from None
+
+
+def renderer() -> str:
+    return str(context().info["GL_RENDERER"])
+
+
+def run_fragment_shader(source: str, normals: np.ndarray) -> np.ndarray:
+    """Draw one fragment per normal (read from a float texture), read RGB back from float32."""
+    ctx = context()
+    count = len(normals)
+    rows = -(-count // GRID_WIDTH)
+    texels = np.zeros((rows * GRID_WIDTH, 4), dtype=np.float32)
+    texels[:count, :3] = normals
+    try:
+        program = ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=source)
+    except Exception as error:
+        raise ToolFailure(f"the GL driver rejected the shader: {' '.join(str(error).split())}") from None
+    texture = ctx.texture((GRID_WIDTH, rows), 4, texels.tobytes(), dtype="f4")
+    target = ctx.texture((GRID_WIDTH, rows), 4, dtype="f4")
+    framebuffer = ctx.framebuffer(color_attachments=[target])
+    corners = ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype=np.float32).tobytes())
+    vertex_array = ctx.vertex_array(program, [(corners, "2f", "corner")])
+    try:
+        for name in program:  # the one sampler, whatever a cross-compiler renamed it to
+            member = program[name]
+            if type(member).__name__ == "Uniform" and member.gl_type == _GL_SAMPLER_2D:
+                member.value = 0
+        texture.use(location=0)
+        framebuffer.use()
+        ctx.viewport = (0, 0, GRID_WIDTH, rows)
+        vertex_array.render()
+        pixels = np.frombuffer(framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
+    finally:
+        for resource in (vertex_array, corners, framebuffer, target, texture, program):
+            resource.release()
+    return pixels.reshape(-1, 4)[:count, :3].astype(np.float64)

@@ -1,0 +1,38 @@
+"""External programs the checks need, with the install hint given when one is missing."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+from shgen.errors import ShgenError
+
+INSTALL_HINTS = {
+    "glslangValidator": "apt-get install glslang-tools",
+    "spirv-cross": "apt-get install spirv-cross",
+    "spirv-opt": "apt-get install spirv-tools",
+    "g++": "apt-get install g++",
+}
+
+
+class ToolFailure(Exception):
+    """A tool ran and rejected its input (a compile error): a validation failure, not bad usage."""
+
+
+def require(program: str) -> str:
+    found = shutil.which(program)
+    if found is None:
+        raise ShgenError(f"{program} not found on PATH: install it ({INSTALL_HINTS.get(program, program)})")
+    return found
+
+
+def run_tool(arguments: list[str], *, stdin: bytes | None = None, cwd: Path | None = None) -> bytes:
+    """Run a tool; its output on success, ToolFailure with its own message otherwise."""
+    completed = subprocess.run(
+        [require(arguments[0]), *arguments[1:]], input=stdin, capture_output=True, cwd=cwd, check=False
+    )
+    if completed.returncode != 0:
+        message = (completed.stdout + completed.stderr).decode(errors="replace").strip()
+        raise ToolFailure(f"{Path(arguments[0]).name} failed: {message}")
+    return completed.stdout
