@@ -13,8 +13,12 @@ from shgen.errors import ShgenError
 COLORSPACES = ("auto", "linear", "srgb")
 NONFINITE_POLICIES = ("error", "zero", "clamp")
 
-# Names OpenImageIO (and the files it reads) use for linear encodings.
-_LINEAR_NAMES = {"linear", "lin_srgb", "lin_rec709", "scene_linear", "raw", "acescg", "aces"}
+# Colour-space names OpenImageIO reports for linear data ("lin_rec709_scene", "linear", ...).
+_LINEAR_NAMES = {"raw", "acescg", "aces2065-1", "scene_linear"}
+
+
+def _is_linear_name(name: str) -> bool:
+    return name.startswith("lin") or "linear" in name or name in _LINEAR_NAMES
 
 
 @dataclass(frozen=True)
@@ -58,7 +62,7 @@ def _decide_encoding(spec: object, is_float: bool, colorspace: str) -> str:
         return colorspace
     declared = str(spec.get_string_attribute("oiio:ColorSpace", "")).strip().lower()  # type: ignore[attr-defined]
     gamma = spec.get_float_attribute("oiio:Gamma", 0.0)  # type: ignore[attr-defined]
-    if declared in _LINEAR_NAMES or gamma == 1.0:
+    if _is_linear_name(declared) or gamma == 1.0:
         return "linear"
     return "srgb"
 

@@ -104,25 +104,29 @@ def project_equirect(pixels: np.ndarray, order: int) -> np.ndarray:
 def swap_frame_matrix(order: int) -> np.ndarray:
     """M with Y(d) = M Y(P d), P swapping y and z: block diagonal, one orthogonal block per band.
 
-    Each block is fitted by least squares on a fixed Fibonacci set of directions; the fit is
+    Each block is fitted by least squares on a small Fibonacci set of directions; the fit is
     exact to rounding because both sides span the same space of degree-l harmonics.
     """
-    count = max(64, 4 * order * order)
-    k = np.arange(count) + 0.5
-    z = 1.0 - 2.0 * k / count
-    azimuth = np.pi * (1.0 + np.sqrt(5.0)) * k
-    s = np.sqrt((1.0 - z) * (1.0 + z))
-    d = np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)
-    plain = basis_matrix(order, d)
-    swapped = basis_matrix(order, d[:, [0, 2, 1]])
     matrix = np.zeros((order * order, order * order))
     for l in range(order):
+        d = fibonacci_directions(4 * (2 * l + 1) + 8)
         band = slice(l * l, (l + 1) * (l + 1))
-        solution, *_ = np.linalg.lstsq(swapped[:, band], plain[:, band], rcond=None)
+        plain = basis_matrix(l + 1, d)[:, band]
+        swapped = basis_matrix(l + 1, d[:, [0, 2, 1]])[:, band]
+        solution, *_ = np.linalg.lstsq(swapped, plain, rcond=None)
         matrix[band, band] = solution.T
     matrix[np.abs(matrix) < 1e-13] = 0.0
     matrix.setflags(write=False)
     return matrix
+
+
+def fibonacci_directions(count: int) -> np.ndarray:
+    """Nearly uniform unit directions on the sphere (the golden-angle spiral)."""
+    k = np.arange(count) + 0.5
+    z = 1.0 - 2.0 * k / count
+    azimuth = np.pi * (1.0 + np.sqrt(5.0)) * k
+    s = np.sqrt((1.0 - z) * (1.0 + z))
+    return np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)
 
 
 __all__ = ["azimuthal_powers", "basis_matrix", "combine", "evaluate", "project"]

@@ -1,5 +1,5 @@
-"""The jinja2 environment over templates/, found the same way from a checkout, an editable
-install or a built wheel (where templates/ is shipped as the package shgen.templates)."""
+"""The jinja2 environment over templates/, found from a checkout, an editable install or a
+built wheel (which ships templates/ inside the package as shgen/templates)."""
 
 from __future__ import annotations
 
@@ -11,13 +11,10 @@ import jinja2
 
 
 def template_root() -> Path:
-    try:
-        root = Path(str(resources.files("shgen.templates")))
-        if (root / "common").is_dir():
-            return root
-    except ModuleNotFoundError:
-        pass
-    return Path(__file__).resolve().parent.parent / "templates"  # a plain source checkout
+    shipped = Path(str(resources.files("shgen"))) / "templates"  # inside a built wheel
+    if (shipped / "common").is_dir():
+        return shipped
+    return Path(__file__).resolve().parent.parent / "templates"  # a checkout or an editable install
 
 
 @lru_cache(maxsize=1)

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs what shgen and its checks need on a fresh Debian machine: the Debian packages (when
+# run as root), a virtual environment in .venv, and the Python packages. Safe to run again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+debian_packages=(glslang-tools spirv-tools spirv-cross libegl1 libegl-mesa0 libgl1-mesa-dri g++)
+missing=()
+for package in "${debian_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    if [ "$(id -u)" -eq 0 ]; then
+        echo "setup: installing Debian packages: ${missing[*]}"
+        export DEBIAN_FRONTEND=noninteractive
+        apt-get update -q >/dev/null
+        apt-get install -y -q --no-install-recommends "${missing[@]}" >/dev/null
+    else
+        echo "setup: missing Debian packages (run as root, or: sudo apt-get install ${missing[*]})" >&2
+        exit 2
+    fi
+fi
+
+python=${PYTHON:-python3}
+if [ ! -x .venv/bin/python ]; then
+    "$python" -m venv .venv
+fi
+.venv/bin/python -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[test,plot]"

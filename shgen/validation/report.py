@@ -1,0 +1,138 @@
+"""`shgen validate`: recover each snippet's input and options from its banner, compile and run
+it, and compare the result with the numpy float64 evaluation of the same coefficients."""
+
+from __future__ import annotations
+
+import shlex
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TextIO
+
+import numpy as np
+
+from shgen.errors import ShgenError
+from shgen.generate import REGENERATE_PREFIX
+from shgen.images import file_sha256
+from shgen.inputs import ImageOptions, load_coefficients
+from shgen.projection import evaluate
+from shgen.validation.normals import check_normals
+from shgen.validation.runners import backend_name, run_snippet
+from shgen.validation.tools import ToolFailure
+
+TOLERANCE = 1e-5  # of the largest |value| over the sphere
+
+
+@dataclass(frozen=True)
+class SnippetRecipe:
+    """What a snippet's banner says it was made from."""
+
+    language: str
+    name: str
+    quantity: str
+    order: int
+    inputs: tuple[Path, ...]
+    image_options: ImageOptions
+
+
+@dataclass(frozen=True)
+class Outcome:
+    path: Path
+    recipe: SnippetRecipe | None
+    backend: str
+    max_deviation: float | None
+    rms_deviation: float | None
+    problem: str | None
+
+    @property
+    def ok(self) -> bool:
+        return self.problem is None and self.max_deviation is not None and self.max_deviation <= TOLERANCE
+
+
+def _banner_sources(text: str) -> list[str]:
+    return [line.split("sha256:", 1)[1].strip() for line in text.splitlines() if line.startswith("// Source: ")]
+
+
+def read_recipe(path: Path, text: str) -> SnippetRecipe:
+    from shgen.cli import build_parser
+
+    line = next((line for line in text.splitlines() if line.startswith("// " + REGENERATE_PREFIX)), None)
+    if line is None:
+        raise ShgenError(f"{path}: not a shgen snippet (no '// {REGENERATE_PREFIX}...' line in its banner)")
+    words = shlex.split(line[len("// " + REGENERATE_PREFIX) :])
+    if words[:2] != ["shgen", "emit"]:
+        raise ShgenError(f"{path}: the banner's regenerate line is not a 'shgen emit' command")
+    arguments = build_parser().parse_args(words[1:])
+    hashes = _banner_sources(text)
+    if len(hashes) != len(arguments.inputs):
+        raise ShgenError(f"{path}: the banner names {len(arguments.inputs)} inputs but {len(hashes)} hashes")
+    inputs = tuple(_locate_input(path, given, digest) for given, digest in zip(arguments.inputs, hashes, strict=True))
+    return SnippetRecipe(
+        language=arguments.lang,
+        name=arguments.name,
+        quantity=arguments.quantity,
+        order=arguments.order,
+        inputs=inputs,
+        image_options=ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite),
+    )
+
+
+def _locate_input(snippet: Path, given: str, digest: str) -> Path:
+    """The recorded input, relative to the working folder or to the snippet's own folder."""
+    candidates = [Path(given), snippet.parent / given]
+    existing = [c for c in candidates if c.is_file()]
+    for candidate in existing:
+        if file_sha256(candidate) == digest:
+            return candidate
+    if existing:
+        raise ShgenError(f"{snippet}: its input {given} has changed since the snippet was made (sha256 differs)")
+    raise ShgenError(f"{snippet}: its input {given} was not found (looked in . and in {snippet.parent})")
+
+
+def check_snippet(path: Path) -> Outcome:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ShgenError(f"{path}: cannot read: {error}") from None
+    recipe = read_recipe(path, text)
+    coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, recipe.image_options)
+    normals = check_normals()
+    reference = evaluate(coefficients.values, normals, recipe.quantity)
+    backend = backend_name(recipe.language)
+    try:
+        result = run_snippet(recipe.language, text, recipe.name, normals)
+    except ToolFailure as failure:
+        return Outcome(path, recipe, backend, None, None, " ".join(str(failure).split())[:300])
+    scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
+    deviation = np.abs(result - reference) / scale
+    if not np.all(np.isfinite(result)):
+        return Outcome(path, recipe, backend, None, None, "the snippet returned NaN or infinity")
+    return Outcome(path, recipe, backend, float(deviation.max()), float(np.sqrt(np.mean(deviation**2))), None)
+
+
+def format_table(outcomes: list[Outcome]) -> str:
+    header = ("snippet", "lang", "order", "quantity", "ran on", "max dev", "rms dev", "result")
+    rows = [header]
+    for outcome in outcomes:
+        recipe = outcome.recipe
+        rows.append(
+            (
+                str(outcome.path),
+                recipe.language if recipe else "?",
+                str(recipe.order) if recipe else "?",
+                recipe.quantity if recipe else "?",
+                outcome.backend,
+                f"{outcome.max_deviation:.2e}" if outcome.max_deviation is not None else "-",
+                f"{outcome.rms_deviation:.2e}" if outcome.rms_deviation is not None else "-",
+                "ok" if outcome.ok else f"FAIL: {outcome.problem or f'deviation above {TOLERANCE:g}'}",
+            )
+        )
+    widths = [max(len(row[k]) for row in rows) for k in range(len(header) - 1)]
+    lines = ["  ".join(cell.ljust(w) for cell, w in zip(row[:-1], widths, strict=True)) + "  " + row[-1] for row in rows]
+    note = f"deviations are |snippet - numpy float64| / max |numpy| over {len(check_normals())} normals; tolerance {TOLERANCE:g}"
+    return "\n".join([*lines, note]) + "\n"
+
+
+def validate_files(paths: list[Path], stream: TextIO) -> int:
+    outcomes = [check_snippet(path) for path in paths]
+    stream.write(format_table(outcomes))
+    return 0 if all(outcome.ok for outcome in outcomes) else 1

@@ -1,0 +1,92 @@
+"""Shared fixtures: the sample maps, in-process CLI runs, synthetic maps, golden files."""
+
+from __future__ import annotations
+
+import difflib
+import io
+import shutil
+from contextlib import redirect_stderr, redirect_stdout
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from shgen.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+SAMPLES = ROOT / "samples"
+SAMPLE_MAPS = ("forest", "courtyard", "studio")
+GOLDEN = Path(__file__).resolve().parent / "golden"
+REQUIRED_PROGRAMS = {
+    "glslangValidator": "glslang-tools",
+    "spirv-cross": "spirv-cross",
+    "spirv-opt": "spirv-tools",
+    "g++": "g++",
+}
+
+
+def pytest_addoption(parser: pytest.Parser) -> None:
+    parser.addoption("--update", action="store_true", help="rewrite the golden files in tests/golden")
+
+
+def pytest_sessionstart(session: pytest.Session) -> None:
+    # The checks are the point of the suite: a missing tool fails it loudly, never skips.
+    missing = [f"{tool} (Debian package {package})" for tool, package in REQUIRED_PROGRAMS.items() if not shutil.which(tool)]
+    if missing:
+        raise pytest.UsageError("missing programs the tests need: " + ", ".join(missing) + "; run scripts/setup.sh as root")
+
+
+@dataclass
+class CliResult:
+    code: int
+    stdout: str
+    stderr: str
+
+
+def run_cli(*arguments: object) -> CliResult:
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        code = main([str(a) for a in arguments])
+    return CliResult(code, out.getvalue(), err.getvalue())
+
+
+@pytest.fixture
+def cli():
+    return run_cli
+
+
+@pytest.fixture
+def golden(request: pytest.FixtureRequest):
+    """Compare text with tests/golden/NAME; --update rewrites it. Drift shows as a diff."""
+    update = request.config.getoption("--update")
+
+    def check(name: str, text: str) -> None:
+        path = GOLDEN / name
+        if update:
+            path.write_text(text, encoding="utf-8")
+            return
+        assert path.exists(), f"no golden file {path}; run pytest --update to create it"
+        expected = path.read_text(encoding="utf-8")
+        if text != expected:
+            diff = "".join(difflib.unified_diff(expected.splitlines(True), text.splitlines(True), str(path), "generated"))
+            pytest.fail(f"{name} drifted from its golden file (pytest --update refreshes it):\n{diff}")
+
+    return check
+
+
+def write_exr(path: Path, pixels: np.ndarray) -> Path:
+    import OpenImageIO as oiio
+
+    pixels = np.ascontiguousarray(pixels, dtype=np.float32)
+    spec = oiio.ImageSpec(pixels.shape[1], pixels.shape[0], pixels.shape[2], oiio.FLOAT)
+    output = oiio.ImageOutput.create(str(path))
+    assert output is not None and output.open(str(path), spec)
+    assert output.write_image(pixels)
+    output.close()
+    return path
+
+
+def unit_vectors(count: int, seed: int = 0) -> np.ndarray:
+    v = np.random.default_rng(seed).normal(size=(count, 3))
+    return v / np.linalg.norm(v, axis=1, keepdims=True)
