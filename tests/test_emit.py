@@ -1,0 +1,98 @@
+"""The emitted text: golden files, literal format, determinism, zero terms, precision."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import ROOT
+
+from shgen.expr import interpret
+from shgen.fold import fold, folded_function
+from shgen.literals import float_literal
+from shgen.projection import evaluate
+from shgen.validation.normals import check_normals
+
+HANDMADE = ROOT / "tests" / "data" / "handmade.json"
+CASES = [
+    ("glsl", "radiance", 3, "handmade_radiance3.glsl"),
+    ("glsl-es", "irradiance", 4, "handmade_irradiance4_es.glsl"),
+    ("hlsl", "radiance", 3, "handmade_radiance3.hlsl"),
+    ("metal", "sky", 2, "handmade_sky2.metal"),
+]
+
+
+@pytest.fixture
+def workdir(tmp_path, monkeypatch) -> Path:
+    shutil.copy(HANDMADE, tmp_path / "handmade.json")
+    monkeypatch.chdir(tmp_path)
+    return tmp_path
+
+
+@pytest.mark.parametrize(("lang", "quantity", "order", "golden_name"), CASES)
+def test_golden_snippets(workdir, cli, golden, lang, quantity, order, golden_name) -> None:
+    result = cli("emit", "handmade.json", "--lang", lang, "--quantity", quantity, "--order", order, "-o", golden_name)
+    assert result.code == 0, result.stderr
+    golden(golden_name, (workdir / golden_name).read_text())
+
+
+def test_identical_input_gives_identical_bytes(workdir, cli) -> None:
+    for output in ("a.glsl", "b.glsl"):
+        assert cli("emit", "handmade.json", "--lang", "glsl", "-o", "same.glsl").code == 0
+        Path("same.glsl").rename(output)
+    assert Path("a.glsl").read_bytes() == Path("b.glsl").read_bytes()
+
+
+@pytest.mark.parametrize(
+    ("value", "text"),
+    [(1.0, "1.0"), (-2.0, "-2.0"), (0.0, "0.0"), (-0.0, "0.0"), (0.5, "0.5"), (1e-5, "9.99999975e-6"),
+     (3e20, "3.00000006e20"), (0.28209479177387814, "0.282094806"), (123456789.0, "123456792.0")],
+)
+def test_literal_format(value: float, text: str) -> None:
+    assert float_literal(value) == text
+    assert np.float32(float(text)) == np.float32(value)  # reads back as the same float32
+
+
+@pytest.mark.parametrize("lang", ["glsl", "glsl-es", "hlsl", "metal"])
+def test_no_bare_integers_loops_or_trig(workdir, cli, lang) -> None:
+    assert cli("emit", "handmade.json", "--lang", lang, "--order", "4", "-o", "s.txt").code == 0
+    body = "\n".join(line for line in Path("s.txt").read_text().splitlines() if not line.startswith(("//", "#")))
+    numbers = re.findall(r"(?<![\w.])(\d+(?:\.\d*)?(?:e-?\d+)?)[fh]?(?![\w.])", body)
+    assert numbers, "the snippet has literals"
+    assert all("." in n or "e" in n for n in numbers), [n for n in numbers if "." not in n and "e" not in n]
+    for word in ("for", "while", "if", "sin", "cos", "pow", "atan", "acos", "["):
+        assert not re.search(rf"(?<!\w){re.escape(word)}(?!\w)" if word.isalpha() else re.escape(word), body), word
+
+
+def test_glsl_es_states_every_precision(workdir, cli) -> None:
+    assert cli("emit", "handmade.json", "--lang", "glsl-es", "-o", "es.glsl").code == 0
+    text = Path("es.glsl").read_text()
+    assert "highp vec3 shRadiance(highp vec3 n)" in text
+    declarations = re.findall(r"^\s+(\w+ )?(float|vec3) \w+ =", text, flags=re.M)
+    assert declarations and all(qualifier == "highp " for qualifier, _ in declarations)
+    assert "#version" not in text and "main" not in text and "precision " not in text
+
+
+def test_irradiance_has_no_odd_terms_above_band_one() -> None:
+    rng = np.random.default_rng(5)
+    coefficients = rng.normal(size=(49, 3))
+    polynomial = fold(coefficients, "irradiance")
+    degrees = {sum(monomial) for monomial in polynomial.terms}
+    assert degrees == {0, 1, 2, 4, 6}
+    sky = fold(coefficients, "sky")
+    assert {sum(monomial) for monomial in sky.terms} == set(range(7))
+
+
+@pytest.mark.parametrize("quantity", ["radiance", "irradiance", "sky"])
+@pytest.mark.parametrize("order", [1, 2, 3, 5, 9])
+def test_folded_function_equals_the_sh_sum(quantity: str, order: int) -> None:
+    coefficients = np.random.default_rng(order).normal(size=(order * order, 3))
+    normals = check_normals(500)
+    function = folded_function(fold(coefficients, quantity))
+    reference = evaluate(coefficients, normals, quantity)
+    scale = np.abs(reference).max()
+    assert np.abs(interpret(function, normals) - reference).max() < 1e-6 * scale
+    assert np.abs(interpret(function, normals, np.float32) - reference).max() < 1e-5 * scale
