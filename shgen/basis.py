@@ -14,7 +14,7 @@ out and the poles are exact.
 from __future__ import annotations
 
 import math
-from functools import lru_cache
+from functools import cache
 from typing import TypeVar
 
 T = TypeVar("T")
@@ -32,10 +32,12 @@ def check_order(order: int) -> None:
     if order < 1:
         raise ValueError(f"order must be at least 1, got {order}")
     if order > MAX_ORDER:
-        raise ValueError(f"order {order} is beyond the supported maximum of {MAX_ORDER} (degree {MAX_ORDER - 1})")
+        raise ValueError(
+            f"order {order} is beyond the supported maximum of {MAX_ORDER} (degree {MAX_ORDER - 1})"
+        )
 
 
-@lru_cache(maxsize=None)
+@cache
 def sectoral_constant(m: int) -> float:
     """Q_mm = K_mm (2m-1)!!, from Q_00 = 1/sqrt(4 pi) and Q_mm = sqrt((2m+1)/(2m)) Q_(m-1)(m-1)."""
     value = 1.0 / math.sqrt(4.0 * math.pi)
@@ -95,3 +97,10 @@ def real_sh(order: int, x: T, y: T, z: T, one: T) -> list[T]:
 def band_of(index: int) -> int:
     return math.isqrt(index)
 
+
+def order_of(count: int) -> int:
+    """The order N of a set of N*N coefficients."""
+    order = math.isqrt(count)
+    if order * order != count or order < 1:
+        raise ValueError(f"{count} coefficients is not a square number N*N")
+    return order

@@ -24,9 +24,13 @@ class _Parser(argparse.ArgumentParser):
         raise ShgenError(f"{self.prog}: {message}")
 
 
-def _add_command(commands: argparse._SubParsersAction, name: str, summary: str, options: tuple[Option, ...]) -> None:
+def _add_command(
+    commands: argparse._SubParsersAction, name: str, summary: str, options: tuple[Option, ...]
+) -> None:
     parser = commands.add_parser(name, help=summary, description=summary)
-    parser.add_argument("inputs", nargs="+", metavar="INPUT", help="an image, six face images, or a coefficient file")
+    parser.add_argument(
+        "inputs", nargs="+", metavar="INPUT", help="an image, six face images, or a coefficient file"
+    )
     for option in options:
         option.add_to(parser)
     parser.add_argument("-o", "--output", required=True, metavar="FILE", help="the file to write")
@@ -36,7 +40,9 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="shgen", description="Bake SH lighting from environment maps into shader snippets.")
     parser.add_argument("--version", action="version", version=f"shgen {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    _add_command(commands, "bake", "project an environment map onto SH and write the coefficients", BAKE_OPTIONS)
+    _add_command(
+        commands, "bake", "project an environment map onto SH and write the coefficients", BAKE_OPTIONS
+    )
     _add_command(commands, "emit", "write a shader function with every constant folded in", EMIT_OPTIONS)
     validate = commands.add_parser("validate", help="compile, run and check emitted snippets")
     validate.add_argument("files", nargs="+", metavar="FILE")
@@ -62,7 +68,9 @@ def run_bake(arguments: argparse.Namespace) -> int:
 
 def run_emit(arguments: argparse.Namespace) -> int:
     coefficients = load_coefficients(arguments.inputs, arguments.order, image_options(arguments))
-    request = EmitRequest(tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients))
+    request = EmitRequest(
+        tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients)
+    )
     write_text_atomic(Path(arguments.output), snippet_text(request, coefficients))
     return 0
 

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from shgen.basis import order_of
 from shgen.expr import Const, Function, Input, Let, Mul, Node, Ref, sum_of
 from shgen.polynomial import Monomial, basis_polynomials, weighted_sum
 from shgen.projection import band_factors
@@ -27,14 +28,16 @@ class FoldedPolynomial:
 
 
 def fold(coefficients: np.ndarray, quantity: str) -> FoldedPolynomial:
-    order = int(round(np.sqrt(len(coefficients))))
+    order = order_of(len(coefficients))
     scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]
     return FoldedPolynomial(order, quantity, weighted_sum(basis_polynomials(order), scaled))
 
 
 def monomial_name(monomial: Monomial) -> str:
     return "".join(
-        letter + (str(power) if power > 1 else "") for letter, power in zip(_LETTERS, monomial, strict=True) if power
+        letter + (str(power) if power > 1 else "")
+        for letter, power in zip(_LETTERS, monomial, strict=True)
+        if power
     )
 
 
@@ -60,7 +63,8 @@ class _MonomialBuilder:
         if monomial in self.built:
             return self.built[monomial]
         divisors = [
-            d for d in sorted(self.built, key=_emission_order) + [(1, 0, 0), (0, 1, 0), (0, 0, 1)]
+            d
+            for d in [*sorted(self.built, key=_emission_order), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
             if all(a <= b for a, b in zip(d, monomial, strict=True))
         ]
         split = [d for d in divisors if self._available(_remainder(monomial, d))]

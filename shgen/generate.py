@@ -50,7 +50,9 @@ def build_function(coefficients: CoefficientSet, quantity: str) -> tuple[FoldedP
     return polynomial, folded_function(polynomial)
 
 
-def banner_lines(request: EmitRequest, coefficients: CoefficientSet, polynomial: FoldedPolynomial) -> list[str]:
+def banner_lines(
+    request: EmitRequest, coefficients: CoefficientSet, polynomial: FoldedPolynomial
+) -> list[str]:
     quantity = str(request.options["quantity"])
     lines = [BANNER_HEAD, ""]
     lines += [f"Source: {source.path} sha256:{source.sha256}" for source in coefficients.sources]
@@ -60,7 +62,7 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, polynomial:
     lines.append(f"Returns {_RETURNS[quantity]}, linear RGB,")
     lines.append("for a unit world-space normal n (right-handed, +Y up; see shgen CONVENTIONS).")
     lines.append(
-        f"Folded polynomial of SH order {polynomial.order} ({polynomial.order ** 2} coefficients):"
+        f"Folded polynomial of SH order {polynomial.order} ({polynomial.order**2} coefficients):"
         f" {len(polynomial.terms)} non-zero terms, every constant multiplied in."
     )
     return lines

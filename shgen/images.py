@@ -47,7 +47,7 @@ def srgb_to_linear(values: np.ndarray) -> np.ndarray:
     return np.where(values <= 0.04045, low, high).astype(np.float32)
 
 
-def _import_oiio():  # noqa: ANN202 - the module has no type stubs
+def _import_oiio():
     try:
         import OpenImageIO as oiio
     except ImportError as error:  # pragma: no cover - depends on the installation

@@ -61,13 +61,19 @@ class Option:
 
 LANG = Option("--lang", "target language", choices=LANGUAGES, required=True)
 ORDER = Option(
-    "--order", "SH order N: bands 0..N-1, N*N coefficients (default 3, or a coefficient file's order)",
-    parse=_positive_order, metavar="N",
+    "--order",
+    "SH order N: bands 0..N-1, N*N coefficients (default 3, or a coefficient file's order)",
+    parse=_positive_order,
+    metavar="N",
 )
-QUANTITY = Option("--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance")
+QUANTITY = Option(
+    "--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance"
+)
 NAME = Option("--name", "name of the emitted function", parse=_function_name, metavar="NAME")
 LAYOUT = Option("--layout", "image layout; auto detects it from the shape", LAYOUTS, "auto")
-COLORSPACE = Option("--colorspace", "encoding of 8/16-bit images; HDR files are always linear", COLORSPACES, "auto")
+COLORSPACE = Option(
+    "--colorspace", "encoding of 8/16-bit images; HDR files are always linear", COLORSPACES, "auto"
+)
 NONFINITE = Option("--nonfinite", "what to do with NaN or infinite texels", NONFINITE_POLICIES, "error")
 
 IMAGE_OPTIONS = (LAYOUT, COLORSPACE, NONFINITE)

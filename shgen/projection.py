@@ -7,7 +7,14 @@ from functools import lru_cache
 import numpy as np
 
 from shgen import sphere
-from shgen.basis import SQRT2, azimuthal_powers, check_order, combine, flat_index, legendre_q, real_sh
+from shgen.basis import (
+    SQRT2,
+    check_order,
+    flat_index,
+    legendre_q,
+    order_of,
+    real_sh,
+)
 from shgen.kernels import quantity_band_factor
 from shgen.layouts import CubeMap, EnvironmentMap, Equirect
 
@@ -24,7 +31,7 @@ def basis_matrix(order: int, directions: np.ndarray) -> np.ndarray:
 
 def evaluate(coefficients: np.ndarray, directions: np.ndarray, quantity: str = "sky") -> np.ndarray:
     """sum_lm f_l c_lm Y_lm(d) at each direction, f_l the quantity's band factor: (..., 3)."""
-    order = int(round(np.sqrt(len(coefficients))))
+    order = order_of(len(coefficients))
     shape = np.shape(directions)[:-1]
     scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]
     out = np.empty((int(np.prod(shape, dtype=np.int64)), scaled.shape[1]))
@@ -127,6 +134,3 @@ def fibonacci_directions(count: int) -> np.ndarray:
     azimuth = np.pi * (1.0 + np.sqrt(5.0)) * k
     s = np.sqrt((1.0 - z) * (1.0 + z))
     return np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)
-
-
-__all__ = ["azimuthal_powers", "basis_matrix", "combine", "evaluate", "project"]

@@ -32,9 +32,15 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 
 def pytest_sessionstart(session: pytest.Session) -> None:
     # The checks are the point of the suite: a missing tool fails it loudly, never skips.
-    missing = [f"{tool} (Debian package {package})" for tool, package in REQUIRED_PROGRAMS.items() if not shutil.which(tool)]
+    missing = [
+        f"{tool} (Debian package {package})"
+        for tool, package in REQUIRED_PROGRAMS.items()
+        if not shutil.which(tool)
+    ]
     if missing:
-        raise pytest.UsageError("missing programs the tests need: " + ", ".join(missing) + "; run scripts/setup.sh as root")
+        raise pytest.UsageError(
+            "missing programs the tests need: " + ", ".join(missing) + "; run scripts/setup.sh as root"
+        )
 
 
 @dataclass
@@ -69,7 +75,9 @@ def golden(request: pytest.FixtureRequest):
         assert path.exists(), f"no golden file {path}; run pytest --update to create it"
         expected = path.read_text(encoding="utf-8")
         if text != expected:
-            diff = "".join(difflib.unified_diff(expected.splitlines(True), text.splitlines(True), str(path), "generated"))
+            diff = "".join(
+                difflib.unified_diff(expected.splitlines(True), text.splitlines(True), str(path), "generated")
+            )
             pytest.fail(f"{name} drifted from its golden file (pytest --update refreshes it):\n{diff}")
 
     return check

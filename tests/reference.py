@@ -48,7 +48,9 @@ def cap_zonal_integrals(order: int, cos_radius: float) -> np.ndarray:
     return np.array(out)
 
 
-def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float, supersample: int = 4) -> np.ndarray:
+def cap_map(
+    height: int, centre: np.ndarray, cos_radius: float, radiance: float, supersample: int = 4
+) -> np.ndarray:
     """An equirect map of a uniform disc, each texel weighted by its covered fraction."""
     width = 2 * height
     offsets = (np.arange(supersample) + 0.5) / supersample - 0.5
@@ -60,6 +62,6 @@ def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float,
             b = np.pi * (0.5 - rows)[:, None]
             phi = 2 * np.pi * (columns - 0.5)[None, :]
             d = np.stack([np.cos(b) * np.cos(phi), np.sin(b) + 0 * phi, np.cos(b) * np.sin(phi)], axis=-1)
-            coverage += (d @ centre >= cos_radius)
+            coverage += d @ centre >= cos_radius
     coverage /= supersample**2
     return np.repeat((radiance * coverage)[:, :, None], 3, axis=2).astype(np.float32)

@@ -19,13 +19,25 @@ def test_bands_0_to_2_match_the_conventions_table() -> None:
     # Exact forms of the constants that CONVENTIONS.md lists to six digits.
     c0, c1, c2 = math.sqrt(1 / (4 * math.pi)), math.sqrt(3 / (4 * math.pi)), math.sqrt(15 / (4 * math.pi))
     expected = np.stack(
-        [c0 + 0 * x, c1 * y, c1 * z, c1 * x, c2 * x * y, c2 * y * z,
-         math.sqrt(5 / (16 * math.pi)) * (3 * z * z - 1), c2 * x * z, math.sqrt(15 / (16 * math.pi)) * (x * x - y * y)],
+        [
+            c0 + 0 * x,
+            c1 * y,
+            c1 * z,
+            c1 * x,
+            c2 * x * y,
+            c2 * y * z,
+            math.sqrt(5 / (16 * math.pi)) * (3 * z * z - 1),
+            c2 * x * z,
+            math.sqrt(15 / (16 * math.pi)) * (x * x - y * y),
+        ],
         axis=-1,
     )
     np.testing.assert_allclose(basis_matrix(3, d), expected, rtol=0, atol=1e-15)
-    for value, listed in zip((c0, c1, c2, math.sqrt(5 / (16 * math.pi)), math.sqrt(15 / (16 * math.pi))),
-                             (0.282095, 0.488603, 1.092548, 0.315392, 0.546274), strict=True):
+    for value, listed in zip(
+        (c0, c1, c2, math.sqrt(5 / (16 * math.pi)), math.sqrt(15 / (16 * math.pi))),
+        (0.282095, 0.488603, 1.092548, 0.315392, 0.546274),
+        strict=True,
+    ):
         assert round(value, 6) == listed
 
 
@@ -74,7 +86,9 @@ def test_poles_are_exact_and_finite() -> None:
         for m in range(-l, l + 1):
             column = values[:, flat_index(l, m)]
             if m == 0:
-                np.testing.assert_allclose(column, np.array([1, (-1) ** l]) * np.sqrt((2 * l + 1) / (4 * np.pi)), rtol=1e-12)
+                np.testing.assert_allclose(
+                    column, np.array([1, (-1) ** l]) * np.sqrt((2 * l + 1) / (4 * np.pi)), rtol=1e-12
+                )
             else:
                 assert np.all(column == 0.0)
 

@@ -66,6 +66,8 @@ FACE_TOP_LEFT = [(1, 1, 1), (-1, 1, -1), (-1, 1, -1), (-1, -1, 1), (-1, 1, 1), (
 @pytest.mark.parametrize("face", range(6))
 def test_cube_face_orientation(face: int) -> None:
     d = sphere.cube_face_directions(2, face)
-    np.testing.assert_allclose(d.mean(axis=(0, 1)) / np.linalg.norm(d.mean(axis=(0, 1))), FACE_CENTRES[face], atol=1e-15)
+    np.testing.assert_allclose(
+        d.mean(axis=(0, 1)) / np.linalg.norm(d.mean(axis=(0, 1))), FACE_CENTRES[face], atol=1e-15
+    )
     top_left = np.sign(d[0, 0])
     np.testing.assert_array_equal(top_left, FACE_TOP_LEFT[face])

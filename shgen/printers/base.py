@@ -80,13 +80,16 @@ class Printer:
         precedence = _PRECEDENCE[type(node)]
         # Left-associative: the right operand binds one level tighter, so the printed
         # grouping is exactly the tree's, and so is the order of evaluation.
-        text = f"{self.expression(node.left, precedence)} {_SYMBOL[type(node)]} {self.expression(node.right, precedence + 1)}"
+        left = self.expression(node.left, precedence)
+        right = self.expression(node.right, precedence + 1)
+        text = f"{left} {_SYMBOL[type(node)]} {right}"
         return f"({text})" if precedence < context else text
 
     def print_function(self, function: Function) -> PrintedFunction:
         return_type, parameter_type = self.signature_types()
         locals_ = tuple(
-            f"{self.local_type(width(let.value))} {let.name} = {self.expression(let.value)};" for let in function.lets
+            f"{self.local_type(width(let.value))} {let.name} = {self.expression(let.value)};"
+            for let in function.lets
         )
         terms: list[Node] = []
         node = function.result
@@ -95,5 +98,7 @@ class Printer:
             node = node.left
         terms.append(node)
         terms.reverse()
-        printed = tuple(("+" if k else "", self.expression(t, 1 if k == 0 else 2)) for k, t in enumerate(terms))
+        printed = tuple(
+            ("+" if k else "", self.expression(t, 1 if k == 0 else 2)) for k, t in enumerate(terms)
+        )
         return PrintedFunction(return_type, f"{parameter_type} n", self.prelude(), locals_, printed)

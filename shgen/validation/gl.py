@@ -19,7 +19,7 @@ void main() { gl_Position = vec4(corner, 0.0, 1.0); }
 
 
 @lru_cache(maxsize=1)
-def context():  # noqa: ANN201 - moderngl has no type stubs
+def context():
     try:
         import moderngl
     except ImportError as error:

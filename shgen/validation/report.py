@@ -49,7 +49,9 @@ class Outcome:
 
 
 def _banner_sources(text: str) -> list[str]:
-    return [line.split("sha256:", 1)[1].strip() for line in text.splitlines() if line.startswith("// Source: ")]
+    return [
+        line.split("sha256:", 1)[1].strip() for line in text.splitlines() if line.startswith("// Source: ")
+    ]
 
 
 def read_recipe(path: Path, text: str) -> SnippetRecipe:
@@ -65,7 +67,9 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
     hashes = _banner_sources(text)
     if len(hashes) != len(arguments.inputs):
         raise ShgenError(f"{path}: the banner names {len(arguments.inputs)} inputs but {len(hashes)} hashes")
-    inputs = tuple(_locate_input(path, given, digest) for given, digest in zip(arguments.inputs, hashes, strict=True))
+    inputs = tuple(
+        _locate_input(path, given, digest) for given, digest in zip(arguments.inputs, hashes, strict=True)
+    )
     return SnippetRecipe(
         language=arguments.lang,
         name=arguments.name,
@@ -84,7 +88,9 @@ def _locate_input(snippet: Path, given: str, digest: str) -> Path:
         if file_sha256(candidate) == digest:
             return candidate
     if existing:
-        raise ShgenError(f"{snippet}: its input {given} has changed since the snippet was made (sha256 differs)")
+        raise ShgenError(
+            f"{snippet}: its input {given} has changed since the snippet was made (sha256 differs)"
+        )
     raise ShgenError(f"{snippet}: its input {given} was not found (looked in . and in {snippet.parent})")
 
 
@@ -127,8 +133,14 @@ def format_table(outcomes: list[Outcome]) -> str:
             )
         )
     widths = [max(len(row[k]) for row in rows) for k in range(len(header) - 1)]
-    lines = ["  ".join(cell.ljust(w) for cell, w in zip(row[:-1], widths, strict=True)) + "  " + row[-1] for row in rows]
-    note = f"deviations are |snippet - numpy float64| / max |numpy| over {len(check_normals())} normals; tolerance {TOLERANCE:g}"
+    lines = [
+        "  ".join(cell.ljust(w) for cell, w in zip(row[:-1], widths, strict=True)) + "  " + row[-1]
+        for row in rows
+    ]
+    note = (
+        f"deviations are |snippet - numpy float64| / max |numpy| over {len(check_normals())} normals;"
+        f" tolerance {TOLERANCE:g}"
+    )
     return "\n".join([*lines, note]) + "\n"
 
 

@@ -65,8 +65,19 @@ def run_metal(snippet: str, name: str, normals: np.ndarray) -> np.ndarray:
         binary = workdir / "harness"
         # -ffp-contract=off: no fused multiply-adds, each operation rounds as the snippet reads.
         run_tool(
-            ["g++", "-std=c++17", "-O1", "-ffp-contract=off", "-Wall", "-Werror", "-I", str(standin),
-             "-o", str(binary), str(source)]
+            [
+                "g++",
+                "-std=c++17",
+                "-O1",
+                "-ffp-contract=off",
+                "-Wall",
+                "-Werror",
+                "-I",
+                str(standin),
+                "-o",
+                str(binary),
+                str(source),
+            ]
         )
         output = run_tool([str(binary)], stdin=np.ascontiguousarray(normals, dtype=np.float32).tobytes())
     return np.frombuffer(output, dtype=np.float32).reshape(-1, 3).astype(np.float64)
