@@ -55,17 +55,31 @@ def project(environment: EnvironmentMap, order: int) -> np.ndarray:
 
 
 def project_cube(cube: CubeMap, order: int) -> np.ndarray:
+    """Cube projection with the basis evaluated once, on the +Z face.
+
+    Every face's direction at (a, b) is a signed permutation P_f of the +Z face's, so
+    Y(d_f) = M_f Y(d_z) with M_f the fixed per-band matrix of P_f: each face only adds a
+    matrix product with its texels, and the basis is computed for one face instead of six.
+    """
     size = cube.size
-    weights = sphere.cube_texel_solid_angles(size)
-    rows_per_chunk = max(1, CHUNK_TEXELS // size)
-    total = np.zeros((order * order, 3))
-    for face_index, face in enumerate(cube.faces):
-        directions = sphere.cube_face_directions(size, face_index)
-        for top in range(0, size, rows_per_chunk):
-            rows = slice(top, top + rows_per_chunk)
-            weighted = face[rows].reshape(-1, 3) * weights[rows].reshape(-1, 1)
-            total += basis_matrix(order, directions[rows]).T @ weighted
-    return total
+    weights = sphere.cube_texel_solid_angles(size).reshape(-1)
+    directions = sphere.cube_face_directions(size, CANONICAL_FACE).reshape(-1, 3)
+    faces = [face.reshape(-1, 3) for face in cube.faces]
+    per_face = np.zeros((6, order * order, 3))
+    chunk = basis_chunk(order)
+    for start in range(0, size * size, chunk):
+        block = slice(start, start + chunk)
+        basis = basis_matrix(order, directions[block]).T
+        for f, face in enumerate(faces):
+            per_face[f] += basis @ (face[block] * weights[block, None])
+    return sum(
+        (face_transform_matrix(order, f) @ per_face[f] for f in range(6)), start=np.zeros((order * order, 3))
+    )
+
+
+def basis_chunk(order: int) -> int:
+    """Texels per block of basis evaluation: the block's L*L arrays should stay in cache."""
+    return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, 16384))
 
 
 def project_equirect(pixels: np.ndarray, order: int) -> np.ndarray:
@@ -104,27 +118,48 @@ def project_equirect(pixels: np.ndarray, order: int) -> np.ndarray:
                 swapped[flat_index(l, mm)] = SQRT2 * (profile @ fourier[:, :, mm])
                 swapped[flat_index(l, -mm)] = SQRT2 * (profile @ fourier[:, :, order - 1 + mm])
         cos_power = cos_power * cos_b
-    return swap_frame_matrix(order) @ swapped
+    return orthogonal_transform_matrix(order, _SWAP_Y_Z) @ swapped  # Y(d) = M Y(P d), P = P^-1
 
 
-@lru_cache(maxsize=32)
-def swap_frame_matrix(order: int) -> np.ndarray:
-    """M with Y(d) = M Y(P d), P swapping y and z: block diagonal, one orthogonal block per band.
+CANONICAL_FACE = 4  # +Z
+
+
+def face_linear_map(face: int) -> np.ndarray:
+    """F with face_vector(face, a, b) = F @ (a, b, 1)."""
+    a = np.array([0.0, 1.0, 0.0])
+    b = np.array([0.0, 0.0, 1.0])
+    v = sphere.face_vector(face, a, b)  # at (a, b) = (0, 0), (1, 0), (0, 1)
+    return np.stack([v[1] - v[0], v[2] - v[0], v[0]], axis=1)
+
+
+def face_transform_matrix(order: int, face: int) -> np.ndarray:
+    """M_f with Y(d_f) = M_f Y(d_z), d_f and d_z the directions of texel (a, b) on face f and +Z."""
+    permutation = face_linear_map(face) @ np.linalg.inv(face_linear_map(CANONICAL_FACE))
+    return orthogonal_transform_matrix(order, tuple(tuple(float(v) for v in row) for row in permutation))
+
+
+@lru_cache(maxsize=64)
+def orthogonal_transform_matrix(order: int, transform: tuple[tuple[float, ...], ...]) -> np.ndarray:
+    """M with Y(P e) = M Y(e) for an orthogonal 3x3 P: block diagonal, one block per band.
 
     Each block is fitted by least squares on a small Fibonacci set of directions; the fit is
     exact to rounding because both sides span the same space of degree-l harmonics.
     """
+    p = np.array(transform)
     matrix = np.zeros((order * order, order * order))
     for l in range(order):
-        d = fibonacci_directions(4 * (2 * l + 1) + 8)
+        e = fibonacci_directions(4 * (2 * l + 1) + 8)
         band = slice(l * l, (l + 1) * (l + 1))
-        plain = basis_matrix(l + 1, d)[:, band]
-        swapped = basis_matrix(l + 1, d[:, [0, 2, 1]])[:, band]
-        solution, *_ = np.linalg.lstsq(swapped, plain, rcond=None)
+        plain = basis_matrix(l + 1, e)[:, band]
+        moved = basis_matrix(l + 1, e @ p.T)[:, band]
+        solution, *_ = np.linalg.lstsq(plain, moved, rcond=None)
         matrix[band, band] = solution.T
     matrix[np.abs(matrix) < 1e-13] = 0.0
     matrix.setflags(write=False)
     return matrix
+
+
+_SWAP_Y_Z = ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 1.0, 0.0))
 
 
 def fibonacci_directions(count: int) -> np.ndarray:
