@@ -25,4 +25,9 @@ python=${PYTHON:-python3}
 if [ ! -x .venv/bin/python ]; then
     "$python" -m venv .venv
 fi
-.venv/bin/python -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[test,plot]"
+# pip's own chatter goes to a log, shown only when the install fails.
+if ! .venv/bin/python -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[test,plot]" \
+    >.venv/pip.log 2>&1; then
+    cat .venv/pip.log >&2
+    exit 1
+fi
