@@ -9,12 +9,25 @@ from pathlib import Path
 from shgen.errors import ShgenError
 
 
-def write_text_atomic(path: Path, text: str) -> None:
+def write_all_atomic(outputs: list[tuple[Path, str]]) -> None:
+    """Several files that belong together; each appears whole (checked before any is written)."""
+    for path, _ in outputs:
+        _check_target(path)
+    for path, text in outputs:
+        write_text_atomic(path, text)
+
+
+def _check_target(path: Path) -> None:
     directory = path.parent if str(path.parent) else Path(".")
     if not directory.is_dir():
         raise ShgenError(f"{path}: the output folder {directory} does not exist")
     if path.is_dir():
         raise ShgenError(f"{path}: is a folder, not a file")
+
+
+def write_text_atomic(path: Path, text: str) -> None:
+    _check_target(path)
+    directory = path.parent if str(path.parent) else Path(".")
     descriptor, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
     try:
         with os.fdopen(descriptor, "w", encoding="utf-8", newline="\n") as stream:

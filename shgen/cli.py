@@ -9,10 +9,10 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from shgen import __version__
-from shgen.atomic import write_text_atomic
+from shgen.atomic import write_all_atomic, write_text_atomic
 from shgen.coefficients import CoefficientSet, coefficient_file_text
 from shgen.errors import ShgenError
-from shgen.generate import EmitRequest, snippet_text
+from shgen.generate import EmitRequest, build, constants_text, snippet_text
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, Option
 
@@ -57,6 +57,10 @@ def resolved_emit_options(arguments: argparse.Namespace, coefficients: Coefficie
     values = {option.dest: getattr(arguments, option.dest) for option in EMIT_OPTIONS}
     values["order"] = coefficients.order
     values["name"] = arguments.name or DEFAULT_NAMES[arguments.quantity]
+    if arguments.form == "packed":
+        values["constants"] = arguments.constants or f"{arguments.output}.json"
+    elif arguments.constants:
+        raise ShgenError("--constants is for --form packed, which has run-time constants")
     return values
 
 
@@ -71,7 +75,18 @@ def run_emit(arguments: argparse.Namespace) -> int:
     request = EmitRequest(
         tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients)
     )
-    write_text_atomic(Path(arguments.output), snippet_text(request, coefficients))
+    options = request.options
+    built = build(
+        coefficients.values,
+        str(options["quantity"]),
+        str(options["form"]),
+        str(options["precision"]),
+        float(options["prune"]),  # type: ignore[arg-type]
+    )
+    outputs = [(Path(arguments.output), snippet_text(request, coefficients, built))]
+    if options["form"] == "packed":
+        outputs.append((Path(str(options["constants"])), constants_text(request, built)))
+    write_all_atomic(outputs)
     return 0
 
 

@@ -7,6 +7,7 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from shgen.forms import FORMS, PRECISIONS
 from shgen.images import COLORSPACES, NONFINITE_POLICIES
 from shgen.kernels import QUANTITIES
 from shgen.layouts import LAYOUTS
@@ -24,6 +25,16 @@ def _positive_order(text: str) -> int:
 
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
+
+
+def _fraction(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not 0.0 <= value < 1.0:
+        raise argparse.ArgumentTypeError(f"expected a fraction from 0 up to 1, got {text}")
+    return value
 
 
 def _function_name(text: str) -> str:
@@ -70,6 +81,27 @@ QUANTITY = Option(
     "--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance"
 )
 NAME = Option("--name", "name of the emitted function", parse=_function_name, metavar="NAME")
+FORM = Option("--form", "folded literals, packed run-time vec4 constants, or recurrences", FORMS, "folded")
+PRECISION = Option(
+    "--precision", "medium: mediump / min16float / half inside the function", PRECISIONS, "high"
+)
+PRUNE = Option(
+    "--prune",
+    "drop SH terms whose largest contribution is below this fraction of the maximum",
+    parse=_fraction,
+    default=0.0,
+    metavar="TOL",
+)
+CONSTANTS = Option(
+    "--constants", "where the packed form writes its values (default: OUTPUT.json)", metavar="FILE"
+)
+MAX_ERROR = Option(
+    "--max-error",
+    "emit the cheapest variant whose measured max error is at most E (overrides --order,"
+    " --form and --precision)",
+    parse=_fraction,
+    metavar="E",
+)
 LAYOUT = Option("--layout", "image layout; auto detects it from the shape", LAYOUTS, "auto")
 COLORSPACE = Option(
     "--colorspace", "encoding of 8/16-bit images; HDR files are always linear", COLORSPACES, "auto"
@@ -78,7 +110,8 @@ NONFINITE = Option("--nonfinite", "what to do with NaN or infinite texels", NONF
 
 IMAGE_OPTIONS = (LAYOUT, COLORSPACE, NONFINITE)
 BAKE_OPTIONS = (ORDER, *IMAGE_OPTIONS)
-EMIT_OPTIONS = (LANG, ORDER, QUANTITY, NAME, *IMAGE_OPTIONS)
+# What a snippet depends on, recorded in its banner; --max-error is resolved before that.
+EMIT_OPTIONS = (LANG, ORDER, FORM, PRECISION, QUANTITY, NAME, PRUNE, CONSTANTS, *IMAGE_OPTIONS)
 
 DEFAULT_NAMES = {"radiance": "shRadiance", "irradiance": "shIrradiance", "sky": "shSky"}
 

@@ -9,6 +9,7 @@ import numpy as np
 from shgen.basis import real_sh
 
 Monomial = tuple[int, int, int]  # exponents of x, y, z
+RELIES_ON_UNIT_NORMAL = "relies on |n| = 1 (z*z is replaced by 1 - x*x - y*y)"
 
 
 class Polynomial:
@@ -60,12 +61,27 @@ def weighted_sum(polynomials: Iterable[Polynomial], weights: np.ndarray) -> dict
         if not np.any(weight):
             continue  # an exactly-zero coefficient contributes no term at all
         for key, value in polynomial.terms.items():
-            total[key] = total.get(key, np.zeros(3)) + value * weight
+            total[key] = total.get(key, np.zeros_like(weight, dtype=np.float64)) + value * weight
     return {key: value for key, value in total.items() if np.any(value)}
 
 
-def evaluate_monomials(terms: Mapping[Monomial, np.ndarray], points: np.ndarray) -> np.ndarray:
-    out = np.zeros((len(points), 3))
-    for (a, b, c), coefficient in terms.items():
-        out += (points[:, 0] ** a * points[:, 1] ** b * points[:, 2] ** c)[:, None] * coefficient
-    return out
+def reduce_on_sphere(terms: Mapping[Monomial, np.ndarray]) -> dict[Monomial, np.ndarray]:
+    """The same function on the unit sphere with z^2 replaced by 1 - x^2 - y^2 until no
+    monomial has z to a power above 1: the smallest monomial set for a given degree."""
+    reduced: dict[Monomial, np.ndarray] = {}
+    pending = dict(terms)
+    while pending:
+        (a, b, c), value = max(pending.items(), key=lambda item: item[0][2])
+        del pending[a, b, c]
+        if c < 2:
+            reduced[a, b, c] = reduced.get((a, b, c), 0.0) + value
+            continue
+        for key, sign in (((a, b, c - 2), 1.0), ((a + 2, b, c - 2), -1.0), ((a, b + 2, c - 2), -1.0)):
+            pending[key] = pending.get(key, 0.0) + sign * value
+    return {key: value for key, value in reduced.items() if np.any(value)}
+
+
+def expand(values: np.ndarray) -> dict[Monomial, np.ndarray]:
+    """sum_i values[i] Y_i as monomials: values is (L*L, channels)."""
+    order = int(np.sqrt(len(values)))
+    return weighted_sum(basis_polynomials(order), values)

@@ -11,7 +11,8 @@ import pytest
 from conftest import ROOT
 
 from shgen.expr import interpret
-from shgen.fold import fold, folded_function
+from shgen.forms import FORMS, build_function, prepare
+from shgen.polynomial import expand
 from shgen.literals import float_literal
 from shgen.projection import evaluate
 from shgen.validation.normals import check_normals
@@ -88,26 +89,29 @@ def test_glsl_es_states_every_precision(workdir, cli) -> None:
     assert "highp vec3 shRadiance(highp vec3 n)" in text
     declarations = re.findall(r"^\s+(\w+ )?(float|vec3) \w+ =", text, flags=re.M)
     assert declarations and all(qualifier == "highp " for qualifier, _ in declarations)
-    assert "#version" not in text and "main" not in text and "precision " not in text
+    code = "\n".join(line for line in text.splitlines() if not line.startswith("//"))
+    assert "#version" not in code and "main" not in code and "precision " not in code
 
 
 def test_irradiance_has_no_odd_terms_above_band_one() -> None:
     rng = np.random.default_rng(5)
     coefficients = rng.normal(size=(49, 3))
-    polynomial = fold(coefficients, "irradiance")
-    degrees = {sum(monomial) for monomial in polynomial.terms}
-    assert degrees == {0, 1, 2, 4, 6}
-    sky = fold(coefficients, "sky")
-    assert {sum(monomial) for monomial in sky.terms} == set(range(7))
+    irradiance = expand(prepare(coefficients, "irradiance").values)
+    assert {sum(monomial) for monomial in irradiance} == {0, 1, 2, 4, 6}
+    sky = expand(prepare(coefficients, "sky").values)
+    assert {sum(monomial) for monomial in sky} == set(range(7))
 
 
+@pytest.mark.parametrize("form", FORMS)
 @pytest.mark.parametrize("quantity", ["radiance", "irradiance", "sky"])
 @pytest.mark.parametrize("order", [1, 2, 3, 5, 9])
-def test_folded_function_equals_the_sh_sum(quantity: str, order: int) -> None:
+def test_every_form_equals_the_sh_sum(form: str, quantity: str, order: int) -> None:
     coefficients = np.random.default_rng(order).normal(size=(order * order, 3))
     normals = check_normals(500)
-    function = folded_function(fold(coefficients, quantity))
+    function = build_function(prepare(coefficients, quantity), form)
     reference = evaluate(coefficients, normals, quantity)
     scale = np.abs(reference).max()
-    assert np.abs(interpret(function, normals) - reference).max() < 1e-6 * scale
-    assert np.abs(interpret(function, normals, np.float32) - reference).max() < 1e-5 * scale
+    exact = interpret(function, normals)
+    # Expanded monomials lose digits to cancellation as the order grows (measured, reported).
+    assert np.abs(exact - reference).max() < (1e-6 if order <= 5 or form == "recurrence" else 1e-5) * scale
+    assert np.abs(interpret(function, normals, np.float32) - exact).max() < 1e-5 * scale

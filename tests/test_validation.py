@@ -120,7 +120,8 @@ def test_validate_catches_an_edited_constant(snippets, tmp_path, lang: str) -> N
     original = snippets["forest", lang]
     edited = tmp_path / original.name
     text = original.read_text()
-    first_literal = text.split("return ", 1)[1].split("(", 1)[1].split(",", 1)[0]
+    body = text.split("\n{\n", 1)[1]
+    first_literal = body.split("(", 1)[1].split(",", 1)[0]  # the first component of the first vector
     nudged = str(float(first_literal.rstrip("f")) * 1.001) + ("f" if lang == "metal" else "")
     edited.write_text(text.replace(first_literal, nudged, 1))  # the banner still names the input
     result = run_cli("validate", edited)

@@ -5,11 +5,26 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from shgen.expr import Add, Const, Function, Input, Mul, Node, Ref, Sub, width
+from shgen.expr import (
+    Add,
+    Const,
+    Construct,
+    Dot,
+    Function,
+    Input,
+    Mul,
+    Node,
+    Ref,
+    Sub,
+    Swizzle,
+    Uniform,
+    width,
+)
 from shgen.literals import float_literal
 
 _PRECEDENCE = {Add: 1, Sub: 1, Mul: 2}
 _SYMBOL = {Add: "+", Sub: "-", Mul: "*"}
+_POSTFIX = 9  # calls, constructors, names: never need parentheses
 
 
 @dataclass(frozen=True)
@@ -17,37 +32,62 @@ class PrintedFunction:
     """What a snippet template needs: declarations and statements as text, no arithmetic left."""
 
     return_type: str
-    parameter: str  # e.g. "vec3 n"
+    parameters: str  # e.g. "vec3 n"
+    declarations: tuple[str, ...]  # before the function: run-time constants
     prelude: tuple[str, ...]  # statements that set up the evaluation (precision conversion)
     locals: tuple[str, ...]  # "type name = expression;" statements
     result_terms: tuple[tuple[str, str], ...]  # (operator, term) of the returned sum; first op ""
+    result_open: str  # wraps the returned sum, e.g. "float3(" for a half body in Metal
+    result_close: str
+    wrapper: tuple[str, ...]  # a second function with the plain signature, where one is needed
 
 
 class Printer:
     """Subclasses name their types and constructors; everything else is shared."""
 
     language = ""
-    scalar_type = "float"
-    vector_type = "vec3"
     literal_suffix = ""
 
-    def __init__(self) -> None:
-        self._dispatch: dict[type, Callable[[Node, int], str]] = {
+    def __init__(self, name: str, precision: str = "high") -> None:
+        self.name = name
+        self.precision = precision
+        self._dispatch: dict[type, Callable[..., str]] = {
             Input: self._print_input,
             Const: self._print_const,
+            Uniform: self._print_uniform,
             Ref: self._print_ref,
             Add: self._print_binary,
             Sub: self._print_binary,
             Mul: self._print_binary,
+            Dot: self._print_dot,
+            Construct: self._print_construct,
+            Swizzle: self._print_swizzle,
         }
 
-    # Types and names: languages override these.
-    def local_type(self, node_width: int) -> str:
-        return self.scalar_type if node_width == 1 else self.vector_type
+    @property
+    def medium(self) -> bool:
+        return self.precision == "medium"
 
-    def signature_types(self) -> tuple[str, str]:
-        """(return type, parameter type)."""
-        return self.vector_type, self.vector_type
+    # Types and names: languages override these.
+    def type_name(self, node_width: int) -> str:
+        """The type of a local of this width in the function body."""
+        return "float" if node_width == 1 else f"vec{node_width}"
+
+    def constructor(self, node_width: int) -> str:
+        return "float" if node_width == 1 else f"vec{node_width}"
+
+    def signature(self, function: Function) -> tuple[str, str]:
+        """(return type, parameter list)."""
+        return "vec3", "vec3 n"
+
+    def uniform_array(self) -> str:
+        return f"{self.name}_packed"
+
+    def uniform_element(self, index: int) -> str:
+        return f"{self.uniform_array()}[{index}]"
+
+    def uniform_declarations(self, count: int) -> tuple[str, ...]:
+        return (f"uniform vec4 {self.uniform_array()}[{count}];",)
 
     def prelude(self) -> tuple[str, ...]:
         return ()
@@ -55,28 +95,48 @@ class Printer:
     def input_name(self) -> str:
         return "n"
 
+    def result_wrap(self) -> tuple[str, str]:
+        return "", ""
+
+    def wrapper(self, function: Function) -> tuple[str, ...]:
+        return ()
+
     # Printing.
     def literal(self, value: float) -> str:
         return float_literal(value) + self.literal_suffix
 
+    def scalar_literal(self, value: float) -> str:
+        return self.literal(value)
+
     def expression(self, node: Node, context: int = 0) -> str:
         return self._dispatch[type(node)](node, context)
 
-    def _print_input(self, node: Node, context: int = 0) -> str:
-        assert isinstance(node, Input)
+    def _print_input(self, node: Input, context: int = 0) -> str:
         return f"{self.input_name()}.{'xyz'[node.component]}"
 
-    def _print_const(self, node: Node, context: int = 0) -> str:
-        assert isinstance(node, Const)
+    def _print_const(self, node: Const, context: int = 0) -> str:
+        if len(node.values) == 1:
+            return self.scalar_literal(node.values[0])
         items = ", ".join(self.literal(v) for v in node.values)
-        return items if len(node.values) == 1 else f"{self.vector_type}({items})"
+        return f"{self.constructor(len(node.values))}({items})"
 
-    def _print_ref(self, node: Node, context: int = 0) -> str:
-        assert isinstance(node, Ref)
+    def _print_uniform(self, node: Uniform, context: int = 0) -> str:
+        return self.uniform_element(node.index)
+
+    def _print_ref(self, node: Ref, context: int = 0) -> str:
         return node.name
 
-    def _print_binary(self, node: Node, context: int = 0) -> str:
-        assert isinstance(node, Add | Sub | Mul)
+    def _print_dot(self, node: Dot, context: int = 0) -> str:
+        return f"dot({self.expression(node.left)}, {self.expression(node.right)})"
+
+    def _print_construct(self, node: Construct, context: int = 0) -> str:
+        items = ", ".join(self.expression(item) for item in node.items)
+        return f"{self.constructor(len(node.items))}({items})"
+
+    def _print_swizzle(self, node: Swizzle, context: int = 0) -> str:
+        return f"{self.expression(node.vector, _POSTFIX)}.{node.components}"
+
+    def _print_binary(self, node: Add | Sub | Mul, context: int = 0) -> str:
         precedence = _PRECEDENCE[type(node)]
         # Left-associative: the right operand binds one level tighter, so the printed
         # grouping is exactly the tree's, and so is the order of evaluation.
@@ -86,9 +146,9 @@ class Printer:
         return f"({text})" if precedence < context else text
 
     def print_function(self, function: Function) -> PrintedFunction:
-        return_type, parameter_type = self.signature_types()
+        return_type, parameters = self.signature(function)
         locals_ = tuple(
-            f"{self.local_type(width(let.value))} {let.name} = {self.expression(let.value)};"
+            f"{self.type_name(width(let.value))} {let.name} = {self.expression(let.value)};"
             for let in function.lets
         )
         terms: list[Node] = []
@@ -101,4 +161,16 @@ class Printer:
         printed = tuple(
             ("+" if k else "", self.expression(t, 1 if k == 0 else 2)) for k, t in enumerate(terms)
         )
-        return PrintedFunction(return_type, f"{parameter_type} n", self.prelude(), locals_, printed)
+        declarations = self.uniform_declarations(len(function.uniforms)) if function.uniforms else ()
+        result_open, result_close = self.result_wrap()
+        return PrintedFunction(
+            return_type,
+            parameters,
+            declarations,
+            self.prelude(),
+            locals_,
+            printed,
+            result_open,
+            result_close,
+            self.wrapper(function),
+        )

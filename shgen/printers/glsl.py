@@ -2,20 +2,40 @@
 
 from __future__ import annotations
 
+from shgen.expr import Function
 from shgen.printers.base import Printer
 
 
 class GLSLPrinter(Printer):
+    """Desktop GLSL accepts precision qualifiers and ignores them; medium still writes them, so
+    the same text means the same thing on a GLES driver."""
+
     language = "glsl"
 
+    def _qualifier(self) -> str:
+        return "mediump " if self.medium else ""
 
-class GLSLESPrinter(Printer):
-    """Every declaration states its precision: the fragment stage has no default for float."""
+    def type_name(self, node_width: int) -> str:
+        return self._qualifier() + super().type_name(node_width)
+
+    def prelude(self) -> tuple[str, ...]:
+        return (f"{self.type_name(3)} m = n;",) if self.medium else ()
+
+    def input_name(self) -> str:
+        return "m" if self.medium else "n"
+
+    def uniform_declarations(self, count: int) -> tuple[str, ...]:
+        return (f"uniform {self.type_name(4)} {self.uniform_array()}[{count}];",)
+
+
+class GLSLESPrinter(GLSLPrinter):
+    """Every declaration states its precision: the fragment stage has no default for float.
+    The signature is always highp; a medium body converts the normal on entry."""
 
     language = "glsl-es"
 
-    def local_type(self, node_width: int) -> str:
-        return "highp float" if node_width == 1 else "highp vec3"
+    def _qualifier(self) -> str:
+        return "mediump " if self.medium else "highp "
 
-    def signature_types(self) -> tuple[str, str]:
-        return "highp vec3", "highp vec3"
+    def signature(self, function: Function) -> tuple[str, str]:
+        return "highp vec3", "highp vec3 n"

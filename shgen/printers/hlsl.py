@@ -1,11 +1,46 @@
-"""HLSL (Shader Model 5 and later; DXC and glslang's HLSL front end)."""
+"""HLSL (Shader Model 5 and later; DXC and glslang's HLSL front end).
+
+Medium precision is min16float; every constant is written through a min16float constructor so
+that no literal promotes the arithmetic back to 32 bits. Run-time constants live in a cbuffer
+as float4 and are converted where they are read.
+"""
 
 from __future__ import annotations
 
+from shgen.expr import Function
 from shgen.printers.base import Printer
 
 
 class HLSLPrinter(Printer):
     language = "hlsl"
-    scalar_type = "float"
-    vector_type = "float3"
+
+    def _base(self) -> str:
+        return "min16float" if self.medium else "float"
+
+    def type_name(self, node_width: int) -> str:
+        return self._base() + ("" if node_width == 1 else str(node_width))
+
+    constructor = type_name
+
+    def signature(self, function: Function) -> tuple[str, str]:
+        return "float3", "float3 n"
+
+    def scalar_literal(self, value: float) -> str:
+        text = self.literal(value)
+        return f"min16float({text})" if self.medium else text
+
+    def prelude(self) -> tuple[str, ...]:
+        return ("min16float3 m = (min16float3)n;",) if self.medium else ()
+
+    def input_name(self) -> str:
+        return "m" if self.medium else "n"
+
+    def uniform_element(self, index: int) -> str:
+        element = f"{self.uniform_array()}[{index}]"
+        return f"((min16float4){element})" if self.medium else element
+
+    def uniform_declarations(self, count: int) -> tuple[str, ...]:
+        return (f"cbuffer {self.name}_constants", "{", f"    float4 {self.uniform_array()}[{count}];", "};")
+
+    def result_wrap(self) -> tuple[str, str]:
+        return ("(float3)(", ")") if self.medium else ("", "")

@@ -1,12 +1,66 @@
-"""Metal Shading Language: literals carry the f suffix so no double-precision constant appears."""
+"""Metal Shading Language: float literals carry the f suffix and half ones the h suffix, so no
+double-precision constant appears; half bodies convert explicitly, as Metal requires.
+
+Metal has no global uniforms: run-time constants come in a struct passed by reference, and a
+second function with the plain signature passes the baked defaults."""
 
 from __future__ import annotations
 
+from shgen.expr import Function
+from shgen.literals import float_literal
 from shgen.printers.base import Printer
 
 
 class MetalPrinter(Printer):
     language = "metal"
-    scalar_type = "float"
-    vector_type = "float3"
-    literal_suffix = "f"
+
+    @property
+    def literal_suffix(self) -> str:  # type: ignore[override]
+        return "h" if self.medium else "f"
+
+    def _base(self) -> str:
+        return "half" if self.medium else "float"
+
+    def type_name(self, node_width: int) -> str:
+        return self._base() + ("" if node_width == 1 else str(node_width))
+
+    constructor = type_name
+
+    def _struct(self) -> str:
+        return f"{self.name}_Constants"
+
+    def signature(self, function: Function) -> tuple[str, str]:
+        if function.uniforms:
+            return "float3", f"float3 n, constant {self._struct()}& constants"
+        return "float3", "float3 n"
+
+    def prelude(self) -> tuple[str, ...]:
+        return ("half3 m = half3(n);",) if self.medium else ()
+
+    def input_name(self) -> str:
+        return "m" if self.medium else "n"
+
+    def uniform_element(self, index: int) -> str:
+        element = f"constants.packed[{index}]"
+        return f"half4({element})" if self.medium else element
+
+    def uniform_declarations(self, count: int) -> tuple[str, ...]:
+        return (f"struct {self._struct()}", "{", f"    float4 packed[{count}];", "};")
+
+    def result_wrap(self) -> tuple[str, str]:
+        return ("float3(", ")") if self.medium else ("", "")
+
+    def wrapper(self, function: Function) -> tuple[str, ...]:
+        if not function.uniforms:
+            return ()
+        rows = ",\n".join(
+            "    float4(" + ", ".join(float_literal(v) + "f" for v in row) + ")" for row in function.uniforms
+        )
+        return (
+            f"constant {self._struct()} {self.name}_defaults = {{{{\n{rows}\n}}}};",
+            "",
+            f"inline float3 {self.name}(float3 n)",
+            "{",
+            f"    return {self.name}(n, {self.name}_defaults);",
+            "}",
+        )

@@ -11,6 +11,7 @@ from shgen.validation.tools import ToolFailure
 
 GRID_WIDTH = 64
 _GL_SAMPLER_2D = 0x8B5E
+_GL_FLOAT_VEC4 = 0x8B52
 
 _VERTEX_SHADER = """#version 330
 in vec2 corner;
@@ -37,8 +38,11 @@ def renderer() -> str:
     return str(context().info["GL_RENDERER"])
 
 
-def run_fragment_shader(source: str, normals: np.ndarray) -> np.ndarray:
-    """Draw one fragment per normal (read from a float texture), read RGB back from float32."""
+def run_fragment_shader(source: str, normals: np.ndarray, constants: np.ndarray | None = None) -> np.ndarray:
+    """Draw one fragment per normal (read from a float texture), read RGB back from float32.
+
+    `constants` are the packed form's vec4s: they go to the one vec4-array uniform, or to the
+    one uniform block a cross-compiler made of an HLSL cbuffer (std140: a vec4 each)."""
     ctx = context()
     count = len(normals)
     rows = -(-count // GRID_WIDTH)
@@ -53,7 +57,19 @@ def run_fragment_shader(source: str, normals: np.ndarray) -> np.ndarray:
     framebuffer = ctx.framebuffer(color_attachments=[target])
     corners = ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype=np.float32).tobytes())
     vertex_array = ctx.vertex_array(program, [(corners, "2f", "corner")])
+    block_buffer = None
     try:
+        if constants is not None:
+            data = np.ascontiguousarray(constants, dtype=np.float32).tobytes()
+            members = [program[name] for name in program]
+            blocks = [m for m in members if type(m).__name__ == "UniformBlock"]
+            arrays = [m for m in members if type(m).__name__ == "Uniform" and m.gl_type == _GL_FLOAT_VEC4]
+            if blocks:
+                block_buffer = ctx.buffer(data)
+                block_buffer.bind_to_uniform_block(0)
+                blocks[0].binding = 0
+            elif arrays:
+                arrays[0].write(data)
         for name in program:  # the one sampler, whatever a cross-compiler renamed it to
             member = program[name]
             if type(member).__name__ == "Uniform" and member.gl_type == _GL_SAMPLER_2D:
@@ -64,6 +80,7 @@ def run_fragment_shader(source: str, normals: np.ndarray) -> np.ndarray:
         vertex_array.render()
         pixels = np.frombuffer(framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
     finally:
-        for resource in (vertex_array, corners, framebuffer, target, texture, program):
-            resource.release()
+        for resource in (vertex_array, corners, framebuffer, target, texture, program, block_buffer):
+            if resource is not None:
+                resource.release()
     return pixels.reshape(-1, 4)[:count, :3].astype(np.float64)

@@ -3,6 +3,7 @@ it, and compare the result with the numpy float64 evaluation of the same coeffic
 
 from __future__ import annotations
 
+import json
 import shlex
 from dataclasses import dataclass
 from pathlib import Path
@@ -11,15 +12,21 @@ from typing import TextIO
 import numpy as np
 
 from shgen.errors import ShgenError
-from shgen.generate import REGENERATE_PREFIX
+from shgen.expr import interpret
+from shgen.generate import REGENERATE_PREFIX, build
 from shgen.images import file_sha256
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.projection import evaluate
 from shgen.validation.normals import check_normals
-from shgen.validation.runners import backend_name, run_snippet
+from shgen.validation.runners import backend_name, evaluates_in_half, run_snippet
 from shgen.validation.tools import ToolFailure
 
-TOLERANCE = 1e-5  # of the largest |value| over the sphere
+# Of the largest |value| over the sphere. A backend that really evaluates in half (the Metal
+# stand-in with a half body) is compared with the float16 emulation of the same expression,
+# within two half-precision steps at the maximum, since its compiler may keep a product in
+# float before it rounds; every other run is compared with the float64 SH sum.
+TOLERANCE = 1e-5
+HALF_TOLERANCE = 2.0**-9
 
 
 @dataclass(frozen=True)
@@ -30,6 +37,10 @@ class SnippetRecipe:
     name: str
     quantity: str
     order: int
+    form: str
+    precision: str
+    prune: float
+    constants: Path | None
     inputs: tuple[Path, ...]
     image_options: ImageOptions
 
@@ -43,9 +54,17 @@ class Outcome:
     rms_deviation: float | None
     problem: str | None
 
+    compared_with: str = "float64"
+
+    @property
+    def tolerance(self) -> float:
+        return HALF_TOLERANCE if self.compared_with == "float16" else TOLERANCE
+
     @property
     def ok(self) -> bool:
-        return self.problem is None and self.max_deviation is not None and self.max_deviation <= TOLERANCE
+        return (
+            self.problem is None and self.max_deviation is not None and self.max_deviation <= self.tolerance
+        )
 
 
 def _banner_sources(text: str) -> list[str]:
@@ -70,11 +89,22 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
     inputs = tuple(
         _locate_input(path, given, digest) for given, digest in zip(arguments.inputs, hashes, strict=True)
     )
+    constants = None
+    if arguments.constants:
+        constants = next(
+            (c for c in (Path(arguments.constants), path.parent / arguments.constants) if c.is_file()), None
+        )
+        if constants is None:
+            raise ShgenError(f"{path}: its constants file {arguments.constants} was not found")
     return SnippetRecipe(
         language=arguments.lang,
         name=arguments.name,
         quantity=arguments.quantity,
         order=arguments.order,
+        form=arguments.form,
+        precision=arguments.precision,
+        prune=arguments.prune,
+        constants=constants,
         inputs=inputs,
         image_options=ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite),
     )
@@ -94,6 +124,17 @@ def _locate_input(snippet: Path, given: str, digest: str) -> Path:
     raise ShgenError(f"{snippet}: its input {given} was not found (looked in . and in {snippet.parent})")
 
 
+def read_constants(path: Path | None) -> np.ndarray | None:
+    """The packed values as an engine would upload them: from the constants file."""
+    if path is None:
+        return None
+    try:
+        document = json.loads(path.read_text(encoding="utf-8"))
+        return np.array([vector["value"] for vector in document["vectors"]], dtype=np.float64)
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        raise ShgenError(f"{path}: not a shgen constants file: {error}") from None
+
+
 def check_snippet(path: Path) -> Outcome:
     try:
         text = path.read_text(encoding="utf-8")
@@ -103,20 +144,38 @@ def check_snippet(path: Path) -> Outcome:
     coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, recipe.image_options)
     normals = check_normals()
     reference = evaluate(coefficients.values, normals, recipe.quantity)
+    scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
+    compared_with = "float64"
+    if evaluates_in_half(recipe.language, recipe.precision):
+        built = build(coefficients.values, recipe.quantity, recipe.form, recipe.precision, recipe.prune)
+        reference = interpret(built.function, normals, np.float16)
+        compared_with = "float16"
     backend = backend_name(recipe.language)
     try:
-        result = run_snippet(recipe.language, text, recipe.name, normals)
+        result = run_snippet(recipe.language, text, recipe.name, normals, read_constants(recipe.constants))
     except ToolFailure as failure:
         return Outcome(path, recipe, backend, None, None, " ".join(str(failure).split())[:300])
-    scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     deviation = np.abs(result - reference) / scale
     if not np.all(np.isfinite(result)):
         return Outcome(path, recipe, backend, None, None, "the snippet returned NaN or infinity")
-    return Outcome(path, recipe, backend, float(deviation.max()), float(np.sqrt(np.mean(deviation**2))), None)
+    rms = float(np.sqrt(np.mean(deviation**2)))
+    return Outcome(path, recipe, backend, float(deviation.max()), rms, None, compared_with)
 
 
 def format_table(outcomes: list[Outcome]) -> str:
-    header = ("snippet", "lang", "order", "quantity", "ran on", "max dev", "rms dev", "result")
+    header = (
+        "snippet",
+        "lang",
+        "order",
+        "form",
+        "precision",
+        "quantity",
+        "ran on",
+        "vs",
+        "max dev",
+        "rms dev",
+        "result",
+    )
     rows = [header]
     for outcome in outcomes:
         recipe = outcome.recipe
@@ -125,11 +184,16 @@ def format_table(outcomes: list[Outcome]) -> str:
                 str(outcome.path),
                 recipe.language if recipe else "?",
                 str(recipe.order) if recipe else "?",
+                recipe.form if recipe else "?",
+                recipe.precision if recipe else "?",
                 recipe.quantity if recipe else "?",
                 outcome.backend,
+                outcome.compared_with,
                 f"{outcome.max_deviation:.2e}" if outcome.max_deviation is not None else "-",
                 f"{outcome.rms_deviation:.2e}" if outcome.rms_deviation is not None else "-",
-                "ok" if outcome.ok else f"FAIL: {outcome.problem or f'deviation above {TOLERANCE:g}'}",
+                "ok"
+                if outcome.ok
+                else f"FAIL: {outcome.problem or f'deviation above {outcome.tolerance:g}'}",
             )
         )
     widths = [max(len(row[k]) for row in rows) for k in range(len(header) - 1)]
@@ -138,8 +202,9 @@ def format_table(outcomes: list[Outcome]) -> str:
         for row in rows
     ]
     note = (
-        f"deviations are |snippet - numpy float64| / max |numpy| over {len(check_normals())} normals;"
-        f" tolerance {TOLERANCE:g}"
+        f"deviations are |snippet - reference| / max |reference| over {len(check_normals())} normals;"
+        f" the reference is the float64 SH sum (tolerance {TOLERANCE:g}), or the float16 emulation of"
+        f" the emitted expression where the backend evaluates in half (tolerance {HALF_TOLERANCE:g})"
     )
     return "\n".join([*lines, note]) + "\n"
 

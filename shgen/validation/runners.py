@@ -36,24 +36,26 @@ def glslang_compile(source: str, suffix: str, workdir: Path, front_end: list[str
     return output if wants_spirv else None
 
 
-def run_glsl(snippet: str, name: str, normals: np.ndarray, *, es: bool) -> np.ndarray:
+def run_glsl(
+    snippet: str, name: str, normals: np.ndarray, constants: np.ndarray | None, *, es: bool
+) -> np.ndarray:
     with tempfile.TemporaryDirectory(prefix="shgen-") as temporary:
         # GLSL ES 3.00 has no SPIR-V target: glslang checks it as ES 3.00 without one.
         version, front_end = ("300 es", []) if es else ("330", ["-G"])
         glslang_compile(harness_source("glsl", snippet, name, version), ".frag", Path(temporary), front_end)
     # llvmpipe runs desktop GL: an ES snippet runs after #version 330, where precision
     # qualifiers are accepted and have no effect (float32 throughout).
-    return gl.run_fragment_shader(harness_source("glsl", snippet, name, "330"), normals)
+    return gl.run_fragment_shader(harness_source("glsl", snippet, name, "330"), normals, constants)
 
 
-def run_hlsl(snippet: str, name: str, normals: np.ndarray) -> np.ndarray:
+def run_hlsl(snippet: str, name: str, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
     with tempfile.TemporaryDirectory(prefix="shgen-") as temporary:
         workdir = Path(temporary)
         harness = harness_source("hlsl", snippet, name, "")
         spirv = glslang_compile(harness, ".hlsl", workdir, ["-D", "-V", "-e", "main"])
         assert spirv is not None
         glsl = run_tool(["spirv-cross", str(spirv), "--version", "330", "--no-es"]).decode()
-    return gl.run_fragment_shader(glsl, normals)
+    return gl.run_fragment_shader(glsl, normals, constants)
 
 
 def run_metal(snippet: str, name: str, normals: np.ndarray) -> np.ndarray:
@@ -83,12 +85,21 @@ def run_metal(snippet: str, name: str, normals: np.ndarray) -> np.ndarray:
     return np.frombuffer(output, dtype=np.float32).reshape(-1, 3).astype(np.float64)
 
 
-def run_snippet(language: str, snippet: str, name: str, normals: np.ndarray) -> np.ndarray:
+def run_snippet(
+    language: str, snippet: str, name: str, normals: np.ndarray, constants: np.ndarray | None = None
+) -> np.ndarray:
+    """Compile and run; `constants` feed a packed snippet's run-time vec4s (Metal's snippet
+    carries its defaults, so Metal runs on those)."""
     if language in ("glsl", "glsl-es"):
-        return run_glsl(snippet, name, normals, es=language == "glsl-es")
+        return run_glsl(snippet, name, normals, constants, es=language == "glsl-es")
     if language == "hlsl":
-        return run_hlsl(snippet, name, normals)
+        return run_hlsl(snippet, name, normals, constants)
     return run_metal(snippet, name, normals)
+
+
+def evaluates_in_half(language: str, precision: str) -> bool:
+    """llvmpipe computes everything in float32; the Metal stand-in's half is IEEE binary16."""
+    return language == "metal" and precision == "medium"
 
 
 def backend_name(language: str) -> str:

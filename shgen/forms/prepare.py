@@ -1,0 +1,73 @@
+"""What every form evaluates: the band-scaled SH sum, pruned and, where the map's chroma
+allows, collapsed to one channel times a colour."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from shgen.basis import order_of
+from shgen.projection import band_factors, basis_matrix, evaluate
+from shgen.validation.normals import check_normals
+
+# A rank-1 (grey times colour) fit this close to the RGB function is exact for float32.
+EXACT_CHROMA = 1e-7
+
+
+@dataclass(frozen=True)
+class Prepared:
+    """sum_i values[i] * Y_i(n), times `colour` when there is one channel."""
+
+    order: int
+    quantity: str
+    values: np.ndarray  # (L*L, channels): band factor times coefficient; zeros are absent terms
+    colour: tuple[float, float, float] | None
+    dropped: tuple[int, ...] = ()
+    pruning_error: float = 0.0  # max |pruned - full| / max |full| over the check normals
+    notes: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def channels(self) -> int:
+        return self.values.shape[1]
+
+
+def _largest_basis_values(order: int) -> np.ndarray:
+    """max over the sphere of |Y_i|, from dense sampling (exact at the poles, where most peak)."""
+    normals = check_normals(20000)
+    return np.abs(basis_matrix(order, normals)).max(axis=0)
+
+
+def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0) -> Prepared:
+    order = order_of(len(coefficients))
+    scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]
+    normals = check_normals()
+    full = evaluate(scaled, normals, "sky")
+    peak = max(float(np.abs(full).max()), np.finfo(float).tiny)
+    dropped: tuple[int, ...] = ()
+    if prune > 0.0:
+        contribution = np.abs(scaled).max(axis=1) * _largest_basis_values(order)
+        mask = (contribution < prune * peak) & (contribution > 0.0)
+        dropped = tuple(int(i) for i in np.flatnonzero(mask))
+        scaled = scaled.copy()
+        scaled[mask] = 0.0
+    pruned = evaluate(scaled, normals, "sky")
+    pruning_error = float(np.abs(pruned - full).max() / peak)
+    colour, values = _collapse_chroma(scaled, normals, peak, max(prune, EXACT_CHROMA))
+    return Prepared(order, quantity, values, colour, dropped, pruning_error)
+
+
+def _collapse_chroma(
+    scaled: np.ndarray, normals: np.ndarray, peak: float, tolerance: float
+) -> tuple[tuple[float, float, float] | None, np.ndarray]:
+    """One scalar SH sum times a colour, if that reproduces the RGB function within tolerance."""
+    if not np.any(scaled):
+        return None, scaled
+    _, _, vt = np.linalg.svd(scaled, full_matrices=False)
+    direction = vt[0] / vt[0][np.argmax(np.abs(vt[0]))]  # largest component 1, sign fixed
+    grey = scaled @ direction / float(direction @ direction)
+    residual = scaled - np.outer(grey, direction)
+    if np.abs(evaluate(residual, normals, "sky")).max() > tolerance * peak:
+        return None, scaled
+    colour = tuple(float(c) for c in direction)
+    return colour, grey[:, None]  # type: ignore[return-value]
