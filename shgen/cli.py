@@ -4,6 +4,7 @@ on stderr and exit code 2; `validate` exits 1 when a snippet disagrees with its 
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -13,8 +14,8 @@ from shgen.atomic import write_all_atomic, write_text_atomic
 from shgen.coefficients import CoefficientSet, coefficient_file_text
 from shgen.errors import ShgenError
 from shgen.generate import EmitRequest, build, constants_text, snippet_text
-from shgen.inputs import ImageOptions, load_coefficients
-from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, Option
+from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
+from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, MAX_ERROR, TRADEOFF_OPTIONS, Option
 
 
 class _Parser(argparse.ArgumentParser):
@@ -25,7 +26,11 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _add_command(
-    commands: argparse._SubParsersAction, name: str, summary: str, options: tuple[Option, ...]
+    commands: argparse._SubParsersAction,
+    name: str,
+    summary: str,
+    options: tuple[Option, ...],
+    output: bool = True,
 ) -> None:
     parser = commands.add_parser(name, help=summary, description=summary)
     parser.add_argument(
@@ -33,7 +38,8 @@ def _add_command(
     )
     for option in options:
         option.add_to(parser)
-    parser.add_argument("-o", "--output", required=True, metavar="FILE", help="the file to write")
+    if output:
+        parser.add_argument("-o", "--output", required=True, metavar="FILE", help="the file to write")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -43,7 +49,16 @@ def build_parser() -> argparse.ArgumentParser:
     _add_command(
         commands, "bake", "project an environment map onto SH and write the coefficients", BAKE_OPTIONS
     )
-    _add_command(commands, "emit", "write a shader function with every constant folded in", EMIT_OPTIONS)
+    _add_command(
+        commands, "emit", "write a shader function with every constant folded in", (*EMIT_OPTIONS, MAX_ERROR)
+    )
+    _add_command(
+        commands,
+        "tradeoff",
+        "measure the cost and the accuracy of every variant on this map",
+        TRADEOFF_OPTIONS,
+        output=False,
+    )
     validate = commands.add_parser("validate", help="compile, run and check emitted snippets")
     validate.add_argument("files", nargs="+", metavar="FILE")
     return parser
@@ -70,10 +85,78 @@ def run_bake(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def choose_variant(arguments: argparse.Namespace) -> str:
+    """--max-error: measure every variant on the map, keep the cheapest that is good enough.
+    Sets the order, form and precision on `arguments`; returns the banner's account of it."""
+    from shgen import tradeoff
+
+    options = image_options(arguments)
+    if is_coefficient_file(arguments.inputs[0]):
+        coefficients = load_coefficients(arguments.inputs, None, options)
+    else:
+        coefficients = load_coefficients(arguments.inputs, max(tradeoff.DEFAULT_ORDERS), options)
+    orders = tuple(order for order in tradeoff.DEFAULT_ORDERS if order <= coefficients.order)
+    truth = tradeoff.ground_truth(arguments.inputs, options, arguments.quantity)
+    measured = tradeoff.measure(coefficients, truth, arguments.quantity, orders, prune=arguments.prune)
+    best = tradeoff.cheapest_within(measured, arguments.max_error)
+    if best is None:
+        closest = min(measured, key=lambda m: m.max_error)
+        raise ShgenError(
+            f"no variant reaches --max-error {arguments.max_error:g}: the best measured is"
+            f" {closest.max_error:.3g} (order {closest.order}, {closest.form}, {closest.precision} precision)"
+        )
+    arguments.order, arguments.form, arguments.precision = best.order, best.form, best.precision
+    qualifying = sum(m.max_error <= arguments.max_error for m in measured)
+    account = (
+        f"--max-error {arguments.max_error:g}: order {best.order}, {best.form}, {best.precision} precision,"
+        f" {best.cost.scalar_ops} scalar ops, measured max error {best.max_error:.3g} against"
+        f" {truth.description}; the cheapest of {qualifying} of {len(measured)} variants within it"
+    )
+    print(f"shgen: chose {account}", file=sys.stderr)
+    return account
+
+
+def run_tradeoff(arguments: argparse.Namespace) -> int:
+    from shgen import tradeoff
+    from shgen.forms import FORMS, PRECISIONS
+
+    options = image_options(arguments)
+    orders = arguments.orders or tradeoff.DEFAULT_ORDERS
+    coefficients = load_coefficients(
+        arguments.inputs, None if is_coefficient_file(arguments.inputs[0]) else max(orders), options
+    )
+    truth = tradeoff.ground_truth(arguments.inputs, options, arguments.quantity)
+    measured = tradeoff.measure(
+        coefficients,
+        truth,
+        arguments.quantity,
+        orders,
+        arguments.forms or FORMS,
+        arguments.precisions or PRECISIONS,
+        arguments.prune,
+    )
+    sys.stdout.write(tradeoff.format_table(measured, truth))
+    outputs = []
+    if arguments.json:
+        document = {
+            "inputs": list(arguments.inputs),
+            "quantity": arguments.quantity,
+            "ground_truth": truth.description,
+            "cost_rule": tradeoff.COST_RULE,
+            "variants": [m.as_dict() for m in measured],
+        }
+        outputs.append((Path(arguments.json), json.dumps(document, indent=2) + "\n"))
+    write_all_atomic(outputs)
+    if arguments.plot:
+        tradeoff.plot(measured, Path(arguments.plot), " ".join(Path(p).name for p in arguments.inputs))
+    return 0
+
+
 def run_emit(arguments: argparse.Namespace) -> int:
+    chosen_by = choose_variant(arguments) if arguments.max_error is not None else ""
     coefficients = load_coefficients(arguments.inputs, arguments.order, image_options(arguments))
     request = EmitRequest(
-        tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients)
+        tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients), chosen_by
     )
     options = request.options
     built = build(
@@ -99,7 +182,8 @@ def run_validate(arguments: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     try:
         arguments = build_parser().parse_args(argv)
-        runner = {"bake": run_bake, "emit": run_emit, "validate": run_validate}[arguments.command]
+        runners = {"bake": run_bake, "emit": run_emit, "tradeoff": run_tradeoff, "validate": run_validate}
+        runner = runners[arguments.command]
         return runner(arguments)
     except ShgenError as error:
         print(f"shgen: error: {error}", file=sys.stderr)

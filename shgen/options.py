@@ -37,6 +37,31 @@ def _fraction(text: str) -> float:
     return value
 
 
+def _order_list(text: str) -> tuple[int, ...]:
+    """'1-9', '3,5,7' or '1-3,9'."""
+    orders: list[int] = []
+    try:
+        for part in text.split(","):
+            low, _, high = part.partition("-")
+            orders += range(int(low), int(high or low) + 1)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected orders like 1-9 or 3,5,7, got {text!r}") from None
+    if not orders or min(orders) < 1:
+        raise argparse.ArgumentTypeError(f"orders must be at least 1, got {text!r}")
+    return tuple(sorted(set(orders)))
+
+
+def _choice_list(choices: tuple[str, ...]) -> Callable[[str], tuple[str, ...]]:
+    def parse(text: str) -> tuple[str, ...]:
+        picked = tuple(dict.fromkeys(word.strip() for word in text.split(",") if word.strip()))
+        unknown = [word for word in picked if word not in choices]
+        if unknown or not picked:
+            raise argparse.ArgumentTypeError(f"expected some of {', '.join(choices)}, got {text!r}")
+        return picked
+
+    return parse
+
+
 def _function_name(text: str) -> str:
     if not _IDENTIFIER.match(text) or text.startswith(("gl_", "__")):
         raise argparse.ArgumentTypeError(f"{text!r} is not a usable shader function name")
@@ -108,10 +133,33 @@ COLORSPACE = Option(
 )
 NONFINITE = Option("--nonfinite", "what to do with NaN or infinite texels", NONFINITE_POLICIES, "error")
 
+ORDERS = Option(
+    "--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST"
+)
+FORMS_TO_MEASURE = Option(
+    "--forms", "forms to measure (default all)", parse=_choice_list(FORMS), metavar="LIST"
+)
+PRECISIONS_TO_MEASURE = Option(
+    "--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST"
+)
+JSON_REPORT = Option("--json", "also write the measurements as JSON", metavar="FILE")
+PLOT = Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png")
+
 IMAGE_OPTIONS = (LAYOUT, COLORSPACE, NONFINITE)
 BAKE_OPTIONS = (ORDER, *IMAGE_OPTIONS)
 # What a snippet depends on, recorded in its banner; --max-error is resolved before that.
 EMIT_OPTIONS = (LANG, ORDER, FORM, PRECISION, QUANTITY, NAME, PRUNE, CONSTANTS, *IMAGE_OPTIONS)
+
+TRADEOFF_OPTIONS = (
+    ORDERS,
+    FORMS_TO_MEASURE,
+    PRECISIONS_TO_MEASURE,
+    QUANTITY,
+    PRUNE,
+    JSON_REPORT,
+    PLOT,
+    *IMAGE_OPTIONS,
+)
 
 DEFAULT_NAMES = {"radiance": "shRadiance", "irradiance": "shIrradiance", "sky": "shSky"}
 

@@ -12,8 +12,8 @@ from conftest import ROOT
 
 from shgen.expr import interpret
 from shgen.forms import FORMS, build_function, prepare
-from shgen.polynomial import expand
 from shgen.literals import float_literal
+from shgen.polynomial import expand
 from shgen.projection import evaluate
 from shgen.validation.normals import check_normals
 

@@ -12,6 +12,7 @@ from collections import defaultdict
 import numpy as np
 
 from shgen.expr import Add, Const, Function, Input, Let, Mul, Node, Ref
+from shgen.forms.colour import apply_colour
 from shgen.forms.prepare import Prepared
 from shgen.polynomial import RELIES_ON_UNIT_NORMAL, Monomial, expand, reduce_on_sphere
 
@@ -59,6 +60,5 @@ def folded_function(prepared: Prepared) -> Function:
         return Function((), Const((0.0, 0.0, 0.0)))
     horner = _Horner(prepared.channels)
     result = horner.build(terms, 0, "p")
-    if prepared.colour is not None:
-        result = Mul(Const(prepared.colour), result)
+    result = apply_colour(prepared, horner.lets, result)
     return Function(tuple(horner.lets), result, notes=(RELIES_ON_UNIT_NORMAL,))

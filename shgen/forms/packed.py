@@ -25,6 +25,7 @@ from shgen.expr import (
     Uniform,
     sum_of,
 )
+from shgen.forms.colour import apply_colour
 from shgen.forms.monomials import MonomialBuilder, emission_order, monomial_name
 from shgen.forms.prepare import Prepared
 from shgen.polynomial import RELIES_ON_UNIT_NORMAL, Monomial, expand, reduce_on_sphere
@@ -81,7 +82,7 @@ def packed_function(prepared: Prepared) -> Function:
             channel_sums[channel].append(Dot(Uniform(len(uniforms) - 1), Ref(name, 4)))
     result: Node | None = None
     if full:
-        names = ("red", "green", "blue") if channels == 3 else ("grey",)
+        names = ("red", "green", "blue") if channels == 3 else ("luma",)
         for name, sums in zip(names, channel_sums, strict=True):
             builder.lets.append(Let(name, sum_of(sums)))
         refs = tuple(Ref(name, 1) for name in names)
@@ -95,8 +96,7 @@ def packed_function(prepared: Prepared) -> Function:
         result = term if result is None else Add(result, term)
     if result is None:
         result = Const((0.0,) * 3)
-    if prepared.colour is not None:
-        result = Mul(Const(prepared.colour), result)
+    result = apply_colour(prepared, builder.lets, result)
     return Function(tuple(builder.lets), result, tuple(uniforms), tuple(labels), notes)
 
 

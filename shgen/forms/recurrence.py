@@ -13,6 +13,7 @@ import numpy as np
 
 from shgen.basis import SQRT2, flat_index, recurrence_constants, sectoral_constant
 from shgen.expr import Add, Const, Function, Input, Let, Mul, Node, Ref, Sub
+from shgen.forms.colour import apply_colour
 from shgen.forms.prepare import Prepared
 
 X, Y, Z = Input(0), Input(1), Input(2)
@@ -81,6 +82,5 @@ def recurrence_function(prepared: Prepared) -> Function:
     result = terms[0]
     for term in terms[1:]:
         result = Add(result, term)
-    if prepared.colour is not None:
-        result = Mul(Const(prepared.colour), result)
+    result = apply_colour(prepared, lets, result)
     return Function(tuple(lets), result)

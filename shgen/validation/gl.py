@@ -84,3 +84,51 @@ def run_fragment_shader(source: str, normals: np.ndarray, constants: np.ndarray 
             if resource is not None:
                 resource.release()
     return pixels.reshape(-1, 4)[:count, :3].astype(np.float64)
+
+
+SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast", "swiftshader", "lavapipe")
+
+
+def has_hardware_gpu() -> bool:
+    return not any(name in renderer().lower() for name in SOFTWARE_RENDERERS)
+
+
+def time_per_normal(function, repeats: int = 20) -> float:
+    """GPU nanoseconds per normal over a 1024 x 1024 grid, timed with GL time queries."""
+    from shgen.printers.glsl import GLSLPrinter
+    from shgen.rendering import render
+    from shgen.validation.runners import harness_source
+
+    name = "shgen_timed"
+    printed = GLSLPrinter(name).print_function(function)
+    snippet = render("glsl/snippet.j2", banner=[], guard="SHGEN_TIMED", name=name, function=printed)
+    ctx = context()
+    size = 1024
+    rng = np.random.default_rng(0)
+    normals = rng.normal(size=(size * size, 3)).astype(np.float32)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    texels = np.zeros((size * size, 4), dtype=np.float32)
+    texels[:, :3] = normals
+    program = ctx.program(
+        vertex_shader=_VERTEX_SHADER, fragment_shader=harness_source("glsl", snippet, name, "330")
+    )
+    if function.uniforms and name + "_packed" in program:
+        program[name + "_packed"].write(np.asarray(function.uniforms, dtype=np.float32).tobytes())
+    texture = ctx.texture((size, size), 4, texels.tobytes(), dtype="f4")
+    target = ctx.texture((size, size), 4, dtype="f4")
+    framebuffer = ctx.framebuffer(color_attachments=[target])
+    corners = ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype=np.float32).tobytes())
+    vertex_array = ctx.vertex_array(program, [(corners, "2f", "corner")])
+    texture.use(location=0)
+    framebuffer.use()
+    ctx.viewport = (0, 0, size, size)
+    times = []
+    for _ in range(repeats):
+        query = ctx.query(time=True)
+        with query:
+            vertex_array.render()
+        ctx.finish()
+        times.append(query.elapsed)
+    for resource in (vertex_array, corners, framebuffer, target, texture, program):
+        resource.release()
+    return float(np.median(times)) / (size * size)

@@ -1,0 +1,274 @@
+"""Speed against accuracy on the user's own map: every variant's cost and its error against
+ground truth integrated straight from the texels."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from shgen.coefficients import CoefficientSet
+from shgen.cost import Cost, measure_cost
+from shgen.errors import ShgenError
+from shgen.expr import interpret
+from shgen.forms import FORMS, PRECISIONS, build_function, prepare
+from shgen.generate import EVALUATION_TYPES
+from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
+from shgen.layouts import CubeMap, Equirect
+from shgen.projection import evaluate
+from shgen.sphere import (
+    cube_face_directions,
+    cube_texel_solid_angles,
+    equirect_directions,
+    equirect_row_solid_angles,
+)
+from shgen.validation import gl
+from shgen.validation.normals import check_normals
+
+DEFAULT_ORDERS = tuple(range(1, 10))
+COST_RULE = "scalar ALU ops from SPIR-V after spirv-opt -O; vecN = N, dot of vecN = N, mul + add = 1 fma"
+ACCURACY_NORMALS = 1024
+
+
+@dataclass(frozen=True)
+class Measured:
+    order: int
+    form: str
+    precision: str
+    cost: Cost
+    max_error: float  # max |error| / max |truth|
+    rms_error: float  # rms error / rms truth
+    mean_error: float  # mean signed error / mean truth
+    gpu_ms_per_million_normals: float | None
+    pareto: bool = False
+
+    def as_dict(self) -> dict[str, object]:
+        return {
+            "order": self.order,
+            "form": self.form,
+            "precision": self.precision,
+            **self.cost.as_dict(),
+            "max_error": self.max_error,
+            "rms_error": self.rms_error,
+            "mean_error": self.mean_error,
+            "gpu_ms_per_million_normals": self.gpu_ms_per_million_normals,
+            "pareto": self.pareto,
+        }
+
+
+@dataclass(frozen=True)
+class GroundTruth:
+    normals: np.ndarray
+    values: np.ndarray  # (K, 3) of the quantity
+    description: str
+
+
+def brute_force_irradiance(environment: Equirect | CubeMap, normals: np.ndarray) -> np.ndarray:
+    """E(n) = sum over texels of L * max(0, n.w) * dOmega, straight from the texels."""
+    if isinstance(environment, Equirect):
+        h, w = environment.pixels.shape[:2]
+        blocks = [
+            (
+                equirect_directions(h, w).reshape(-1, 3),
+                np.repeat(equirect_row_solid_angles(h, w), w),
+                environment.pixels.reshape(-1, 3),
+            )
+        ]
+    else:
+        size = environment.size
+        weights = cube_texel_solid_angles(size).reshape(-1)
+        blocks = [
+            (cube_face_directions(size, f).reshape(-1, 3), weights, face.reshape(-1, 3))
+            for f, face in enumerate(environment.faces)
+        ]
+    total = np.zeros((len(normals), 3))
+    for directions, weights, radiance in blocks:
+        weighted = radiance.astype(np.float64) * weights[:, None]
+        for start in range(0, len(directions), 1 << 15):
+            part = slice(start, start + (1 << 15))
+            total += np.maximum(normals @ directions[part].T, 0.0) @ weighted[part]
+    return total
+
+
+def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> GroundTruth:
+    normals = check_normals(ACCURACY_NORMALS)
+    if quantity == "sky":
+        raise ShgenError("accuracy against the texels is measured for radiance and irradiance, not sky")
+    if is_coefficient_file(paths[0]):
+        stored = load_coefficients(paths, None, options)
+        return GroundTruth(
+            normals,
+            evaluate(stored.values, normals, quantity),
+            f"the coefficient file's own order-{stored.order} SH sum (no texels to integrate)",
+        )
+    environment, _ = load_environment(paths, options)
+    irradiance = brute_force_irradiance(environment, normals)
+    values = irradiance / math.pi if quantity == "radiance" else irradiance
+    return GroundTruth(normals, values, f"brute-force integration over every texel at {len(normals)} normals")
+
+
+def errors(result: np.ndarray, truth: np.ndarray) -> tuple[float, float, float]:
+    error = result - truth
+    peak = max(float(np.abs(truth).max()), np.finfo(float).tiny)
+    rms = max(float(np.sqrt(np.mean(truth**2))), np.finfo(float).tiny)
+    mean = float(np.mean(truth)) or np.finfo(float).tiny
+    return (
+        float(np.abs(error).max() / peak),
+        float(np.sqrt(np.mean(error**2)) / rms),
+        float(np.mean(error) / mean),
+    )
+
+
+def measure(
+    coefficients: CoefficientSet,
+    truth: GroundTruth,
+    quantity: str,
+    orders: tuple[int, ...] = DEFAULT_ORDERS,
+    forms: tuple[str, ...] = FORMS,
+    precisions: tuple[str, ...] = PRECISIONS,
+    prune: float = 0.0,
+) -> list[Measured]:
+    """Every (order, form, precision), sorted by cost, with the Pareto front marked."""
+    measured: list[Measured] = []
+    for order in orders:
+        if order > coefficients.order:
+            raise ShgenError(
+                f"order {order} asked for, but the coefficients only go up to order {coefficients.order}"
+            )
+        prepared = prepare(coefficients.values[: order * order], quantity, prune)
+        for form in forms:
+            function = build_function(prepared, form)
+            cost = measure_cost(function)
+            timing = gl.time_per_normal(function) if gl.has_hardware_gpu() else None
+            for precision in precisions:
+                result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
+                measured.append(Measured(order, form, precision, cost, *errors(result, truth.values), timing))
+    return mark_pareto(sorted(measured, key=lambda m: (m.cost.scalar_ops, m.max_error)))
+
+
+def mark_pareto(measured: list[Measured]) -> list[Measured]:
+    """A variant is on the front when no other is at most as costly and strictly more accurate
+    (or as accurate and strictly cheaper)."""
+    marked = []
+    for candidate in measured:
+        dominated = any(
+            (other.cost.scalar_ops <= candidate.cost.scalar_ops and other.max_error < candidate.max_error)
+            or (other.cost.scalar_ops < candidate.cost.scalar_ops and other.max_error <= candidate.max_error)
+            for other in measured
+        )
+        marked.append(Measured(**{**candidate.__dict__, "pareto": not dominated}))
+    return marked
+
+
+def cheapest_within(measured: list[Measured], max_error: float) -> Measured | None:
+    good = [m for m in measured if m.max_error <= max_error]
+    return min(good, key=lambda m: (m.cost.scalar_ops, m.cost.constant_bytes, m.max_error)) if good else None
+
+
+def format_table(measured: list[Measured], truth: GroundTruth) -> str:
+    header = (
+        "order",
+        "form",
+        "precision",
+        "ops",
+        "add",
+        "mul",
+        "fma",
+        "dot",
+        "other",
+        "bytes",
+        "max err",
+        "rms err",
+        "mean err",
+        "GPU ms/Mnormal",
+        "front",
+    )
+    rows = [header]
+    for m in measured:
+        rows.append(
+            (
+                str(m.order),
+                m.form,
+                m.precision,
+                str(m.cost.scalar_ops),
+                str(m.cost.adds),
+                str(m.cost.muls),
+                str(m.cost.fmas),
+                str(m.cost.dots),
+                str(m.cost.other),
+                str(m.cost.constant_bytes),
+                f"{m.max_error:.2e}",
+                f"{m.rms_error:.2e}",
+                f"{m.mean_error:+.2e}",
+                "n/a" if m.gpu_ms_per_million_normals is None else f"{m.gpu_ms_per_million_normals:.3f}",
+                "*" if m.pareto else "",
+            )
+        )
+    widths = [max(len(r[k]) for r in rows) for k in range(len(header))]
+    lines = [
+        "  ".join(
+            cell.rjust(w) if k >= 3 else cell.ljust(w)
+            for k, (cell, w) in enumerate(zip(r, widths, strict=True))
+        ).rstrip()
+        for r in rows
+    ]
+    gpu = "GPU time: n/a on the software renderer " + gl.renderer() if not gl.has_hardware_gpu() else ""
+    notes = [
+        f"errors against {truth.description}; * marks the Pareto front (cost against max error)",
+        f"ops: {COST_RULE}",
+    ]
+    return "\n".join([*lines, *notes, *([gpu] if gpu else [])]) + "\n"
+
+
+def plot(measured: list[Measured], path: Path, title: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(figsize=(7, 4.5), dpi=110)
+    markers = {"folded": "o", "packed": "s", "recurrence": "^"}
+    colours = {"high": "tab:blue", "medium": "tab:orange"}
+    for m in measured:
+        axes.scatter(
+            m.cost.scalar_ops,
+            m.max_error,
+            marker=markers[m.form],
+            color=colours[m.precision],
+            edgecolors="black" if m.pareto else "none",
+            s=40,
+            zorder=3,
+        )
+        axes.annotate(
+            str(m.order),
+            (m.cost.scalar_ops, m.max_error),
+            fontsize=7,
+            xytext=(3, 3),
+            textcoords="offset points",
+        )
+    front = [m for m in measured if m.pareto]
+    axes.step(
+        [m.cost.scalar_ops for m in front],
+        [m.max_error for m in front],
+        where="post",
+        color="grey",
+        linewidth=1,
+        zorder=2,
+        label="Pareto front",
+    )
+    for form, marker in markers.items():
+        axes.scatter([], [], marker=marker, color="grey", label=form)
+    for precision, colour in colours.items():
+        axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")
+    axes.set_xscale("symlog", linthresh=1.0)  # order 1 is a constant: zero operations
+    axes.set_yscale("log")
+    axes.set_xlabel("scalar ALU operations (SPIR-V, spirv-opt -O)")
+    axes.set_ylabel("max error / max value")
+    axes.set_title(title)
+    axes.grid(True, which="both", linewidth=0.3)
+    axes.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, metadata={"Software": None, "Creation Time": None})
+    plt.close(figure)
