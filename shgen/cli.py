@@ -17,6 +17,9 @@ from shgen.generate import EmitRequest, build, constants_text, snippet_text
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, MAX_ERROR, TRADEOFF_OPTIONS, Option
 
+# A full-precision snippet should match the float64 SH sum this closely (what validate checks).
+HIGH_PRECISION_TARGET = 1e-5
+
 
 class _Parser(argparse.ArgumentParser):
     """argparse, but a usage error is one line and exit code 2 like every other bad input."""
@@ -166,6 +169,13 @@ def run_emit(arguments: argparse.Namespace) -> int:
         str(options["precision"]),
         float(options["prune"]),  # type: ignore[arg-type]
     )
+    if options["precision"] == "high" and built.max_error > HIGH_PRECISION_TARGET:
+        print(
+            f"shgen: warning: the {options['form']} form at order {options['order']} loses digits to"
+            f" cancellation: measured max error {built.max_error:.2e} of the maximum; --form recurrence"
+            " stays accurate at high orders",
+            file=sys.stderr,
+        )
     outputs = [(Path(arguments.output), snippet_text(request, coefficients, built))]
     if options["form"] == "packed":
         outputs.append((Path(str(options["constants"])), constants_text(request, built)))
