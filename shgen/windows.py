@@ -1,0 +1,129 @@
+"""Band windows against ringing, and the minimum of an SH function over the sphere.
+
+A window multiplies band l by w(l / h): h = order gives the classic window, and a smaller h
+narrows it. `auto` keeps the exact projection when it is non-negative and otherwise finds,
+by bisection on h, the widest Hann window that makes it so: the mildest change that removes
+the ringing (P.-P. Sloan, "Deringing Spherical Harmonics", SIGGRAPH Asia 2017, does the same).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from shgen.basis import order_of
+from shgen.projection import evaluate, fibonacci_directions
+
+WINDOWS = ("none", "hann", "lanczos", "sinc4", "auto")
+NEGATIVE = 1e-9  # of the peak: below this a function counts as going negative
+AUTO_TARGET = 1e-7  # of the peak: how far below zero auto may leave it (rounding)
+_DENSE = fibonacci_directions(20000)
+
+
+def _profile(name: str, x: np.ndarray) -> np.ndarray:
+    inside = x < 1.0
+    if name == "hann":
+        return np.where(inside, 0.5 * (1.0 + np.cos(np.pi * x)), 0.0)
+    sinc = np.where(x > 0, np.sin(np.pi * x) / np.where(x > 0, np.pi * x, 1.0), 1.0)
+    if name == "lanczos":
+        return np.where(inside, sinc, 0.0)
+    if name == "sinc4":
+        return np.where(inside, sinc**4, 0.0)
+    raise ValueError(f"unknown window {name!r}")
+
+
+def band_window(name: str, order: int, width: float | None = None) -> np.ndarray:
+    """(order,) factors for bands 0..order-1; `none` is all ones."""
+    if name == "none":
+        return np.ones(order)
+    return _profile(name, np.arange(order) / float(width or order))
+
+
+def per_coefficient(factors: np.ndarray) -> np.ndarray:
+    return np.repeat(factors, [2 * l + 1 for l in range(len(factors))])
+
+
+@dataclass(frozen=True)
+class Extreme:
+    value: float
+    direction: tuple[float, float, float]
+    channel: int
+
+
+def minimum(values: np.ndarray) -> Extreme:
+    """min over the sphere of sum_i values[i, c] Y_i: dense sampling, then local refinement of
+    the lowest samples by a shrinking pattern search on the sphere."""
+    field = evaluate(values, _DENSE, "sky")
+    best: Extreme | None = None
+    for channel in range(values.shape[1]):
+        for start in np.argsort(field[:, channel])[:6]:
+            point, low = _refine(values[:, channel : channel + 1], _DENSE[start], field[start, channel])
+            if best is None or low < best.value:
+                best = Extreme(float(low), tuple(float(v) for v in point), channel)  # type: ignore[arg-type]
+    assert best is not None
+    return best
+
+
+def _refine(values: np.ndarray, point: np.ndarray, low: float) -> tuple[np.ndarray, float]:
+    step = 0.02
+    while step > 1e-9:
+        tangent_a = np.cross(point, [1.0, 0.0, 0.0] if abs(point[0]) < 0.9 else [0.0, 1.0, 0.0])
+        tangent_a /= np.linalg.norm(tangent_a)
+        tangent_b = np.cross(point, tangent_a)
+        moves = np.array([point + step * s * t for t in (tangent_a, tangent_b) for s in (1.0, -1.0)])
+        moves /= np.linalg.norm(moves, axis=1, keepdims=True)
+        candidates = evaluate(values, moves, "sky")[:, 0]
+        k = int(np.argmin(candidates))
+        if candidates[k] < low:
+            point, low = moves[k], float(candidates[k])
+        else:
+            step *= 0.5
+    return point, low
+
+
+def peak(values: np.ndarray) -> float:
+    return float(np.abs(evaluate(values, _DENSE, "sky")).max())
+
+
+@dataclass(frozen=True)
+class WindowChoice:
+    name: str
+    width: float | None  # None: the classic width (the order)
+    factors: np.ndarray  # per band
+
+    def describe(self) -> str:
+        if self.name == "none":
+            return "none (the exact projection)"
+        width = f" of width {self.width:.6g} bands" if self.width is not None else ""
+        return f"{self.name}{width}"
+
+
+def choose_window(name: str, scaled: np.ndarray) -> WindowChoice:
+    """The window for these band-scaled coefficients; `auto` is the mildest non-negative one."""
+    order = order_of(len(scaled))
+    if name != "auto":
+        return WindowChoice(name, None, band_window(name, order))
+    top = peak(scaled)
+
+    def negative(width: float) -> bool:
+        windowed = scaled * per_coefficient(band_window("hann", order, width))[:, None]
+        return minimum(windowed).value < -AUTO_TARGET * top
+
+    if not negative(float("inf")) or order == 1:
+        return WindowChoice("none", None, np.ones(order))
+    low, high = 0.0, float(order)  # width 0 keeps band 0 alone: non-negative for a real map
+    if negative(high):
+        high = 4.0 * order
+        while negative(high) and high < 1e6:  # pragma: no cover - never needed in practice
+            high *= 2
+    else:
+        while not negative(high) and high < 64.0 * order:
+            low, high = high, high * 2.0
+    for _ in range(24):  # the width to 2^-24 of its bracket
+        middle = 0.5 * (low + high)
+        if negative(middle):
+            high = middle
+        else:
+            low = middle
+    return WindowChoice("hann", low, band_window("hann", order, low))
