@@ -9,6 +9,12 @@ from pathlib import Path
 from shgen.errors import ShgenError
 
 
+def _umask() -> int:
+    current = os.umask(0)
+    os.umask(current)
+    return current
+
+
 def write_all_atomic(outputs: list[tuple[Path, str]]) -> None:
     """Several files that belong together; each appears whole (checked before any is written)."""
     for path, _ in outputs:
@@ -32,6 +38,7 @@ def write_text_atomic(path: Path, text: str) -> None:
     try:
         with os.fdopen(descriptor, "w", encoding="utf-8", newline="\n") as stream:
             stream.write(text)
+        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp makes it private; a normal file is not
         os.replace(temporary, path)
     except OSError as error:
         Path(temporary).unlink(missing_ok=True)

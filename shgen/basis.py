@@ -32,9 +32,7 @@ def check_order(order: int) -> None:
     if order < 1:
         raise ValueError(f"order must be at least 1, got {order}")
     if order > MAX_ORDER:
-        raise ValueError(
-            f"order {order} is beyond the supported maximum of {MAX_ORDER} (degree {MAX_ORDER - 1})"
-        )
+        raise ValueError(f"order {order} is beyond the supported maximum of {MAX_ORDER} (degree {MAX_ORDER - 1})")
 
 
 @cache

@@ -13,7 +13,7 @@ from shgen import __version__
 from shgen.atomic import write_all_atomic, write_text_atomic
 from shgen.coefficients import CoefficientSet, coefficient_file_text
 from shgen.errors import ShgenError
-from shgen.generate import EmitRequest, build, constants_text, snippet_text
+from shgen.generate import EmitRequest, build, constants_text, negativity_warning, snippet_text
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, MAX_ERROR, TRADEOFF_OPTIONS, Option
 
@@ -36,9 +36,7 @@ def _add_command(
     output: bool = True,
 ) -> None:
     parser = commands.add_parser(name, help=summary, description=summary)
-    parser.add_argument(
-        "inputs", nargs="+", metavar="INPUT", help="an image, six face images, or a coefficient file"
-    )
+    parser.add_argument("inputs", nargs="+", metavar="INPUT", help="an image, six face images, or a coefficient file")
     for option in options:
         option.add_to(parser)
     if output:
@@ -49,12 +47,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="shgen", description="Bake SH lighting from environment maps into shader snippets.")
     parser.add_argument("--version", action="version", version=f"shgen {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    _add_command(
-        commands, "bake", "project an environment map onto SH and write the coefficients", BAKE_OPTIONS
-    )
-    _add_command(
-        commands, "emit", "write a shader function with every constant folded in", (*EMIT_OPTIONS, MAX_ERROR)
-    )
+    _add_command(commands, "bake", "project an environment map onto SH and write the coefficients", BAKE_OPTIONS)
+    _add_command(commands, "emit", "write a shader function with every constant folded in", (*EMIT_OPTIONS, MAX_ERROR))
     _add_command(
         commands,
         "tradeoff",
@@ -100,7 +94,9 @@ def choose_variant(arguments: argparse.Namespace) -> str:
         coefficients = load_coefficients(arguments.inputs, max(tradeoff.DEFAULT_ORDERS), options)
     orders = tuple(order for order in tradeoff.DEFAULT_ORDERS if order <= coefficients.order)
     truth = tradeoff.ground_truth(arguments.inputs, options, arguments.quantity)
-    measured = tradeoff.measure(coefficients, truth, arguments.quantity, orders, prune=arguments.prune)
+    measured = tradeoff.measure(
+        coefficients, truth, arguments.quantity, orders, prune=arguments.prune, window=arguments.window
+    )
     best = tradeoff.cheapest_within(measured, arguments.max_error)
     if best is None:
         closest = min(measured, key=lambda m: m.max_error)
@@ -137,6 +133,7 @@ def run_tradeoff(arguments: argparse.Namespace) -> int:
         arguments.forms or FORMS,
         arguments.precisions or PRECISIONS,
         arguments.prune,
+        arguments.window,
     )
     sys.stdout.write(tradeoff.format_table(measured, truth))
     outputs = []
@@ -168,7 +165,11 @@ def run_emit(arguments: argparse.Namespace) -> int:
         str(options["form"]),
         str(options["precision"]),
         float(options["prune"]),  # type: ignore[arg-type]
+        str(options["window"]),
     )
+    warning = negativity_warning(built.prepared, str(options["quantity"]))
+    if warning:
+        print(f"shgen: warning: {warning}", file=sys.stderr)
     if options["precision"] == "high" and built.max_error > HIGH_PRECISION_TARGET:
         print(
             f"shgen: warning: the {options['form']} form at order {options['order']} loses digits to"

@@ -36,9 +36,7 @@ class CoefficientSet:
 
     def truncated(self, order: int) -> CoefficientSet:
         if order > self.order:
-            raise ShgenError(
-                f"order {order} asked for, but the coefficients only go up to order {self.order}"
-            )
+            raise ShgenError(f"order {order} asked for, but the coefficients only go up to order {self.order}")
         return CoefficientSet(order, self.values[: order * order], self.sources, self.details)
 
 
@@ -55,9 +53,7 @@ def coefficient_file_text(coefficients: CoefficientSet) -> str:
         **coefficients.details,
         "order": coefficients.order,
     }
-    rows = ",\n".join(
-        "    [" + ", ".join(_format_number(v) for v in row) + "]" for row in coefficients.values
-    )
+    rows = ",\n".join("    [" + ", ".join(_format_number(v) for v in row) + "]" for row in coefficients.values)
     entries = [f"  {json.dumps(key)}: {json.dumps(value)}" for key, value in header.items()]
     entries.append(f'  "coefficients": [\n{rows}\n  ]')
     return "{\n" + ",\n".join(entries) + "\n}\n"
@@ -84,12 +80,8 @@ def read_coefficient_file(path: Path, sha256: str, given_as: str) -> Coefficient
         if (
             not isinstance(row, list)
             or len(row) != 3
-            or not all(
-                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in row
-            )
+            or not all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in row)
         ):
-            raise ShgenError(
-                f"{where}: coefficient {index} must be three finite numbers [r, g, b], got {row!r}"
-            )
+            raise ShgenError(f"{where}: coefficient {index} must be three finite numbers [r, g, b], got {row!r}")
     values = np.array(rows, dtype=np.float64)
     return CoefficientSet(order, values, (SourceFile(given_as, sha256),), {"layout": "coefficients"})

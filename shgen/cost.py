@@ -99,9 +99,7 @@ def count_spirv(disassembly: str) -> Counter[str]:
     return counts
 
 
-def _operand_width(
-    operand: str, instructions: list[tuple[str | None, str, list[str]]], widths: dict[str, int]
-) -> int:
+def _operand_width(operand: str, instructions: list[tuple[str | None, str, list[str]]], widths: dict[str, int]) -> int:
     for result, _, operands in instructions:
         if result == operand and operands:
             return widths.get(operands[0], 1)

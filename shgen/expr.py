@@ -145,9 +145,7 @@ def interpret(
     what a medium-precision body inside a full-precision signature does.
     """
     n = np.asarray(normals, dtype=np.float64).astype(dtype)
-    constants = np.asarray(function.uniforms if uniforms is None else uniforms, dtype=np.float32).astype(
-        dtype
-    )
+    constants = np.asarray(function.uniforms if uniforms is None else uniforms, dtype=np.float32).astype(dtype)
     env: dict[str, np.ndarray] = {}
     swizzle_index = {"x": 0, "y": 1, "z": 2, "w": 3}
 

@@ -31,9 +31,7 @@ def load_environment(paths: list[str], options: ImageOptions) -> tuple[Environme
         pixels = handle_nonfinite(images[0].pixels, options.nonfinite, paths[0])
         return split_single_image(pixels, options.layout), images
     if options.layout not in ("auto", "faces"):
-        raise ShgenError(
-            f"--layout {options.layout} takes one image; six face images need --layout faces or auto"
-        )
+        raise ShgenError(f"--layout {options.layout} takes one image; six face images need --layout faces or auto")
     faces = [
         handle_nonfinite(image.pixels, options.nonfinite, f"{path} ({name})")
         for image, path, name in zip(images, paths, FACE_NAMES, strict=False)

@@ -59,9 +59,7 @@ def _check_shape(height: int, width: int, layout: str) -> int:
     """The face size of a single-image cube layout, or an error if the shape does not fit it."""
     columns, rows = {"hcross": (4, 3), "vcross": (3, 4), "hstrip": (6, 1), "vstrip": (1, 6)}[layout]
     if width % columns or height % rows or width // columns != height // rows:
-        raise ShgenError(
-            f"a {width}x{height} image does not fit the {layout} layout ({columns}x{rows} faces)"
-        )
+        raise ShgenError(f"a {width}x{height} image does not fit the {layout} layout ({columns}x{rows} faces)")
     return width // columns
 
 
@@ -71,9 +69,7 @@ def split_single_image(pixels: np.ndarray, layout: str) -> EnvironmentMap:
         layout = detect_layout(height, width)
     if layout == "equirect":
         if width != 2 * height:
-            raise ShgenError(
-                f"a {width}x{height} image is not an equirect map (width must be twice the height)"
-            )
+            raise ShgenError(f"a {width}x{height} image is not an equirect map (width must be twice the height)")
         return Equirect(pixels)
     if layout == "faces":
         raise ShgenError("--layout faces needs six face images, one per file")
@@ -98,9 +94,7 @@ def assemble_faces(faces: list[np.ndarray], names: list[str]) -> CubeMap:
         raise ShgenError(f"a cube map needs six face images (+X -X +Y -Y +Z -Z), got {len(faces)}")
     for face, name in zip(faces, names, strict=True):
         if face.shape[0] != face.shape[1]:
-            raise ShgenError(
-                f"{name}: a cube face must be square, this one is {face.shape[1]}x{face.shape[0]}"
-            )
+            raise ShgenError(f"{name}: a cube face must be square, this one is {face.shape[1]}x{face.shape[0]}")
     sizes = {face.shape[0] for face in faces}
     if len(sizes) != 1:
         listing = ", ".join(f"{FACE_NAMES[k]} {f.shape[0]}" for k, f in enumerate(faces))

@@ -12,6 +12,7 @@ from shgen.images import COLORSPACES, NONFINITE_POLICIES
 from shgen.kernels import QUANTITIES
 from shgen.layouts import LAYOUTS
 from shgen.printers import LANGUAGES
+from shgen.windows import WINDOWS
 
 
 def _positive_order(text: str) -> int:
@@ -102,14 +103,10 @@ ORDER = Option(
     parse=_positive_order,
     metavar="N",
 )
-QUANTITY = Option(
-    "--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance"
-)
+QUANTITY = Option("--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance")
 NAME = Option("--name", "name of the emitted function", parse=_function_name, metavar="NAME")
 FORM = Option("--form", "folded literals, packed run-time vec4 constants, or recurrences", FORMS, "folded")
-PRECISION = Option(
-    "--precision", "medium: mediump / min16float / half inside the function", PRECISIONS, "high"
-)
+PRECISION = Option("--precision", "medium: mediump / min16float / half inside the function", PRECISIONS, "high")
 PRUNE = Option(
     "--prune",
     "drop SH terms whose largest contribution is below this fraction of the maximum",
@@ -117,28 +114,22 @@ PRUNE = Option(
     default=0.0,
     metavar="TOL",
 )
-CONSTANTS = Option(
-    "--constants", "where the packed form writes its values (default: OUTPUT.json)", metavar="FILE"
-)
+CONSTANTS = Option("--constants", "where the packed form writes its values (default: OUTPUT.json)", metavar="FILE")
 MAX_ERROR = Option(
     "--max-error",
-    "emit the cheapest variant whose measured max error is at most E (overrides --order,"
-    " --form and --precision)",
+    "emit the cheapest variant whose measured max error is at most E (overrides --order, --form and --precision)",
     parse=_fraction,
     metavar="E",
 )
-LAYOUT = Option("--layout", "image layout; auto detects it from the shape", LAYOUTS, "auto")
-COLORSPACE = Option(
-    "--colorspace", "encoding of 8/16-bit images; HDR files are always linear", COLORSPACES, "auto"
+WINDOW = Option(
+    "--window", "band window against ringing; auto: the mildest that keeps the result non-negative", WINDOWS, "none"
 )
+LAYOUT = Option("--layout", "image layout; auto detects it from the shape", LAYOUTS, "auto")
+COLORSPACE = Option("--colorspace", "encoding of 8/16-bit images; HDR files are always linear", COLORSPACES, "auto")
 NONFINITE = Option("--nonfinite", "what to do with NaN or infinite texels", NONFINITE_POLICIES, "error")
 
-ORDERS = Option(
-    "--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST"
-)
-FORMS_TO_MEASURE = Option(
-    "--forms", "forms to measure (default all)", parse=_choice_list(FORMS), metavar="LIST"
-)
+ORDERS = Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
+FORMS_TO_MEASURE = Option("--forms", "forms to measure (default all)", parse=_choice_list(FORMS), metavar="LIST")
 PRECISIONS_TO_MEASURE = Option(
     "--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST"
 )
@@ -148,13 +139,14 @@ PLOT = Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.
 IMAGE_OPTIONS = (LAYOUT, COLORSPACE, NONFINITE)
 BAKE_OPTIONS = (ORDER, *IMAGE_OPTIONS)
 # What a snippet depends on, recorded in its banner; --max-error is resolved before that.
-EMIT_OPTIONS = (LANG, ORDER, FORM, PRECISION, QUANTITY, NAME, PRUNE, CONSTANTS, *IMAGE_OPTIONS)
+EMIT_OPTIONS = (LANG, ORDER, FORM, PRECISION, QUANTITY, NAME, WINDOW, PRUNE, CONSTANTS, *IMAGE_OPTIONS)
 
 TRADEOFF_OPTIONS = (
     ORDERS,
     FORMS_TO_MEASURE,
     PRECISIONS_TO_MEASURE,
     QUANTITY,
+    WINDOW,
     PRUNE,
     JSON_REPORT,
     PLOT,

@@ -36,8 +36,9 @@ def evaluate(coefficients: np.ndarray, directions: np.ndarray, quantity: str = "
     scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]
     out = np.empty((int(np.prod(shape, dtype=np.int64)), scaled.shape[1]))
     flat = np.asarray(directions, dtype=np.float64).reshape(-1, 3)
-    for start in range(0, len(flat), CHUNK_TEXELS):
-        out[start : start + CHUNK_TEXELS] = basis_matrix(order, flat[start : start + CHUNK_TEXELS]) @ scaled
+    chunk = basis_chunk(order)
+    for start in range(0, len(flat), chunk):
+        out[start : start + chunk] = basis_matrix(order, flat[start : start + chunk]) @ scaled
     return out.reshape(*shape, scaled.shape[1])
 
 
@@ -72,9 +73,7 @@ def project_cube(cube: CubeMap, order: int) -> np.ndarray:
         basis = basis_matrix(order, directions[block]).T
         for f, face in enumerate(faces):
             per_face[f] += basis @ (face[block] * weights[block, None])
-    return sum(
-        (face_transform_matrix(order, f) @ per_face[f] for f in range(6)), start=np.zeros((order * order, 3))
-    )
+    return sum((face_transform_matrix(order, f) @ per_face[f] for f in range(6)), start=np.zeros((order * order, 3)))
 
 
 def basis_chunk(order: int) -> int:

@@ -87,10 +87,15 @@ def _triangle_solid_angle(p: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.nda
 def cube_texel_solid_angles(size: int) -> np.ndarray:
     """(N, N) exact solid angle of each texel; identical on all six faces; sums to 4 pi / 6."""
     edges = 2.0 * np.arange(size + 1) / size - 1.0
-    b, a = np.meshgrid(edges, edges, indexing="ij")
+    angles = face_rectangle_solid_angles(edges, edges)
+    angles.setflags(write=False)
+    return angles
+
+
+def face_rectangle_solid_angles(a_edges: np.ndarray, b_edges: np.ndarray) -> np.ndarray:
+    """Solid angles of the rectangles between consecutive edges on the face plane z = 1."""
+    b, a = np.meshgrid(b_edges, a_edges, indexing="ij")
     corner = np.stack([a, b, np.ones_like(a)], axis=-1)  # the face plane z = 1
     p00, p01 = corner[:-1, :-1], corner[:-1, 1:]
     p10, p11 = corner[1:, :-1], corner[1:, 1:]
-    angles = _triangle_solid_angle(p00, p01, p11) + _triangle_solid_angle(p00, p11, p10)
-    angles.setflags(write=False)
-    return angles
+    return _triangle_solid_angle(p00, p01, p11) + _triangle_solid_angle(p00, p11, p10)

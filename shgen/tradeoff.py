@@ -129,15 +129,14 @@ def measure(
     forms: tuple[str, ...] = FORMS,
     precisions: tuple[str, ...] = PRECISIONS,
     prune: float = 0.0,
+    window: str = "none",
 ) -> list[Measured]:
     """Every (order, form, precision), sorted by cost, with the Pareto front marked."""
     measured: list[Measured] = []
     for order in orders:
         if order > coefficients.order:
-            raise ShgenError(
-                f"order {order} asked for, but the coefficients only go up to order {coefficients.order}"
-            )
-        prepared = prepare(coefficients.values[: order * order], quantity, prune)
+            raise ShgenError(f"order {order} asked for, but the coefficients only go up to order {coefficients.order}")
+        prepared = prepare(coefficients.values[: order * order], quantity, prune, window)
         for form in forms:
             function = build_function(prepared, form)
             cost = measure_cost(function)
@@ -209,8 +208,7 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
     widths = [max(len(r[k]) for r in rows) for k in range(len(header))]
     lines = [
         "  ".join(
-            cell.rjust(w) if k >= 3 else cell.ljust(w)
-            for k, (cell, w) in enumerate(zip(r, widths, strict=True))
+            cell.rjust(w) if k >= 3 else cell.ljust(w) for k, (cell, w) in enumerate(zip(r, widths, strict=True))
         ).rstrip()
         for r in rows
     ]

@@ -53,33 +53,35 @@ class Extreme:
 
 def minimum(values: np.ndarray) -> Extreme:
     """min over the sphere of sum_i values[i, c] Y_i: dense sampling, then local refinement of
-    the lowest samples by a shrinking pattern search on the sphere."""
+    the lowest samples of each channel by a shrinking pattern search on the sphere, all
+    candidates at once."""
     field = evaluate(values, _DENSE, "sky")
-    best: Extreme | None = None
-    for channel in range(values.shape[1]):
-        for start in np.argsort(field[:, channel])[:6]:
-            point, low = _refine(values[:, channel : channel + 1], _DENSE[start], field[start, channel])
-            if best is None or low < best.value:
-                best = Extreme(float(low), tuple(float(v) for v in point), channel)  # type: ignore[arg-type]
-    assert best is not None
-    return best
-
-
-def _refine(values: np.ndarray, point: np.ndarray, low: float) -> tuple[np.ndarray, float]:
-    step = 0.02
-    while step > 1e-9:
-        tangent_a = np.cross(point, [1.0, 0.0, 0.0] if abs(point[0]) < 0.9 else [0.0, 1.0, 0.0])
-        tangent_a /= np.linalg.norm(tangent_a)
-        tangent_b = np.cross(point, tangent_a)
-        moves = np.array([point + step * s * t for t in (tangent_a, tangent_b) for s in (1.0, -1.0)])
-        moves /= np.linalg.norm(moves, axis=1, keepdims=True)
-        candidates = evaluate(values, moves, "sky")[:, 0]
-        k = int(np.argmin(candidates))
-        if candidates[k] < low:
-            point, low = moves[k], float(candidates[k])
-        else:
-            step *= 0.5
-    return point, low
+    starts = [(int(k), c) for c in range(values.shape[1]) for k in np.argsort(field[:, c])[:4]]
+    index = np.arange(len(starts))
+    points = _DENSE[[k for k, _ in starts]]
+    channels = np.array([c for _, c in starts])
+    lows = field[[k for k, _ in starts], channels]
+    steps = np.full(len(starts), 0.02)
+    # Moving along a ring of equal minima improves by rounding noise alone: demand more than
+    # that, and bound the walk.
+    noise = 1e-13 * max(float(np.abs(field).max()), np.finfo(float).tiny)
+    for _ in range(400):
+        if steps.max() <= 1e-7:
+            break
+        helper = np.where(np.abs(points[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
+        tangent_a = np.cross(points, helper)
+        tangent_a /= np.linalg.norm(tangent_a, axis=1, keepdims=True)
+        tangent_b = np.cross(points, tangent_a)
+        moves = np.stack([points + s * steps[:, None] * t for t in (tangent_a, tangent_b) for s in (1.0, -1.0)], axis=1)
+        moves /= np.linalg.norm(moves, axis=2, keepdims=True)
+        candidates = evaluate(values, moves.reshape(-1, 3), "sky").reshape(len(starts), 4, -1)[index, :, channels]
+        best = np.argmin(candidates, axis=1)
+        improved = candidates[index, best] < lows - noise
+        points = np.where(improved[:, None], moves[index, best], points)
+        lows = np.where(improved, candidates[index, best], lows)
+        steps = np.where(improved, steps, 0.5 * steps)
+    k = int(np.argmin(lows))
+    return Extreme(float(lows[k]), tuple(float(v) for v in points[k]), int(channels[k]))  # type: ignore[arg-type]
 
 
 def peak(values: np.ndarray) -> float:

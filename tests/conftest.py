@@ -33,9 +33,7 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 def pytest_sessionstart(session: pytest.Session) -> None:
     # The checks are the point of the suite: a missing tool fails it loudly, never skips.
     missing = [
-        f"{tool} (Debian package {package})"
-        for tool, package in REQUIRED_PROGRAMS.items()
-        if not shutil.which(tool)
+        f"{tool} (Debian package {package})" for tool, package in REQUIRED_PROGRAMS.items() if not shutil.which(tool)
     ]
     if missing:
         raise pytest.UsageError(

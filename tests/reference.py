@@ -48,9 +48,7 @@ def cap_zonal_integrals(order: int, cos_radius: float) -> np.ndarray:
     return np.array(out)
 
 
-def cap_map(
-    height: int, centre: np.ndarray, cos_radius: float, radiance: float, supersample: int = 4
-) -> np.ndarray:
+def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float, supersample: int = 4) -> np.ndarray:
     """An equirect map of a uniform disc, each texel weighted by its covered fraction."""
     width = 2 * height
     offsets = (np.arange(supersample) + 0.5) / supersample - 0.5

@@ -30,10 +30,7 @@ def test_emit_from_a_baked_file_keeps_its_order_and_function(tmp_path, monkeypat
     assert run_cli("bake", SAMPLES / "courtyard.exr", "--order", "5", "-o", "c.json").code == 0
     assert run_cli("emit", "c.json", "--lang", "hlsl", "-o", "from_json.hlsl").code == 0
     assert (
-        run_cli(
-            "emit", SAMPLES / "courtyard.exr", "--order", "5", "--lang", "hlsl", "-o", "from_image.hlsl"
-        ).code
-        == 0
+        run_cli("emit", SAMPLES / "courtyard.exr", "--order", "5", "--lang", "hlsl", "-o", "from_image.hlsl").code == 0
     )
 
     def body(path: str) -> str:

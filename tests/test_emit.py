@@ -35,9 +35,7 @@ def workdir(tmp_path, monkeypatch) -> Path:
 
 @pytest.mark.parametrize(("lang", "quantity", "order", "golden_name"), CASES)
 def test_golden_snippets(workdir, cli, golden, lang, quantity, order, golden_name) -> None:
-    result = cli(
-        "emit", "handmade.json", "--lang", lang, "--quantity", quantity, "--order", order, "-o", golden_name
-    )
+    result = cli("emit", "handmade.json", "--lang", lang, "--quantity", quantity, "--order", order, "-o", golden_name)
     assert result.code == 0, result.stderr
     golden(golden_name, (workdir / golden_name).read_text())
 
@@ -71,16 +69,12 @@ def test_literal_format(value: float, text: str) -> None:
 @pytest.mark.parametrize("lang", ["glsl", "glsl-es", "hlsl", "metal"])
 def test_no_bare_integers_loops_or_trig(workdir, cli, lang) -> None:
     assert cli("emit", "handmade.json", "--lang", lang, "--order", "4", "-o", "s.txt").code == 0
-    body = "\n".join(
-        line for line in Path("s.txt").read_text().splitlines() if not line.startswith(("//", "#"))
-    )
+    body = "\n".join(line for line in Path("s.txt").read_text().splitlines() if not line.startswith(("//", "#")))
     numbers = re.findall(r"(?<![\w.])(\d+(?:\.\d*)?(?:e-?\d+)?)[fh]?(?![\w.])", body)
     assert numbers, "the snippet has literals"
     assert all("." in n or "e" in n for n in numbers), [n for n in numbers if "." not in n and "e" not in n]
     for word in ("for", "while", "if", "sin", "cos", "pow", "atan", "acos", "["):
-        assert not re.search(
-            rf"(?<!\w){re.escape(word)}(?!\w)" if word.isalpha() else re.escape(word), body
-        ), word
+        assert not re.search(rf"(?<!\w){re.escape(word)}(?!\w)" if word.isalpha() else re.escape(word), body), word
 
 
 def test_glsl_es_states_every_precision(workdir, cli) -> None:

@@ -51,9 +51,7 @@ def test_cube_layouts_recover_each_face(tmp_path, layout: str) -> None:
         environment, _ = load_environment(paths, ImageOptions(layout=forced))
         assert isinstance(environment, CubeMap)
         for k in range(6):
-            np.testing.assert_allclose(
-                environment.faces[k] - 2.0, sphere.cube_face_directions(N, k), atol=1e-6
-            )
+            np.testing.assert_allclose(environment.faces[k] - 2.0, sphere.cube_face_directions(N, k), atol=1e-6)
 
 
 def test_equirect_and_cube_agree_on_a_smooth_map(tmp_path) -> None:
@@ -65,9 +63,7 @@ def test_equirect_and_cube_agree_on_a_smooth_map(tmp_path) -> None:
         return np.repeat(value.reshape(*d.shape[:-1], 1), 3, axis=-1).astype(np.float32)
 
     equirect = write_exr(tmp_path / "e.exr", field(sphere.equirect_directions(256, 512)))
-    faces = [
-        str(write_exr(tmp_path / f"f{k}.exr", field(sphere.cube_face_directions(128, k)))) for k in range(6)
-    ]
+    faces = [str(write_exr(tmp_path / f"f{k}.exr", field(sphere.cube_face_directions(128, k)))) for k in range(6)]
     from_equirect = load_coefficients([str(equirect)], order, ImageOptions()).values[:, 0]
     from_cube = load_coefficients(faces, order, ImageOptions()).values[:, 0]
     np.testing.assert_allclose(from_equirect, weights, atol=2e-4 * np.abs(weights).max())
@@ -103,9 +99,7 @@ def test_sixteen_bit_tiff_and_declared_linear_metadata(tmp_path) -> None:
     _write(tmp_path / "srgb.tif", values, oiio.UINT16)
     _write(tmp_path / "linear.png", values, oiio.UINT16, {"oiio:ColorSpace": "linear"})  # stored as gAMA 1.0
     normalised = values / 65535.0
-    np.testing.assert_allclose(
-        read_image(tmp_path / "srgb.tif").pixels, srgb_to_linear(normalised), atol=1e-6
-    )
+    np.testing.assert_allclose(read_image(tmp_path / "srgb.tif").pixels, srgb_to_linear(normalised), atol=1e-6)
     linear = read_image(tmp_path / "linear.png")
     assert linear.encoding == "linear"
     np.testing.assert_allclose(linear.pixels, normalised, atol=1e-6)

@@ -32,14 +32,7 @@ def test_listed_values_and_odd_zeros() -> None:
 def test_high_band_has_no_overflow() -> None:
     mpmath.mp.dps = 40
     l = 200
-    exact = (
-        2
-        * mpmath.pi
-        * (-1) ** (l // 2 - 1)
-        / ((l + 2) * (l - 1))
-        * mpmath.binomial(l, l // 2)
-        / mpmath.mpf(2) ** l
-    )
+    exact = 2 * mpmath.pi * (-1) ** (l // 2 - 1) / ((l + 2) * (l - 1)) * mpmath.binomial(l, l // 2) / mpmath.mpf(2) ** l
     assert lambert_band_factor(l) == pytest.approx(float(exact), rel=1e-13)
 
 

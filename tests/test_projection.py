@@ -71,9 +71,7 @@ def test_sample_irradiance_error_is_the_truncation_error(name: str) -> None:
     order3 = evaluate(high[:9], normals, "irradiance")
     truncation = evaluate(high, normals, "irradiance") - order3  # what bands 3..63 add
     assert np.abs((truth - order3) - truncation).max() < 1e-3 * peak
-    errors = [
-        np.abs(evaluate(high[: n * n], normals, "irradiance") - truth).max() / peak for n in (3, 5, 9, 17)
-    ]
+    errors = [np.abs(evaluate(high[: n * n], normals, "irradiance") - truth).max() / peak for n in (3, 5, 9, 17)]
     assert errors == sorted(errors, reverse=True)  # more bands, less error
     assert errors[0] < 0.15
 

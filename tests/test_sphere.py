@@ -48,7 +48,8 @@ def test_cube_texel_solid_angle_against_direct_integration() -> None:
 def test_cube_corner_texel_of_a_large_face_is_exact() -> None:
     mpmath.mp.dps = 40
     size = 4096
-    corner = float(sphere.cube_texel_solid_angles(size)[0, 0])
+    edges = 2.0 * np.arange(3) / size - 1.0  # the first two texels' edges of a 4096 face
+    corner = float(sphere.face_rectangle_solid_angles(edges, edges)[0, 0])
 
     def area(a: float, b: float) -> mpmath.mpf:
         return mpmath.atan2(a * b, mpmath.sqrt(a * a + b * b + 1))

@@ -35,9 +35,7 @@ def inputs(tmp_path_factory) -> dict[str, Path]:
     constant = [[math.sqrt(4 * math.pi)] * 3] + [[0.0] * 3] * 8
     single = [[0.0] * 3 for _ in range(9)]
     single[7] = [1.0, 0.5, 0.25]  # Y_21 = 1.092548 xz, with a colour
-    basis_values = basis_matrix(4, sphere.equirect_directions(256, 512).reshape(-1, 3))[:, 13].reshape(
-        256, 512, 1
-    )
+    basis_values = basis_matrix(4, sphere.equirect_directions(256, 512).reshape(-1, 3))[:, 13].reshape(256, 512, 1)
     disc_centre = np.array([0.2, 0.9, 0.3]) / np.linalg.norm([0.2, 0.9, 0.3])
     found = {
         "constant": _coefficient_file(folder / "constant.json", constant),
@@ -88,9 +86,7 @@ def test_constant_sky_gives_exactly_one(snippets, lang: str) -> None:
 def test_single_basis_function_is_its_lambert_lobe(snippets, lang: str) -> None:
     normals = check_normals()
     result = run_snippet(lang, snippets["basis21", lang].read_text(), "shRadiance", normals)
-    expected = (0.25 * 1.0925484305920792 * normals[:, 0] * normals[:, 2])[:, None] * np.array(
-        [1.0, 0.5, 0.25]
-    )
+    expected = (0.25 * 1.0925484305920792 * normals[:, 0] * normals[:, 2])[:, None] * np.array([1.0, 0.5, 0.25])
     np.testing.assert_allclose(result, expected, rtol=0, atol=1e-7)
 
 

@@ -139,9 +139,7 @@ def test_medium_precision_text_per_language(tmp_path) -> None:
     for lang, fragments in expected.items():
         output = tmp_path / f"m.{lang}"
         assert (
-            run_cli(
-                "emit", FOREST, "--lang", lang, "--precision", "medium", "--form", "recurrence", "-o", output
-            ).code
+            run_cli("emit", FOREST, "--lang", lang, "--precision", "medium", "--form", "recurrence", "-o", output).code
             == 0
         )
         text = output.read_text()
@@ -180,10 +178,7 @@ def test_every_variant_validates(tmp_path, lang, precision, form) -> None:
 def test_packed_constants_file_is_what_validate_uploads(tmp_path) -> None:
     snippet, constants = tmp_path / "p.glsl", tmp_path / "p.json"
     assert (
-        run_cli(
-            "emit", FOREST, "--lang", "glsl", "--form", "packed", "--constants", constants, "-o", snippet
-        ).code
-        == 0
+        run_cli("emit", FOREST, "--lang", "glsl", "--form", "packed", "--constants", constants, "-o", snippet).code == 0
     )
     document = json.loads(constants.read_text())
     assert [v["multiplies"] for v in document["vectors"]] == [
@@ -235,9 +230,7 @@ def test_tradeoff_table_json_and_plot(tmp_path) -> None:
         assert v["pareto"] == (not dominated)
     assert all(v["gpu_ms_per_million_normals"] is None for v in variants)  # llvmpipe: no invented figure
     assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    order3 = next(
-        v for v in variants if v["order"] == 3 and v["form"] == "folded" and v["precision"] == "high"
-    )
+    order3 = next(v for v in variants if v["order"] == 3 and v["form"] == "folded" and v["precision"] == "high")
     assert 0.01 < order3["max_error"] < 0.1  # the order-3 truncation error of this map
 
 

@@ -10,9 +10,7 @@ _LETTERS = "xyz"
 
 def monomial_name(monomial: Monomial) -> str:
     return "".join(
-        letter + (str(power) if power > 1 else "")
-        for letter, power in zip(_LETTERS, monomial, strict=True)
-        if power
+        letter + (str(power) if power > 1 else "") for letter, power in zip(_LETTERS, monomial, strict=True) if power
     )
 
 

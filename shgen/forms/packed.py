@@ -76,9 +76,7 @@ def packed_function(prepared: Prepared) -> Function:
         builder.lets.append(Let(name, vector))
         for channel in range(channels):
             uniforms.append(tuple(float(value[channel]) for _, value in members))  # type: ignore[arg-type]
-            labels.append(
-                f"{'rgb'[channel] if channels == 3 else 'grey'}: " + " ".join(_label(m) for m, _ in members)
-            )
+            labels.append(f"{'rgb'[channel] if channels == 3 else 'grey'}: " + " ".join(_label(m) for m, _ in members))
             channel_sums[channel].append(Dot(Uniform(len(uniforms) - 1), Ref(name, 4)))
     result: Node | None = None
     if full:

@@ -7,9 +7,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from shgen import windows
 from shgen.basis import order_of
 from shgen.projection import band_factors, basis_matrix, evaluate
 from shgen.validation.normals import check_normals
+from shgen.windows import NEGATIVE, Extreme, WindowChoice, choose_window, per_coefficient
 
 # A rank-1 (grey times colour) fit this close to the RGB function is exact for float32.
 EXACT_CHROMA = 1e-7
@@ -25,7 +27,15 @@ class Prepared:
     colour: tuple[float, float, float] | None
     dropped: tuple[int, ...] = ()
     pruning_error: float = 0.0  # max |pruned - full| / max |full| over the check normals
+    window: WindowChoice | None = None
+    peak_loss: float = 0.0  # 1 - windowed peak / unwindowed peak
+    lowest: Extreme | None = None  # the minimum over the sphere of what is emitted
+    peak: float = 0.0
     notes: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def goes_negative(self) -> bool:
+        return self.lowest is not None and self.lowest.value < -NEGATIVE * self.peak
 
     @property
     def channels(self) -> int:
@@ -38,9 +48,14 @@ def _largest_basis_values(order: int) -> np.ndarray:
     return np.abs(basis_matrix(order, normals)).max(axis=0)
 
 
-def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0) -> Prepared:
+def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0, window: str = "none") -> Prepared:
     order = order_of(len(coefficients))
     scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]
+    choice = choose_window(window, scaled)
+    unwindowed_peak = windows.peak(scaled)
+    scaled = scaled * per_coefficient(choice.factors)[:, None]
+    windowed_peak = windows.peak(scaled)
+    peak_loss = 1.0 - windowed_peak / unwindowed_peak if unwindowed_peak > 0 else 0.0
     normals = check_normals()
     full = evaluate(scaled, normals, "sky")
     peak = max(float(np.abs(full).max()), np.finfo(float).tiny)
@@ -54,7 +69,18 @@ def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0) -> Prep
     pruned = evaluate(scaled, normals, "sky")
     pruning_error = float(np.abs(pruned - full).max() / peak)
     colour, values = _collapse_chroma(scaled, normals, peak, max(prune, EXACT_CHROMA))
-    return Prepared(order, quantity, values, colour, dropped, pruning_error)
+    return Prepared(
+        order,
+        quantity,
+        values,
+        colour,
+        dropped,
+        pruning_error,
+        choice,
+        peak_loss,
+        windows.minimum(scaled),
+        windowed_peak,
+    )
 
 
 def _collapse_chroma(

@@ -32,11 +32,7 @@ def recurrence_function(prepared: Prepared) -> Function:
         return Ref(name, node_width)
 
     def last_band(m: int) -> int:
-        used = [
-            l
-            for l in range(m, order)
-            if np.any(values[flat_index(l, m)]) or np.any(values[flat_index(l, -m)])
-        ]
+        used = [l for l in range(m, order) if np.any(values[flat_index(l, m)]) or np.any(values[flat_index(l, -m)])]
         return max(used, default=-1)
 
     powers: dict[int, tuple[Node, Node]] = {1: (X, Y)}

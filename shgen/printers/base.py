@@ -148,8 +148,7 @@ class Printer:
     def print_function(self, function: Function) -> PrintedFunction:
         return_type, parameters = self.signature(function)
         locals_ = tuple(
-            f"{self.type_name(width(let.value))} {let.name} = {self.expression(let.value)};"
-            for let in function.lets
+            f"{self.type_name(width(let.value))} {let.name} = {self.expression(let.value)};" for let in function.lets
         )
         terms: list[Node] = []
         node = function.result
@@ -158,9 +157,7 @@ class Printer:
             node = node.left
         terms.append(node)
         terms.reverse()
-        printed = tuple(
-            ("+" if k else "", self.expression(t, 1 if k == 0 else 2)) for k, t in enumerate(terms)
-        )
+        printed = tuple(("+" if k else "", self.expression(t, 1 if k == 0 else 2)) for k, t in enumerate(terms))
         declarations = self.uniform_declarations(len(function.uniforms)) if function.uniforms else ()
         result_open, result_close = self.result_wrap()
         return PrintedFunction(

@@ -109,9 +109,7 @@ def time_per_normal(function, repeats: int = 20) -> float:
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     texels = np.zeros((size * size, 4), dtype=np.float32)
     texels[:, :3] = normals
-    program = ctx.program(
-        vertex_shader=_VERTEX_SHADER, fragment_shader=harness_source("glsl", snippet, name, "330")
-    )
+    program = ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=harness_source("glsl", snippet, name, "330"))
     if function.uniforms and name + "_packed" in program:
         program[name + "_packed"].write(np.asarray(function.uniforms, dtype=np.float32).tobytes())
     texture = ctx.texture((size, size), 4, texels.tobytes(), dtype="f4")

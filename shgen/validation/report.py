@@ -13,7 +13,7 @@ import numpy as np
 
 from shgen.errors import ShgenError
 from shgen.expr import interpret
-from shgen.generate import REGENERATE_PREFIX, build
+from shgen.generate import REGENERATE_PREFIX, build, prepared_reference
 from shgen.images import file_sha256
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.projection import evaluate
@@ -40,6 +40,7 @@ class SnippetRecipe:
     form: str
     precision: str
     prune: float
+    window: str
     constants: Path | None
     inputs: tuple[Path, ...]
     image_options: ImageOptions
@@ -62,15 +63,11 @@ class Outcome:
 
     @property
     def ok(self) -> bool:
-        return (
-            self.problem is None and self.max_deviation is not None and self.max_deviation <= self.tolerance
-        )
+        return self.problem is None and self.max_deviation is not None and self.max_deviation <= self.tolerance
 
 
 def _banner_sources(text: str) -> list[str]:
-    return [
-        line.split("sha256:", 1)[1].strip() for line in text.splitlines() if line.startswith("// Source: ")
-    ]
+    return [line.split("sha256:", 1)[1].strip() for line in text.splitlines() if line.startswith("// Source: ")]
 
 
 def read_recipe(path: Path, text: str) -> SnippetRecipe:
@@ -86,9 +83,7 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
     hashes = _banner_sources(text)
     if len(hashes) != len(arguments.inputs):
         raise ShgenError(f"{path}: the banner names {len(arguments.inputs)} inputs but {len(hashes)} hashes")
-    inputs = tuple(
-        _locate_input(path, given, digest) for given, digest in zip(arguments.inputs, hashes, strict=True)
-    )
+    inputs = tuple(_locate_input(path, given, digest) for given, digest in zip(arguments.inputs, hashes, strict=True))
     constants = None
     if arguments.constants:
         constants = next(
@@ -104,6 +99,7 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
         form=arguments.form,
         precision=arguments.precision,
         prune=arguments.prune,
+        window=arguments.window,
         constants=constants,
         inputs=inputs,
         image_options=ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite),
@@ -118,9 +114,7 @@ def _locate_input(snippet: Path, given: str, digest: str) -> Path:
         if file_sha256(candidate) == digest:
             return candidate
     if existing:
-        raise ShgenError(
-            f"{snippet}: its input {given} has changed since the snippet was made (sha256 differs)"
-        )
+        raise ShgenError(f"{snippet}: its input {given} has changed since the snippet was made (sha256 differs)")
     raise ShgenError(f"{snippet}: its input {given} was not found (looked in . and in {snippet.parent})")
 
 
@@ -143,11 +137,14 @@ def check_snippet(path: Path) -> Outcome:
     recipe = read_recipe(path, text)
     coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, recipe.image_options)
     normals = check_normals()
-    reference = evaluate(coefficients.values, normals, recipe.quantity)
+    built = build(coefficients.values, recipe.quantity, recipe.form, recipe.precision, recipe.prune, recipe.window)
+    target = coefficients.values
+    if recipe.window != "none":
+        target = prepared_reference(coefficients.values, built.prepared)
+    reference = evaluate(target, normals, recipe.quantity)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
     if evaluates_in_half(recipe.language, recipe.precision):
-        built = build(coefficients.values, recipe.quantity, recipe.form, recipe.precision, recipe.prune)
         reference = interpret(built.function, normals, np.float16)
         compared_with = "float16"
     backend = backend_name(recipe.language)
@@ -191,15 +188,12 @@ def format_table(outcomes: list[Outcome]) -> str:
                 outcome.compared_with,
                 f"{outcome.max_deviation:.2e}" if outcome.max_deviation is not None else "-",
                 f"{outcome.rms_deviation:.2e}" if outcome.rms_deviation is not None else "-",
-                "ok"
-                if outcome.ok
-                else f"FAIL: {outcome.problem or f'deviation above {outcome.tolerance:g}'}",
+                "ok" if outcome.ok else f"FAIL: {outcome.problem or f'deviation above {outcome.tolerance:g}'}",
             )
         )
     widths = [max(len(row[k]) for row in rows) for k in range(len(header) - 1)]
     lines = [
-        "  ".join(cell.ljust(w) for cell, w in zip(row[:-1], widths, strict=True)) + "  " + row[-1]
-        for row in rows
+        "  ".join(cell.ljust(w) for cell, w in zip(row[:-1], widths, strict=True)) + "  " + row[-1] for row in rows
     ]
     note = (
         f"deviations are |snippet - reference| / max |reference| over {len(check_normals())} normals;"

@@ -36,9 +36,7 @@ def glslang_compile(source: str, suffix: str, workdir: Path, front_end: list[str
     return output if wants_spirv else None
 
 
-def run_glsl(
-    snippet: str, name: str, normals: np.ndarray, constants: np.ndarray | None, *, es: bool
-) -> np.ndarray:
+def run_glsl(snippet: str, name: str, normals: np.ndarray, constants: np.ndarray | None, *, es: bool) -> np.ndarray:
     with tempfile.TemporaryDirectory(prefix="shgen-") as temporary:
         # GLSL ES 3.00 has no SPIR-V target: glslang checks it as ES 3.00 without one.
         version, front_end = ("300 es", []) if es else ("330", ["-G"])
