@@ -9,9 +9,10 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from shgen import __version__
+from shgen import __version__, diagnostics
 from shgen.atomic import write_all_atomic, write_text_atomic
 from shgen.coefficients import CoefficientSet, coefficient_file_text
+from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 from shgen.generate import EmitRequest, build, constants_text, negativity_warning, snippet_text
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
@@ -62,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def image_options(arguments: argparse.Namespace) -> ImageOptions:
-    return ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite)
+    return ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite, arguments.negative)
 
 
 def resolved_emit_options(arguments: argparse.Namespace, coefficients: CoefficientSet) -> dict[str, object]:
@@ -111,7 +112,7 @@ def choose_variant(arguments: argparse.Namespace) -> str:
         f" {best.cost.scalar_ops} scalar ops, measured max error {best.max_error:.3g} against"
         f" {truth.description}; the cheapest of {qualifying} of {len(measured)} variants within it"
     )
-    print(f"shgen: chose {account}", file=sys.stderr)
+    diagnostics.note(f"chose {account}")
     return account
 
 
@@ -166,16 +167,16 @@ def run_emit(arguments: argparse.Namespace) -> int:
         str(options["precision"]),
         float(options["prune"]),  # type: ignore[arg-type]
         str(options["window"]),
+        bool(options["normalize"]),
     )
     warning = negativity_warning(built.prepared, str(options["quantity"]))
     if warning:
-        print(f"shgen: warning: {warning}", file=sys.stderr)
+        warn(warning)
     if options["precision"] == "high" and built.max_error > HIGH_PRECISION_TARGET:
-        print(
-            f"shgen: warning: the {options['form']} form at order {options['order']} loses digits to"
+        warn(
+            f"the {options['form']} form at order {options['order']} loses digits to"
             f" cancellation: measured max error {built.max_error:.2e} of the maximum; --form recurrence"
-            " stays accurate at high orders",
-            file=sys.stderr,
+            " stays accurate at high orders"
         )
     outputs = [(Path(arguments.output), snippet_text(request, coefficients, built))]
     if options["form"] == "packed":
@@ -195,9 +196,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         arguments = build_parser().parse_args(argv)
         runners = {"bake": run_bake, "emit": run_emit, "tradeoff": run_tradeoff, "validate": run_validate}
         runner = runners[arguments.command]
-        return runner(arguments)
+        code = runner(arguments)
+        diagnostics.flush()
+        return code
     except ShgenError as error:
+        diagnostics.discard()
         print(f"shgen: error: {error}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
+        diagnostics.discard()
         return 130

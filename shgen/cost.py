@@ -13,6 +13,7 @@ import re
 import tempfile
 from collections import Counter
 from dataclasses import asdict, dataclass
+from functools import lru_cache
 from pathlib import Path
 
 from shgen.expr import Const, Construct, Function, Node, Swizzle, Uniform
@@ -129,6 +130,7 @@ def constant_bytes(function: Function) -> int:
     return 4 * len(literals) + 16 * len(function.uniforms)
 
 
+@lru_cache(maxsize=256)
 def measure_cost(function: Function, name: str = "shgen_cost") -> Cost:
     """Compile the function's GLSL with glslang, optimise with spirv-opt -O, count."""
     printed = GLSLPrinter(name).print_function(function)

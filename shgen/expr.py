@@ -8,6 +8,7 @@ language.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -102,6 +103,16 @@ class Function:
     uniforms: tuple[tuple[float, float, float, float], ...] = ()
     uniform_labels: tuple[str, ...] = ()  # what each vec4's components multiply, e.g. "r: x y z 1"
     notes: tuple[str, ...] = ()  # what the arrangement relies on, for the banner
+    # Done at full precision around the body: the normal is normalized on entry (a zero or NaN
+    # normal then returns `fallback`, the band-0 value), and the result is multiplied by a
+    # power of two that keeps a half-precision body inside its range.
+    normalize: bool = False
+    fallback: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    output_scale: float = 1.0
+
+
+# The smallest squared length --normalize accepts; shorter normals (and NaN) get the fallback.
+SHORTEST_SQUARED = 1e-30
 
 
 def width(node: Node) -> int:
@@ -138,18 +149,34 @@ def interpret(
     normals: np.ndarray,
     dtype: type = np.float64,
     uniforms: np.ndarray | None = None,
+    observe: Callable[[np.ndarray], None] | None = None,
 ) -> np.ndarray:
     """Evaluate at (K, 3) normals, rounding to dtype after every operation: (K, 3).
 
     The normal is converted to dtype first and the result is returned as float64, which is
     what a medium-precision body inside a full-precision signature does.
     """
-    n = np.asarray(normals, dtype=np.float64).astype(dtype)
+    n = np.asarray(normals, dtype=np.float64)
+    valid = np.ones(len(n), dtype=bool)
+    if function.normalize:  # at full precision (float32), as the printers emit it
+        full = n.astype(np.float32)
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            squared = (full[:, 0] * full[:, 0] + full[:, 1] * full[:, 1]).astype(np.float32) + full[:, 2] * full[:, 2]
+            full = full * (np.float32(1.0) / np.sqrt(squared.astype(np.float32)))[:, None]
+        valid = squared > SHORTEST_SQUARED
+        n = full.astype(np.float64)
+    n = n.astype(dtype)
     constants = np.asarray(function.uniforms if uniforms is None else uniforms, dtype=np.float32).astype(dtype)
     env: dict[str, np.ndarray] = {}
     swizzle_index = {"x": 0, "y": 1, "z": 2, "w": 3}
 
     def value(node: Node) -> np.ndarray:
+        computed = compute(node)
+        if observe is not None:
+            observe(computed)
+        return computed
+
+    def compute(node: Node) -> np.ndarray:
         if isinstance(node, Input):
             return n[:, node.component : node.component + 1]
         if isinstance(node, Const):
@@ -180,4 +207,5 @@ def interpret(
         for let in function.lets:
             env[let.name] = value(let.value)
         result = value(function.result)
-    return np.broadcast_to(result, (len(n), 3)).astype(np.float64)
+    result = np.broadcast_to(result, (len(n), 3)).astype(np.float64) * function.output_scale
+    return np.where(valid[:, None], result, np.array(function.fallback)[None, :])

@@ -8,10 +8,12 @@ from pathlib import Path
 
 import numpy as np
 
+from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 
 COLORSPACES = ("auto", "linear", "srgb")
 NONFINITE_POLICIES = ("error", "zero", "clamp")
+NEGATIVE_POLICIES = ("keep", "clamp")
 
 # Colour-space names OpenImageIO reports for linear data ("lin_rec709_scene", "linear", ...).
 _LINEAR_NAMES = {"raw", "acescg", "aces2065-1", "scene_linear"}
@@ -127,3 +129,19 @@ def handle_nonfinite(pixels: np.ndarray, policy: str, where: str) -> np.ndarray:
         fixed[np.isposinf(pixels)] = ceiling
         fixed[np.isnan(pixels) | np.isneginf(pixels)] = 0.0
     return fixed
+
+
+def handle_negative(pixels: np.ndarray, policy: str, where: str) -> np.ndarray:
+    """Negative radiance is unphysical but can be real data (a denoiser's undershoot): it is kept
+    with a warning that says how much and where, or clamped to zero on request."""
+    negative = pixels < 0.0
+    count = int(np.count_nonzero(negative.any(axis=-1)))
+    if count == 0:
+        return pixels
+    lowest = np.unravel_index(int(np.argmin(pixels)), pixels.shape)
+    verdict = "clamped to 0" if policy == "clamp" else "kept (--negative clamp sets them to 0)"
+    warn(
+        f"{where}: {count} texel(s) have negative values, the lowest {float(pixels[lowest]):.4g}"
+        f" at row {lowest[0]}, column {lowest[1]}; {verdict}"
+    )
+    return np.maximum(pixels, 0.0) if policy == "clamp" else pixels

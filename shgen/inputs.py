@@ -5,10 +5,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+import numpy as np
+
 from shgen import projection
 from shgen.coefficients import CoefficientSet, SourceFile, read_coefficient_file
+from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.images import Image, file_sha256, handle_nonfinite, read_image
+from shgen.images import Image, file_sha256, handle_negative, handle_nonfinite, read_image
 from shgen.layouts import FACE_NAMES, CubeMap, EnvironmentMap, Equirect, assemble_faces, split_single_image
 
 DEFAULT_ORDER = 3
@@ -19,6 +22,10 @@ class ImageOptions:
     layout: str = "auto"
     colorspace: str = "auto"
     nonfinite: str = "error"
+    negative: str = "keep"
+
+    def checked(self, pixels: np.ndarray, where: str) -> np.ndarray:
+        return handle_negative(handle_nonfinite(pixels, self.nonfinite, where), self.negative, where)
 
 
 def is_coefficient_file(path: str) -> bool:
@@ -28,12 +35,12 @@ def is_coefficient_file(path: str) -> bool:
 def load_environment(paths: list[str], options: ImageOptions) -> tuple[EnvironmentMap, list[Image]]:
     images = [read_image(Path(p), options.colorspace) for p in paths]
     if len(images) == 1:
-        pixels = handle_nonfinite(images[0].pixels, options.nonfinite, paths[0])
+        pixels = options.checked(images[0].pixels, paths[0])
         return split_single_image(pixels, options.layout), images
     if options.layout not in ("auto", "faces"):
         raise ShgenError(f"--layout {options.layout} takes one image; six face images need --layout faces or auto")
     faces = [
-        handle_nonfinite(image.pixels, options.nonfinite, f"{path} ({name})")
+        options.checked(image.pixels, f"{path} ({name})")
         for image, path, name in zip(images, paths, FACE_NAMES, strict=False)
     ]
     return assemble_faces(faces, paths), images
@@ -45,6 +52,26 @@ def layout_name(environment: EnvironmentMap, options: ImageOptions, count: int) 
     if count == 6:
         return "faces"
     return options.layout if options.layout != "auto" else "cube"
+
+
+def check_resolution(environment: EnvironmentMap, order: int, where: str) -> None:
+    """Warn when the texel grid is too coarse for the order, with the error to expect: how far
+    the basis is from orthonormal when summed over this grid."""
+    if isinstance(environment, Equirect):
+        texels = environment.pixels.shape[0] * environment.pixels.shape[1]
+        small_face = False
+    else:
+        texels = 6 * environment.size**2
+        small_face = environment.size < order - 1
+    if texels >= 4 * order * order and not small_face:
+        return
+    defect = projection.orthogonality_defect(environment, order)
+    reason = (
+        f"a {texels // 6 and int(np.sqrt(texels // 6))}-texel-wide face is smaller than band {order - 1}"
+        if small_face
+        else (f"{texels} texels for {order * order} coefficients (fewer than 4 each)")
+    )
+    warn(f"{where}: {reason}: expect coefficient errors of about {defect:.2g} of a unit basis function")
 
 
 def load_coefficients(paths: list[str], order: int | None, options: ImageOptions) -> CoefficientSet:
@@ -70,6 +97,7 @@ def load_coefficients(paths: list[str], order: int | None, options: ImageOptions
         values = projection.project(environment, order)
     except ValueError as error:
         raise ShgenError(str(error)) from None
+    check_resolution(environment, order, " ".join(paths) if len(paths) == 1 else "the cube faces")
     details: dict[str, object] = {
         "layout": layout_name(environment, options, len(paths)),
         "encoding": sorted({image.encoding for image in images}),

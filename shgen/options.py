@@ -8,7 +8,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from shgen.forms import FORMS, PRECISIONS
-from shgen.images import COLORSPACES, NONFINITE_POLICIES
+from shgen.images import COLORSPACES, NEGATIVE_POLICIES, NONFINITE_POLICIES
 from shgen.kernels import QUANTITIES
 from shgen.layouts import LAYOUTS
 from shgen.printers import LANGUAGES
@@ -78,12 +78,16 @@ class Option:
     parse: Callable[[str], object] = str
     metavar: str | None = None
     required: bool = False
+    switch: bool = False  # a flag without a value, off unless given
 
     @property
     def dest(self) -> str:
         return self.flag.lstrip("-").replace("-", "_")
 
     def add_to(self, parser: argparse.ArgumentParser) -> None:
+        if self.switch:
+            parser.add_argument(self.flag, dest=self.dest, action="store_true", help=self.help)
+            return
         parser.add_argument(
             self.flag,
             dest=self.dest,
@@ -124,6 +128,14 @@ MAX_ERROR = Option(
 WINDOW = Option(
     "--window", "band window against ringing; auto: the mildest that keeps the result non-negative", WINDOWS, "none"
 )
+NORMALIZE = Option(
+    "--normalize",
+    "normalize the normal inside the function (a zero or NaN normal then gives the band-0 value)",
+    switch=True,
+)
+NEGATIVE = Option(
+    "--negative", "negative texels: keep them (with a warning) or clamp them to 0", NEGATIVE_POLICIES, "keep"
+)
 LAYOUT = Option("--layout", "image layout; auto detects it from the shape", LAYOUTS, "auto")
 COLORSPACE = Option("--colorspace", "encoding of 8/16-bit images; HDR files are always linear", COLORSPACES, "auto")
 NONFINITE = Option("--nonfinite", "what to do with NaN or infinite texels", NONFINITE_POLICIES, "error")
@@ -136,10 +148,10 @@ PRECISIONS_TO_MEASURE = Option(
 JSON_REPORT = Option("--json", "also write the measurements as JSON", metavar="FILE")
 PLOT = Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png")
 
-IMAGE_OPTIONS = (LAYOUT, COLORSPACE, NONFINITE)
+IMAGE_OPTIONS = (LAYOUT, COLORSPACE, NONFINITE, NEGATIVE)
 BAKE_OPTIONS = (ORDER, *IMAGE_OPTIONS)
 # What a snippet depends on, recorded in its banner; --max-error is resolved before that.
-EMIT_OPTIONS = (LANG, ORDER, FORM, PRECISION, QUANTITY, NAME, WINDOW, PRUNE, CONSTANTS, *IMAGE_OPTIONS)
+EMIT_OPTIONS = (LANG, ORDER, FORM, PRECISION, QUANTITY, NAME, WINDOW, NORMALIZE, PRUNE, CONSTANTS, *IMAGE_OPTIONS)
 
 TRADEOFF_OPTIONS = (
     ORDERS,
@@ -161,6 +173,8 @@ def command_line(options: tuple[Option, ...], values: dict[str, object]) -> list
     words: list[str] = []
     for option in options:
         value = values.get(option.dest)
-        if value is not None:
+        if option.switch:
+            words += [option.flag] if value else []
+        elif value is not None:
             words += [option.flag, str(value)]
     return words

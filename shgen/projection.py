@@ -76,6 +76,21 @@ def project_cube(cube: CubeMap, order: int) -> np.ndarray:
     return sum((face_transform_matrix(order, f) @ per_face[f] for f in range(6)), start=np.zeros((order * order, 3)))
 
 
+def orthogonality_defect(environment: EnvironmentMap, order: int) -> float:
+    """max |sum over texels of Y_i Y_j dOmega - delta_ij|: the grid's aliasing at this order."""
+    if isinstance(environment, Equirect):
+        h, w = environment.pixels.shape[:2]
+        directions = sphere.equirect_directions(h, w).reshape(-1, 3)
+        weights = np.repeat(sphere.equirect_row_solid_angles(h, w), w)
+    else:
+        size = environment.size
+        directions = np.concatenate([sphere.cube_face_directions(size, f).reshape(-1, 3) for f in range(6)])
+        weights = np.tile(sphere.cube_texel_solid_angles(size).reshape(-1), 6)
+    basis = basis_matrix(order, directions)
+    gram = basis.T @ (basis * weights[:, None])
+    return float(np.abs(gram - np.eye(order * order)).max())
+
+
 def basis_chunk(order: int) -> int:
     """Texels per block of basis evaluation: the block's L*L arrays should stay in cache."""
     return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, 16384))

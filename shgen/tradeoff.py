@@ -13,8 +13,8 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import Cost, measure_cost
 from shgen.errors import ShgenError
 from shgen.expr import interpret
-from shgen.forms import FORMS, PRECISIONS, build_function, prepare
-from shgen.generate import EVALUATION_TYPES
+from shgen.forms import FORMS, PRECISIONS, prepare
+from shgen.generate import EVALUATION_TYPES, make_function
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
 from shgen.layouts import CubeMap, Equirect
 from shgen.projection import evaluate
@@ -138,10 +138,10 @@ def measure(
             raise ShgenError(f"order {order} asked for, but the coefficients only go up to order {coefficients.order}")
         prepared = prepare(coefficients.values[: order * order], quantity, prune, window)
         for form in forms:
-            function = build_function(prepared, form)
-            cost = measure_cost(function)
-            timing = gl.time_per_normal(function) if gl.has_hardware_gpu() else None
             for precision in precisions:
+                function = make_function(prepared, form, precision)
+                cost = measure_cost(function)
+                timing = gl.time_per_normal(function) if gl.has_hardware_gpu() else None
                 result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
                 measured.append(Measured(order, form, precision, cost, *errors(result, truth.values), timing))
     return mark_pareto(sorted(measured, key=lambda m: (m.cost.scalar_ops, m.max_error)))

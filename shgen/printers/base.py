@@ -6,6 +6,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from shgen.expr import (
+    SHORTEST_SQUARED,
     Add,
     Const,
     Construct,
@@ -40,6 +41,8 @@ class PrintedFunction:
     result_open: str  # wraps the returned sum, e.g. "float3(" for a half body in Metal
     result_close: str
     wrapper: tuple[str, ...]  # a second function with the plain signature, where one is needed
+    result_declaration: str  # "vec3 result" when the sum is finished at full precision below
+    final_result: str  # what is returned then, e.g. "result * 256.0"
 
 
 class Printer:
@@ -51,6 +54,7 @@ class Printer:
     def __init__(self, name: str, precision: str = "high") -> None:
         self.name = name
         self.precision = precision
+        self._input = "n"
         self._dispatch: dict[type, Callable[..., str]] = {
             Input: self._print_input,
             Const: self._print_const,
@@ -89,14 +93,53 @@ class Printer:
     def uniform_declarations(self, count: int) -> tuple[str, ...]:
         return (f"uniform vec4 {self.uniform_array()}[{count}];",)
 
-    def prelude(self) -> tuple[str, ...]:
-        return ()
+    # Full precision, for the normalization and the output scale around a medium body.
+    def full_type(self, node_width: int) -> str:
+        return "float" if node_width == 1 else f"vec{node_width}"
 
-    def input_name(self) -> str:
-        return "n"
+    def full_literal(self, value: float) -> str:
+        return float_literal(value)
+
+    def full_vector(self, values: tuple[float, ...]) -> str:
+        return f"{self.full_type(len(values))}({', '.join(self.full_literal(v) for v in values)})"
+
+    def rsqrt(self, argument: str) -> str:
+        return f"inversesqrt({argument})"
+
+    def select(self, fallback: str, value: str, condition: str) -> str:
+        return f"mix({fallback}, {value}, bvec3({condition}))"
+
+    def medium_entry(self, source: str) -> str:
+        """The statement that converts the full-precision normal to the medium body's `m`."""
+        return f"{self.type_name(3)} m = {source};"
 
     def result_wrap(self) -> tuple[str, str]:
+        """Converts a medium body's sum back to full precision, where a language needs that."""
         return "", ""
+
+    def prelude(self, function: Function) -> tuple[str, ...]:
+        lines: list[str] = []
+        source = "n"
+        if function.normalize:
+            lines.append(f"{self.full_type(1)} len2 = dot(n, n);")
+            lines.append(f"{self.full_type(3)} u = n * {self.rsqrt('len2')};")
+            source = "u"
+        if self.medium:
+            lines.append(self.medium_entry(source))
+        return tuple(lines)
+
+    def input_name(self, function: Function) -> str:
+        return "m" if self.medium else ("u" if function.normalize else "n")
+
+    def finish(self, function: Function) -> tuple[str, str]:
+        """(declaration of the full-precision result, the returned expression), or ("", "")."""
+        if not function.normalize and function.output_scale == 1.0:
+            return "", ""
+        value = "result" if function.output_scale == 1.0 else f"result * {self.full_literal(function.output_scale)}"
+        if function.normalize:
+            condition = f"len2 > {self.full_literal(SHORTEST_SQUARED)}"
+            value = self.select(self.full_vector(function.fallback), value, condition)
+        return f"{self.full_type(3)} result", value
 
     def wrapper(self, function: Function) -> tuple[str, ...]:
         return ()
@@ -112,7 +155,7 @@ class Printer:
         return self._dispatch[type(node)](node, context)
 
     def _print_input(self, node: Input, context: int = 0) -> str:
-        return f"{self.input_name()}.{'xyz'[node.component]}"
+        return f"{self._input}.{'xyz'[node.component]}"
 
     def _print_const(self, node: Const, context: int = 0) -> str:
         if len(node.values) == 1:
@@ -146,6 +189,7 @@ class Printer:
         return f"({text})" if precedence < context else text
 
     def print_function(self, function: Function) -> PrintedFunction:
+        self._input = self.input_name(function)
         return_type, parameters = self.signature(function)
         locals_ = tuple(
             f"{self.type_name(width(let.value))} {let.name} = {self.expression(let.value)};" for let in function.lets
@@ -160,14 +204,17 @@ class Printer:
         printed = tuple(("+" if k else "", self.expression(t, 1 if k == 0 else 2)) for k, t in enumerate(terms))
         declarations = self.uniform_declarations(len(function.uniforms)) if function.uniforms else ()
         result_open, result_close = self.result_wrap()
+        result_declaration, final_result = self.finish(function)
         return PrintedFunction(
             return_type,
             parameters,
             declarations,
-            self.prelude(),
+            self.prelude(function),
             locals_,
             printed,
             result_open,
             result_close,
             self.wrapper(function),
+            result_declaration,
+            final_result,
         )

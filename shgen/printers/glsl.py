@@ -18,12 +18,6 @@ class GLSLPrinter(Printer):
     def type_name(self, node_width: int) -> str:
         return self._qualifier() + super().type_name(node_width)
 
-    def prelude(self) -> tuple[str, ...]:
-        return (f"{self.type_name(3)} m = n;",) if self.medium else ()
-
-    def input_name(self) -> str:
-        return "m" if self.medium else "n"
-
     def uniform_declarations(self, count: int) -> tuple[str, ...]:
         return (f"uniform {self.type_name(4)} {self.uniform_array()}[{count}];",)
 
@@ -39,3 +33,9 @@ class GLSLESPrinter(GLSLPrinter):
 
     def signature(self, function: Function) -> tuple[str, str]:
         return "highp vec3", "highp vec3 n"
+
+    def full_type(self, node_width: int) -> str:
+        return "highp " + super().full_type(node_width)
+
+    def full_vector(self, values: tuple[float, ...]) -> str:
+        return f"vec{len(values)}({', '.join(self.full_literal(v) for v in values)})"

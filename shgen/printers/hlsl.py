@@ -29,11 +29,17 @@ class HLSLPrinter(Printer):
         text = self.literal(value)
         return f"min16float({text})" if self.medium else text
 
-    def prelude(self) -> tuple[str, ...]:
-        return ("min16float3 m = (min16float3)n;",) if self.medium else ()
+    def full_type(self, node_width: int) -> str:
+        return "float" if node_width == 1 else f"float{node_width}"
 
-    def input_name(self) -> str:
-        return "m" if self.medium else "n"
+    def rsqrt(self, argument: str) -> str:
+        return f"rsqrt({argument})"
+
+    def select(self, fallback: str, value: str, condition: str) -> str:
+        return f"({condition}) ? {value} : {fallback}"
+
+    def medium_entry(self, source: str) -> str:
+        return f"min16float3 m = (min16float3){source};"
 
     def uniform_element(self, index: int) -> str:
         element = f"{self.uniform_array()}[{index}]"

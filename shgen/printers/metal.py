@@ -34,11 +34,20 @@ class MetalPrinter(Printer):
             return "float3", f"float3 n, constant {self._struct()}& constants"
         return "float3", "float3 n"
 
-    def prelude(self) -> tuple[str, ...]:
-        return ("half3 m = half3(n);",) if self.medium else ()
+    def full_type(self, node_width: int) -> str:
+        return "float" if node_width == 1 else f"float{node_width}"
 
-    def input_name(self) -> str:
-        return "m" if self.medium else "n"
+    def full_literal(self, value: float) -> str:
+        return float_literal(value) + "f"
+
+    def rsqrt(self, argument: str) -> str:
+        return f"rsqrt({argument})"
+
+    def select(self, fallback: str, value: str, condition: str) -> str:
+        return f"select({fallback}, {value}, {condition})"
+
+    def medium_entry(self, source: str) -> str:
+        return f"half3 m = half3({source});"
 
     def uniform_element(self, index: int) -> str:
         element = f"constants.packed[{index}]"

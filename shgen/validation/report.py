@@ -11,6 +11,7 @@ from typing import TextIO
 
 import numpy as np
 
+from shgen.diagnostics import silenced
 from shgen.errors import ShgenError
 from shgen.expr import interpret
 from shgen.generate import REGENERATE_PREFIX, build, prepared_reference
@@ -41,6 +42,7 @@ class SnippetRecipe:
     precision: str
     prune: float
     window: str
+    normalize: bool
     constants: Path | None
     inputs: tuple[Path, ...]
     image_options: ImageOptions
@@ -100,9 +102,10 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
         precision=arguments.precision,
         prune=arguments.prune,
         window=arguments.window,
+        normalize=arguments.normalize,
         constants=constants,
         inputs=inputs,
-        image_options=ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite),
+        image_options=ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite, arguments.negative),
     )
 
 
@@ -137,7 +140,15 @@ def check_snippet(path: Path) -> Outcome:
     recipe = read_recipe(path, text)
     coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, recipe.image_options)
     normals = check_normals()
-    built = build(coefficients.values, recipe.quantity, recipe.form, recipe.precision, recipe.prune, recipe.window)
+    built = build(
+        coefficients.values,
+        recipe.quantity,
+        recipe.form,
+        recipe.precision,
+        recipe.prune,
+        recipe.window,
+        recipe.normalize,
+    )
     target = coefficients.values
     if recipe.window != "none":
         target = prepared_reference(coefficients.values, built.prepared)
@@ -204,6 +215,7 @@ def format_table(outcomes: list[Outcome]) -> str:
 
 
 def validate_files(paths: list[Path], stream: TextIO) -> int:
-    outcomes = [check_snippet(path) for path in paths]
+    with silenced():
+        outcomes = [check_snippet(path) for path in paths]
     stream.write(format_table(outcomes))
     return 0 if all(outcome.ok for outcome in outcomes) else 1

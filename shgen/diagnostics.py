@@ -1,0 +1,46 @@
+"""Warnings for the user: one line each on stderr, the run goes on.
+
+They are held until the command has succeeded: a run that fails prints its one error line and
+nothing else.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+_pending: list[str] = []
+_silenced = 0
+
+
+def warn(message: str) -> None:
+    if not _silenced:
+        _pending.append(f"shgen: warning: {' '.join(message.split())}")
+
+
+def note(message: str) -> None:
+    """Information the user asked for (what --max-error chose), held like a warning."""
+    _pending.append(f"shgen: {' '.join(message.split())}")
+
+
+def flush() -> None:
+    """Print the warnings held so far (after success)."""
+    for line in _pending:
+        print(line, file=sys.stderr)
+    _pending.clear()
+
+
+def discard() -> None:
+    _pending.clear()
+
+
+@contextmanager
+def silenced() -> Iterator[None]:
+    """For re-deriving what was already warned about (validate re-reads the inputs)."""
+    global _silenced
+    _silenced += 1
+    try:
+        yield
+    finally:
+        _silenced -= 1
