@@ -149,7 +149,7 @@ def interpret(
     normals: np.ndarray,
     dtype: type = np.float64,
     uniforms: np.ndarray | None = None,
-    observe: Callable[[np.ndarray], None] | None = None,
+    observe: Callable[[Node, np.ndarray], None] | None = None,
 ) -> np.ndarray:
     """Evaluate at (K, 3) normals, rounding to dtype after every operation: (K, 3).
 
@@ -173,7 +173,7 @@ def interpret(
     def value(node: Node) -> np.ndarray:
         computed = compute(node)
         if observe is not None:
-            observe(computed)
+            observe(node, computed)
         return computed
 
     def compute(node: Node) -> np.ndarray:

@@ -95,6 +95,8 @@ def assemble_faces(faces: list[np.ndarray], names: list[str]) -> CubeMap:
     for face, name in zip(faces, names, strict=True):
         if face.shape[0] != face.shape[1]:
             raise ShgenError(f"{name}: a cube face must be square, this one is {face.shape[1]}x{face.shape[0]}")
+    if any(face.size == 0 for face in faces):
+        raise ShgenError("a cube face has no texels (0x0)")
     sizes = {face.shape[0] for face in faces}
     if len(sizes) != 1:
         listing = ", ".join(f"{FACE_NAMES[k]} {f.shape[0]}" for k, f in enumerate(faces))

@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from shgen.errors import ShgenError
-from shgen.expr import Function, interpret
+from shgen.expr import Function, Input, Node, interpret
 from shgen.validation.normals import check_normals
 
 HALF_LIMIT = 16384.0
@@ -24,10 +24,13 @@ FLOAT_LOW, FLOAT_HIGH = 2.0**-100, 2.0**100
 
 
 def largest_value(function: Function) -> float:
-    """max |value| of every literal, constant and intermediate over many unit normals (float64)."""
+    """max |value| of every literal, constant and intermediate over many unit normals (float64);
+    the result itself counts too, since a medium body computes it before the scale."""
     largest = [0.0]
 
-    def observe(value: np.ndarray) -> None:
+    def observe(node: Node, value: np.ndarray) -> None:
+        if isinstance(node, Input):
+            return  # the normal's components: within [-1, 1] whatever the map
         finite = np.abs(value[np.isfinite(value)])
         if finite.size:
             largest[0] = max(largest[0], float(finite.max()))

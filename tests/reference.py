@@ -63,3 +63,22 @@ def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float,
             coverage += d @ centre >= cos_radius
     coverage /= supersample**2
     return np.repeat((radiance * coverage)[:, :, None], 3, axis=2).astype(np.float32)
+
+
+def single_basis_function(l: int, m: int, directions: np.ndarray) -> np.ndarray:
+    """Y_lm alone, by the recurrence for this m only: O(l) work per direction."""
+    from shgen.basis import SQRT2, recurrence_constants, sectoral_constant
+
+    x, y, z = directions[..., 0], directions[..., 1], directions[..., 2]
+    k = abs(m)
+    previous, current = np.zeros_like(z), np.full_like(z, sectoral_constant(k))
+    for degree in range(k + 1, l + 1):
+        if degree == k + 1:
+            previous, current = current, np.sqrt(2 * k + 3) * z * current
+        else:
+            a, b = recurrence_constants(degree, k)
+            previous, current = current, a * (z * current - b * previous)
+    power = (x + 1j * y) ** k
+    if m == 0:
+        return current
+    return SQRT2 * current * (power.real if m > 0 else power.imag)
