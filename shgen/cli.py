@@ -14,7 +14,7 @@ from shgen.atomic import write_all_atomic, write_text_atomic
 from shgen.coefficients import CoefficientSet, coefficient_file_text
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.generate import EmitRequest, build, constants_text, negativity_warning, snippet_text
+from shgen.generate import EmitRequest, build_with, constants_text, negativity_warning, snippet_text
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, MAX_ERROR, TRADEOFF_OPTIONS, Option
 
@@ -63,7 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def image_options(arguments: argparse.Namespace) -> ImageOptions:
-    return ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite, arguments.negative)
+    return ImageOptions.from_arguments(vars(arguments))
 
 
 def resolved_emit_options(arguments: argparse.Namespace, coefficients: CoefficientSet) -> dict[str, object]:
@@ -160,15 +160,7 @@ def run_emit(arguments: argparse.Namespace) -> int:
         tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients), chosen_by
     )
     options = request.options
-    built = build(
-        coefficients.values,
-        str(options["quantity"]),
-        str(options["form"]),
-        str(options["precision"]),
-        float(options["prune"]),  # type: ignore[arg-type]
-        str(options["window"]),
-        bool(options["normalize"]),
-    )
+    built = build_with(coefficients.values, options)
     warning = negativity_warning(built.prepared, str(options["quantity"]))
     if warning:
         warn(warning)

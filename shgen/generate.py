@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import math
 import shlex
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -86,6 +87,19 @@ def build(
         reference = evaluate(prepared_reference(coefficients, prepared), normals, quantity)
     scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
     return Built(prepared, function, float(np.abs(emitted - reference).max() / scale))
+
+
+def build_with(coefficients: np.ndarray, options: Mapping[str, object]) -> Built:
+    """build() with its settings read from a snippet's options (by option name)."""
+    return build(
+        coefficients,
+        str(options["quantity"]),
+        str(options["form"]),
+        str(options["precision"]),
+        float(options["prune"]),  # type: ignore[arg-type]
+        str(options["window"]),
+        bool(options["normalize"]),
+    )
 
 
 def make_function(prepared: Prepared, form: str, precision: str, normalize: bool = False) -> Function:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -23,6 +24,10 @@ class ImageOptions:
     colorspace: str = "auto"
     nonfinite: str = "error"
     negative: str = "keep"
+
+    @classmethod
+    def from_arguments(cls, options: Mapping[str, object]) -> ImageOptions:
+        return cls(*(str(options[name]) for name in ("layout", "colorspace", "nonfinite", "negative")))
 
     def checked(self, pixels: np.ndarray, where: str) -> np.ndarray:
         return handle_negative(handle_nonfinite(pixels, self.nonfinite, where), self.negative, where)

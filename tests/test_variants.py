@@ -28,6 +28,12 @@ def forest16() -> np.ndarray:
     return load_coefficients([str(FOREST)], 16, ImageOptions()).values
 
 
+def _emit_sky(order: int, form: str, output: Path):
+    return run_cli(
+        "emit", FOREST, "--order", order, "--form", form, "--quantity", "sky", "--lang", "glsl", "-o", output
+    )
+
+
 def _grey_file(path: Path, colour: tuple[float, float, float]) -> Path:
     grey = np.random.default_rng(4).normal(size=9)
     grey[0] = 3.0
@@ -77,23 +83,7 @@ def test_float32_gpu_agrees_with_float64_interpreter(forest16, form, order, tmp_
     prepared = prepare(forest16[: order * order], "sky")
     function = build_function(prepared, form)
     exact = interpret(function, normals)
-    assert (
-        run_cli(
-            "emit",
-            FOREST,
-            "--order",
-            order,
-            "--form",
-            form,
-            "--quantity",
-            "sky",
-            "--lang",
-            "glsl",
-            "-o",
-            tmp_path / "s.glsl",
-        ).code
-        == 0
-    )
+    assert _emit_sky(order, form, tmp_path / "s.glsl").code == 0
     constants = np.array(function.uniforms) if function.uniforms else None
     gpu = run_snippet("glsl", (tmp_path / "s.glsl").read_text(), "shSky", normals, constants)
     assert np.abs(gpu - exact).max() <= 1e-5 * np.abs(exact).max()
@@ -105,20 +95,7 @@ def test_recurrence_stays_accurate_at_order_16_where_folded_loses(forest16, tmp_
     scale = np.abs(reference).max()
     errors = {}
     for form in ("recurrence", "folded"):
-        result = run_cli(
-            "emit",
-            FOREST,
-            "--order",
-            16,
-            "--form",
-            form,
-            "--quantity",
-            "sky",
-            "--lang",
-            "glsl",
-            "-o",
-            tmp_path / f"{form}.glsl",
-        )
+        result = _emit_sky(16, form, tmp_path / f"{form}.glsl")
         gpu = run_snippet("glsl", (tmp_path / f"{form}.glsl").read_text(), "shSky", normals)
         errors[form] = np.abs(gpu - reference).max() / scale
         measured = float((tmp_path / f"{form}.glsl").read_text().split("max |error| ")[1].split()[0])

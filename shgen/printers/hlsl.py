@@ -7,33 +7,16 @@ as float4 and are converted where they are read.
 
 from __future__ import annotations
 
-from shgen.expr import Function
-from shgen.printers.base import Printer
+from shgen.printers.floatn import FloatNPrinter
 
 
-class HLSLPrinter(Printer):
+class HLSLPrinter(FloatNPrinter):
     language = "hlsl"
-
-    def _base(self) -> str:
-        return "min16float" if self.medium else "float"
-
-    def type_name(self, node_width: int) -> str:
-        return self._base() + ("" if node_width == 1 else str(node_width))
-
-    constructor = type_name
-
-    def signature(self, function: Function) -> tuple[str, str]:
-        return "float3", "float3 n"
+    medium_base = "min16float"
 
     def scalar_literal(self, value: float) -> str:
         text = self.literal(value)
         return f"min16float({text})" if self.medium else text
-
-    def full_type(self, node_width: int) -> str:
-        return "float" if node_width == 1 else f"float{node_width}"
-
-    def rsqrt(self, argument: str) -> str:
-        return f"rsqrt({argument})"
 
     def select(self, fallback: str, value: str, condition: str) -> str:
         return f"({condition}) ? {value} : {fallback}"

@@ -8,23 +8,16 @@ from __future__ import annotations
 
 from shgen.expr import Function
 from shgen.literals import float_literal
-from shgen.printers.base import Printer
+from shgen.printers.floatn import FloatNPrinter
 
 
-class MetalPrinter(Printer):
+class MetalPrinter(FloatNPrinter):
     language = "metal"
+    medium_base = "half"
 
     @property
     def literal_suffix(self) -> str:  # type: ignore[override]
         return "h" if self.medium else "f"
-
-    def _base(self) -> str:
-        return "half" if self.medium else "float"
-
-    def type_name(self, node_width: int) -> str:
-        return self._base() + ("" if node_width == 1 else str(node_width))
-
-    constructor = type_name
 
     def _struct(self) -> str:
         return f"{self.name}_Constants"
@@ -32,16 +25,10 @@ class MetalPrinter(Printer):
     def signature(self, function: Function) -> tuple[str, str]:
         if function.uniforms:
             return "float3", f"float3 n, constant {self._struct()}& constants"
-        return "float3", "float3 n"
-
-    def full_type(self, node_width: int) -> str:
-        return "float" if node_width == 1 else f"float{node_width}"
+        return super().signature(function)
 
     def full_literal(self, value: float) -> str:
         return float_literal(value) + "f"
-
-    def rsqrt(self, argument: str) -> str:
-        return f"rsqrt({argument})"
 
     def select(self, fallback: str, value: str, condition: str) -> str:
         return f"select({fallback}, {value}, {condition})"

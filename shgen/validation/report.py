@@ -14,7 +14,7 @@ import numpy as np
 from shgen.diagnostics import silenced
 from shgen.errors import ShgenError
 from shgen.expr import interpret
-from shgen.generate import REGENERATE_PREFIX, build, prepared_reference
+from shgen.generate import REGENERATE_PREFIX, build_with, prepared_reference
 from shgen.images import file_sha256
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.projection import evaluate
@@ -32,20 +32,22 @@ HALF_TOLERANCE = 2.0**-9
 
 @dataclass(frozen=True)
 class SnippetRecipe:
-    """What a snippet's banner says it was made from."""
+    """What a snippet's banner says it was made from: its emit options, by name."""
 
-    language: str
-    name: str
-    quantity: str
-    order: int
-    form: str
-    precision: str
-    prune: float
-    window: str
-    normalize: bool
-    constants: Path | None
+    options: dict[str, object]
     inputs: tuple[Path, ...]
-    image_options: ImageOptions
+    constants: Path | None
+
+    def _text(self, name: str) -> str:
+        return str(self.options[name])
+
+    language = property(lambda self: self._text("lang"))
+    name = property(lambda self: self._text("name"))
+    quantity = property(lambda self: self._text("quantity"))
+    form = property(lambda self: self._text("form"))
+    precision = property(lambda self: self._text("precision"))
+    window = property(lambda self: self._text("window"))
+    order = property(lambda self: int(self.options["order"]))  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
@@ -93,20 +95,7 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
         )
         if constants is None:
             raise ShgenError(f"{path}: its constants file {arguments.constants} was not found")
-    return SnippetRecipe(
-        language=arguments.lang,
-        name=arguments.name,
-        quantity=arguments.quantity,
-        order=arguments.order,
-        form=arguments.form,
-        precision=arguments.precision,
-        prune=arguments.prune,
-        window=arguments.window,
-        normalize=arguments.normalize,
-        constants=constants,
-        inputs=inputs,
-        image_options=ImageOptions(arguments.layout, arguments.colorspace, arguments.nonfinite, arguments.negative),
-    )
+    return SnippetRecipe(vars(arguments), inputs, constants)
 
 
 def _locate_input(snippet: Path, given: str, digest: str) -> Path:
@@ -138,17 +127,10 @@ def check_snippet(path: Path) -> Outcome:
     except (OSError, UnicodeDecodeError) as error:
         raise ShgenError(f"{path}: cannot read: {error}") from None
     recipe = read_recipe(path, text)
-    coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, recipe.image_options)
+    image_options = ImageOptions.from_arguments(recipe.options)
+    coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, image_options)
     normals = check_normals()
-    built = build(
-        coefficients.values,
-        recipe.quantity,
-        recipe.form,
-        recipe.precision,
-        recipe.prune,
-        recipe.window,
-        recipe.normalize,
-    )
+    built = build_with(coefficients.values, recipe.options)
     target = coefficients.values
     if recipe.window != "none":
         target = prepared_reference(coefficients.values, built.prepared)
