@@ -133,11 +133,11 @@ def negativity_warning(prepared: Prepared, quantity: str) -> str | None:
         return None
     low = prepared.lowest
     direction = ", ".join(f"{v:.4f}" for v in low.direction)
-    channel = "rgb"[low.channel] if prepared.channels == 3 else "all channels"
+    channel = f"channel {'rgb'[low.channel]}" if prepared.channels == 3 else "in every channel"
     hint = "; --window auto removes the ringing" if prepared.window and prepared.window.name != "auto" else ""
     return (
         f"the emitted {quantity} goes negative: minimum {low.value:.4g} ({low.value / prepared.peak:.3g} of the"
-        f" peak {prepared.peak:.4g}) at n = ({direction}), channel {channel}{hint}"
+        f" peak {prepared.peak:.4g}) at n = ({direction}), {channel}{hint}"
     )
 
 
