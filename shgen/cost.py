@@ -17,9 +17,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from shgen.expr import Const, Construct, Function, Node, Swizzle, Uniform
-from shgen.printers.glsl import GLSLPrinter
-from shgen.rendering import render
-from shgen.validation.runners import glslang_compile, harness_source
+from shgen.validation.runners import glslang_compile, plain_glsl_harness
 from shgen.validation.tools import run_tool
 
 _ADDS = {"OpFAdd", "OpFSub"}
@@ -133,11 +131,9 @@ def constant_bytes(function: Function) -> int:
 @lru_cache(maxsize=256)
 def measure_cost(function: Function, name: str = "shgen_cost") -> Cost:
     """Compile the function's GLSL with glslang, optimise with spirv-opt -O, count."""
-    printed = GLSLPrinter(name).print_function(function)
-    snippet = render("glsl/snippet.j2", banner=[], guard=f"SHGEN_{name.upper()}", name=name, function=printed)
     with tempfile.TemporaryDirectory(prefix="shgen-cost-") as temporary:
         workdir = Path(temporary)
-        spirv = glslang_compile(harness_source("glsl", snippet, name, "330"), ".frag", workdir, ["-G"])
+        spirv = glslang_compile(plain_glsl_harness(function, name), ".frag", workdir, ["-G"])
         assert spirv is not None
         optimised = workdir / "optimised.spv"
         run_tool(["spirv-opt", "-O", str(spirv), "-o", str(optimised)])

@@ -38,52 +38,72 @@ def renderer() -> str:
     return str(context().info["GL_RENDERER"])
 
 
-def run_fragment_shader(source: str, normals: np.ndarray, constants: np.ndarray | None = None) -> np.ndarray:
-    """Draw one fragment per normal (read from a float texture), read RGB back from float32.
+class _Pass:
+    """One full-screen draw: a fragment per normal, the normals in a float texture, the result
+    in a float32 framebuffer. Every GL object is released on exit."""
 
-    `constants` are the packed form's vec4s: they go to the one vec4-array uniform, or to the
-    one uniform block a cross-compiler made of an HLSL cbuffer (std140: a vec4 each)."""
-    ctx = context()
-    count = len(normals)
-    rows = -(-count // GRID_WIDTH)
-    texels = np.zeros((rows * GRID_WIDTH, 4), dtype=np.float32)
-    texels[:count, :3] = normals
-    try:
-        program = ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=source)
-    except Exception as error:
-        raise ToolFailure(f"the GL driver rejected the shader: {' '.join(str(error).split())}") from None
-    texture = ctx.texture((GRID_WIDTH, rows), 4, texels.tobytes(), dtype="f4")
-    target = ctx.texture((GRID_WIDTH, rows), 4, dtype="f4")
-    framebuffer = ctx.framebuffer(color_attachments=[target])
-    corners = ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype=np.float32).tobytes())
-    vertex_array = ctx.vertex_array(program, [(corners, "2f", "corner")])
-    block_buffer = None
-    try:
+    def __init__(self, source: str, normals: np.ndarray, width: int, constants: np.ndarray | None) -> None:
+        self.ctx = context()
+        self.count = len(normals)
+        self.size = (width, -(-self.count // width))
+        texels = np.zeros((self.size[0] * self.size[1], 4), dtype=np.float32)
+        texels[: self.count, :3] = normals
+        try:
+            self.program = self.ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=source)
+        except Exception as error:  # moderngl raises plain Exceptions with the driver's log
+            raise ToolFailure(f"the GL driver rejected the shader: {' '.join(str(error).split())}") from None
+        self.resources: list = [self.program]  # type: ignore[type-arg]
+        self.texture = self._keep(self.ctx.texture(self.size, 4, texels.tobytes(), dtype="f4"))
+        target = self._keep(self.ctx.texture(self.size, 4, dtype="f4"))
+        self.framebuffer = self._keep(self.ctx.framebuffer(color_attachments=[target]))
+        corners = self._keep(self.ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype=np.float32).tobytes()))
+        self.vertex_array = self._keep(self.ctx.vertex_array(self.program, [(corners, "2f", "corner")]))
         if constants is not None:
-            data = np.ascontiguousarray(constants, dtype=np.float32).tobytes()
-            members = [program[name] for name in program]
-            blocks = [m for m in members if type(m).__name__ == "UniformBlock"]
-            arrays = [m for m in members if type(m).__name__ == "Uniform" and m.gl_type == _GL_FLOAT_VEC4]
-            if blocks:
-                block_buffer = ctx.buffer(data)
-                block_buffer.bind_to_uniform_block(0)
-                blocks[0].binding = 0
-            elif arrays:
-                arrays[0].write(data)
-        for name in program:  # the one sampler, whatever a cross-compiler renamed it to
-            member = program[name]
+            self._upload(np.ascontiguousarray(constants, dtype=np.float32).tobytes())
+        for name in self.program:  # the one sampler, whatever a cross-compiler renamed it to
+            member = self.program[name]
             if type(member).__name__ == "Uniform" and member.gl_type == _GL_SAMPLER_2D:
                 member.value = 0
-        texture.use(location=0)
-        framebuffer.use()
-        ctx.viewport = (0, 0, GRID_WIDTH, rows)
-        vertex_array.render()
-        pixels = np.frombuffer(framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
-    finally:
-        for resource in (vertex_array, corners, framebuffer, target, texture, program, block_buffer):
-            if resource is not None:
-                resource.release()
-    return pixels.reshape(-1, 4)[:count, :3].astype(np.float64)
+
+    def _keep(self, resource):
+        self.resources.append(resource)
+        return resource
+
+    def _upload(self, data: bytes) -> None:
+        """The packed form's vec4s: to the one vec4-array uniform, or to the one uniform block a
+        cross-compiler made of an HLSL cbuffer (std140: a vec4 each)."""
+        members = [self.program[name] for name in self.program]
+        blocks = [m for m in members if type(m).__name__ == "UniformBlock"]
+        arrays = [m for m in members if type(m).__name__ == "Uniform" and m.gl_type == _GL_FLOAT_VEC4]
+        if blocks:
+            self._keep(self.ctx.buffer(data)).bind_to_uniform_block(0)
+            blocks[0].binding = 0
+        elif arrays:
+            arrays[0].write(data)
+
+    def __enter__(self) -> _Pass:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        for resource in reversed(self.resources):
+            resource.release()
+
+    def draw(self) -> None:
+        self.texture.use(location=0)
+        self.framebuffer.use()
+        self.ctx.viewport = (0, 0, *self.size)
+        self.vertex_array.render()
+
+    def read(self) -> np.ndarray:
+        pixels = np.frombuffer(self.framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
+        return pixels.reshape(-1, 4)[: self.count, :3].astype(np.float64)
+
+
+def run_fragment_shader(source: str, normals: np.ndarray, constants: np.ndarray | None = None) -> np.ndarray:
+    """Run a harness fragment shader once per normal and read its RGB back from float32."""
+    with _Pass(source, normals, GRID_WIDTH, constants) as draw:
+        draw.draw()
+        return draw.read()
 
 
 SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast", "swiftshader", "lavapipe")
@@ -93,40 +113,29 @@ def has_hardware_gpu() -> bool:
     return not any(name in renderer().lower() for name in SOFTWARE_RENDERERS)
 
 
-def time_per_normal(function, repeats: int = 20) -> float:
-    """GPU nanoseconds per normal over a 1024 x 1024 grid, timed with GL time queries."""
-    from shgen.printers.glsl import GLSLPrinter
-    from shgen.rendering import render
-    from shgen.validation.runners import harness_source
+def _median_time(source: str, normals: np.ndarray, constants: np.ndarray | None, repeats: int) -> float:
+    with _Pass(source, normals, 1024, constants) as draw:
+        draw.draw()  # warm-up: the first draw compiles and uploads
+        times = []
+        for _ in range(repeats):
+            query = draw.ctx.query(time=True)
+            with query:
+                draw.draw()
+            draw.ctx.finish()
+            times.append(query.elapsed)
+    return float(np.median(times))
 
-    name = "shgen_timed"
-    printed = GLSLPrinter(name).print_function(function)
-    snippet = render("glsl/snippet.j2", banner=[], guard="SHGEN_TIMED", name=name, function=printed)
-    ctx = context()
-    size = 1024
-    rng = np.random.default_rng(0)
-    normals = rng.normal(size=(size * size, 3)).astype(np.float32)
+
+def time_per_normal(function, repeats: int = 20) -> float:
+    """GPU nanoseconds per normal (= milliseconds per million normals) over a 1024 x 1024 grid,
+    timed with GL time queries, less the same pass with a function that returns its input."""
+    from shgen.expr import Construct, Function, Input
+    from shgen.validation.runners import plain_glsl_harness
+
+    normals = np.random.default_rng(0).normal(size=(1024 * 1024, 3)).astype(np.float32)
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-    texels = np.zeros((size * size, 4), dtype=np.float32)
-    texels[:, :3] = normals
-    program = ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=harness_source("glsl", snippet, name, "330"))
-    if function.uniforms and name + "_packed" in program:
-        program[name + "_packed"].write(np.asarray(function.uniforms, dtype=np.float32).tobytes())
-    texture = ctx.texture((size, size), 4, texels.tobytes(), dtype="f4")
-    target = ctx.texture((size, size), 4, dtype="f4")
-    framebuffer = ctx.framebuffer(color_attachments=[target])
-    corners = ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype=np.float32).tobytes())
-    vertex_array = ctx.vertex_array(program, [(corners, "2f", "corner")])
-    texture.use(location=0)
-    framebuffer.use()
-    ctx.viewport = (0, 0, size, size)
-    times = []
-    for _ in range(repeats):
-        query = ctx.query(time=True)
-        with query:
-            vertex_array.render()
-        ctx.finish()
-        times.append(query.elapsed)
-    for resource in (vertex_array, corners, framebuffer, target, texture, program):
-        resource.release()
-    return float(np.median(times)) / (size * size)
+    constants = np.asarray(function.uniforms) if function.uniforms else None
+    timed = _median_time(plain_glsl_harness(function), normals, constants, repeats)
+    baseline = Function((), Construct((Input(0), Input(1), Input(2))))
+    empty = _median_time(plain_glsl_harness(baseline), normals, None, repeats)
+    return max(timed - empty, 0.0) / len(normals)

@@ -12,6 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from shgen.expr import Function
+from shgen.printers.glsl import GLSLPrinter
 from shgen.rendering import render, template_root
 from shgen.validation import gl
 from shgen.validation.tools import run_tool
@@ -22,6 +24,14 @@ def harness_source(language: str, snippet: str, name: str, version: str) -> str:
         language, "validation/glsl_harness.j2"
     )
     return render(template, snippet=snippet, name=name, version=version)
+
+
+def plain_glsl_harness(function: Function, name: str = "shgen_function") -> str:
+    """A function printed as banner-less desktop GLSL inside the fragment harness (#version 330):
+    what cost counting and GPU timing compile."""
+    printed = GLSLPrinter(name).print_function(function)
+    snippet = render("glsl/snippet.j2", banner=[], guard=f"SHGEN_{name.upper()}", name=name, function=printed)
+    return harness_source("glsl", snippet, name, "330")
 
 
 def glslang_compile(source: str, suffix: str, workdir: Path, front_end: list[str]) -> Path | None:
