@@ -1,5 +1,6 @@
-"""shgen's command line: bake, emit and validate. Every failure the user can fix is one line
-on stderr and exit code 2; `validate` exits 1 when a snippet disagrees with its reference."""
+"""shgen's command line: bake, emit, tradeoff and validate. Every failure the user can fix is
+one line on stderr and exit code 2; `validate` exits 1 when a snippet disagrees with its
+reference."""
 
 from __future__ import annotations
 
@@ -14,12 +15,16 @@ from shgen.atomic import write_all_atomic, write_text_atomic
 from shgen.coefficients import CoefficientSet, coefficient_file_text
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.generate import EmitRequest, build_with, constants_text, negativity_warning, snippet_text
+from shgen.generate import (
+    HIGH_PRECISION_TOLERANCE,
+    EmitRequest,
+    build_with,
+    constants_text,
+    negativity_warning,
+    snippet_text,
+)
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.options import BAKE_OPTIONS, DEFAULT_NAMES, EMIT_OPTIONS, MAX_ERROR, TRADEOFF_OPTIONS, Option
-
-# A full-precision snippet should match the float64 SH sum this closely (what validate checks).
-HIGH_PRECISION_TARGET = 1e-5
 
 
 class _Parser(argparse.ArgumentParser):
@@ -164,7 +169,7 @@ def run_emit(arguments: argparse.Namespace) -> int:
     warning = negativity_warning(built.prepared, str(options["quantity"]))
     if warning:
         warn(warning)
-    if options["precision"] == "high" and built.max_error > HIGH_PRECISION_TARGET:
+    if options["precision"] == "high" and built.max_error > HIGH_PRECISION_TOLERANCE:
         warn(
             f"the {options['form']} form at order {options['order']} loses digits to"
             f" cancellation: measured max error {built.max_error:.2e} of the maximum; --form recurrence"

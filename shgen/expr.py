@@ -85,7 +85,6 @@ class Swizzle:
 
 
 Node = Input | Const | Uniform | Ref | Add | Sub | Mul | Dot | Construct | Swizzle
-BINARY = (Add, Sub, Mul)
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,7 @@ allows, collapsed to one channel times a colour."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -31,7 +31,6 @@ class Prepared:
     peak_loss: float = 0.0  # 1 - windowed peak / unwindowed peak
     lowest: Extreme | None = None  # the minimum over the sphere of what is emitted
     peak: float = 0.0
-    notes: tuple[str, ...] = field(default_factory=tuple)
 
     @property
     def goes_negative(self) -> bool:

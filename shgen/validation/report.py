@@ -14,7 +14,7 @@ import numpy as np
 from shgen.diagnostics import silenced
 from shgen.errors import ShgenError
 from shgen.expr import interpret
-from shgen.generate import REGENERATE_PREFIX, build_with, prepared_reference
+from shgen.generate import HIGH_PRECISION_TOLERANCE, REGENERATE_PREFIX, build_with, prepared_reference
 from shgen.images import file_sha256
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.projection import evaluate
@@ -26,7 +26,7 @@ from shgen.validation.tools import ToolFailure
 # stand-in with a half body) is compared with the float16 emulation of the same expression,
 # within two half-precision steps at the maximum, since its compiler may keep a product in
 # float before it rounds; every other run is compared with the float64 SH sum.
-TOLERANCE = 1e-5
+TOLERANCE = HIGH_PRECISION_TOLERANCE
 HALF_TOLERANCE = 2.0**-9
 
 
