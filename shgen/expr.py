@@ -108,6 +108,7 @@ class Function:
     normalize: bool = False
     fallback: tuple[float, float, float] = (0.0, 0.0, 0.0)
     output_scale: float = 1.0
+    output_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)  # added at full precision last
 
 
 # The smallest squared length --normalize accepts; shorter normals (and NaN) get the fallback.
@@ -207,4 +208,5 @@ def interpret(
             env[let.name] = value(let.value)
         result = value(function.result)
     result = np.broadcast_to(result, (len(n), 3)).astype(np.float64) * function.output_scale
+    result = result + np.float32(function.output_offset)
     return np.where(valid[:, None], result, np.array(function.fallback)[None, :])

@@ -106,13 +106,26 @@ def build_with(coefficients: np.ndarray, options: Mapping[str, object]) -> Built
 
 
 def make_function(prepared: Prepared, form: str, precision: str, normalize: bool = False) -> Function:
-    """The form's expression, with what surrounds the body at full precision."""
-    function = build_function(prepared, form)
+    """The form's expression, with what surrounds the body at full precision.
+
+    A medium body leaves out the band-0 term (the average, usually the largest part of the
+    result) and it is added at full precision after the body: half precision then only has to
+    carry the variation, which roughly halves its error. The packed form keeps it, as a
+    run-time constant must stay in the constants."""
+    offset = (0.0, 0.0, 0.0)
+    body = prepared
+    if precision == "medium" and form != "packed" and np.any(prepared.values[0]):
+        offset = band_zero_value(prepared)
+        values = prepared.values.copy()
+        values[0] = 0.0
+        body = replace(prepared, values=values)
+    function = build_function(body, form)
     exponent = ranges.scale_exponent(function, precision)
     if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
-        scaled = replace(prepared, values=prepared.values * 2.0**-exponent)
+        scaled = replace(body, values=body.values * 2.0**-exponent)
         function = replace(build_function(scaled, form), output_scale=2.0**exponent)
         ranges.check_range(function, precision)
+    function = replace(function, output_offset=offset)
     if normalize:
         function = replace(function, normalize=True, fallback=band_zero_value(prepared))
     return function
@@ -170,6 +183,8 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         lines.append("The normal is normalized on entry; a zero or NaN normal returns the band-0 value.")
     else:
         lines.append("n must have unit length (nothing normalizes it; --normalize would).")
+    if any(function.output_offset):
+        lines.append("The band-0 term (the average) is added at full precision after the medium body.")
     if function.output_scale != 1.0:
         lines.append(
             f"The body evaluates 2^{round(math.log2(function.output_scale))} times less, to stay inside the"

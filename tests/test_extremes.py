@@ -169,16 +169,22 @@ def _half_errors(coefficients: np.ndarray, form: str) -> tuple[float, float, flo
     return float(np.abs(half - exact).max() / peak), float(relative), ranges.largest_value(built.function)
 
 
-@pytest.mark.parametrize("form", ["folded", "packed", "recurrence"])
-@pytest.mark.parametrize("case", [*SAMPLE_MAPS, "grace x 2e4", "sun 1e6"])
-def test_half_precision_stays_in_range_and_accurate(case: str, form: str, tmp_path) -> None:
+HALF_CASES = [
+    *((name, order, form) for name in SAMPLE_MAPS for order in (3, 5, 9) for form in ("folded", "recurrence")),
+    *((name, order, "packed") for name in SAMPLE_MAPS for order in (3, 5)),
+    *((case, 3, form) for case in ("grace x 2e4", "sun 1e6") for form in ("folded", "packed", "recurrence")),
+]
+
+
+@pytest.mark.parametrize(("case", "order", "form"), HALF_CASES)
+def test_half_precision_stays_in_range_and_accurate(case: str, order: int, form: str, tmp_path) -> None:
     if case == "grace x 2e4":
         coefficients = np.array(GRACE_CATHEDRAL) * 2e4
     elif case == "sun 1e6":
         sun = write_exr(tmp_path / "sun6.exr", _sun_map(1e6, height=256))
-        coefficients = load_coefficients([str(sun)], 3, ImageOptions()).values
+        coefficients = load_coefficients([str(sun)], order, ImageOptions()).values
     else:
-        coefficients = load_coefficients([str(SAMPLES / f"{case}.exr")], 3, ImageOptions()).values
+        coefficients = load_coefficients([str(SAMPLES / f"{case}.exr")], order, ImageOptions()).values
     absolute, relative, largest = _half_errors(coefficients, form)
     assert largest <= ranges.HALF_LIMIT
     assert absolute <= 2e-3 and relative <= 0.01
@@ -195,7 +201,7 @@ def test_half_precision_scale_is_emitted_at_full_precision(tmp_path) -> None:
         assert run_cli("emit", source, "--lang", lang, "--precision", "medium", "-o", output).code == 0
         text = output.read_text()
         assert pattern in text and "scaled back at full precision" in text
-        factor = float(text.split("return result * ")[1].split(";")[0].rstrip("f"))
+        factor = float(text.split("return result * ")[1].split()[0].rstrip("f;"))
         assert factor > 1.0 and math.log2(factor).is_integer()  # exact in binary
         assert run_cli("validate", output).code == 0
 

@@ -111,7 +111,7 @@ def test_medium_precision_text_per_language(tmp_path) -> None:
     expected = {
         "glsl-es": ("highp vec3 shRadiance(highp vec3 n)", "mediump vec3 m = n;", "mediump float"),
         "hlsl": ("float3 shRadiance(float3 n)", "min16float3 m = (min16float3)n;", "(float3)("),
-        "metal": ("inline float3 shRadiance(float3 n)", "half3 m = half3(n);", "return float3("),
+        "metal": ("inline float3 shRadiance(float3 n)", "half3 m = half3(n);", "float3 result = float3("),
     }
     for lang, fragments in expected.items():
         output = tmp_path / f"m.{lang}"
@@ -122,7 +122,7 @@ def test_medium_precision_text_per_language(tmp_path) -> None:
         text = output.read_text()
         for fragment in fragments:
             assert fragment in text, (lang, fragment)
-    metal_body = (tmp_path / "m.metal").read_text().split("\n{\n", 1)[1]
+    metal_body = (tmp_path / "m.metal").read_text().split("\n{\n", 1)[1].split("float3 result")[0]  # the half part
     assert re.search(r"\d\.\d+h\b", metal_body) and not re.search(r"\d\.\d+(e-?\d+)?f\b", metal_body)
 
 

@@ -133,9 +133,12 @@ class Printer:
 
     def finish(self, function: Function) -> tuple[str, str]:
         """(declaration of the full-precision result, the returned expression), or ("", "")."""
-        if not function.normalize and function.output_scale == 1.0:
+        offset = any(function.output_offset)
+        if not function.normalize and function.output_scale == 1.0 and not offset:
             return "", ""
         value = "result" if function.output_scale == 1.0 else f"result * {self.full_literal(function.output_scale)}"
+        if offset:
+            value = f"{value} + {self.full_vector(function.output_offset)}"
         if function.normalize:
             condition = f"len2 > {self.full_literal(SHORTEST_SQUARED)}"
             value = self.select(self.full_vector(function.fallback), value, condition)
