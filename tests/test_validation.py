@@ -139,3 +139,21 @@ def test_validate_refuses_a_file_that_is_not_a_snippet(tmp_path) -> None:
     result = run_cli("validate", stranger)
     assert result.code == 2
     assert result.stderr.count("\n") == 1 and "not a shgen snippet" in result.stderr
+
+
+def test_cube_inputs_emit_and_validate(tmp_path) -> None:
+    rng = np.random.default_rng(8)
+    faces = [write_exr(tmp_path / f"face{k}.exr", rng.uniform(0.0, 3.0, (16, 16, 3))) for k in range(6)]
+    cross = np.zeros((48, 64, 3), np.float32)
+    cross[16:32] = rng.uniform(0.0, 3.0, (16, 64, 3))
+    cross[0:16, 16:32] = rng.uniform(0.0, 3.0, (16, 16, 3))
+    cross[32:48, 16:32] = rng.uniform(0.0, 3.0, (16, 16, 3))
+    crossed = write_exr(tmp_path / "cross.exr", cross)
+    for inputs, lang in (([*faces], "hlsl"), ([crossed], "metal")):
+        output = tmp_path / f"cube.{lang}"
+        result = run_cli("emit", *inputs, "--lang", lang, "--order", 4, "-o", output)
+        assert result.code == 0, result.stderr
+        text = output.read_text()
+        assert text.count("// Source: ") == len(inputs)
+        validated = run_cli("validate", output)
+        assert validated.code == 0, validated.stdout
