@@ -72,8 +72,10 @@ def _decide_encoding(spec: object, is_float: bool, colorspace: str) -> str:
 def read_image(path: Path, colorspace: str = "auto") -> Image:
     """Read one image file as linear RGB. Integer files are sRGB-decoded unless declared linear."""
     oiio = _import_oiio()
-    if not path.is_file():
+    if not path.exists():
         raise ShgenError(f"{path}: no such file")
+    if not path.is_file():
+        raise ShgenError(f"{path}: not a file")
     source = oiio.ImageInput.open(str(path))
     if source is None:
         raise ShgenError(f"{path}: cannot read image: {_first_line(oiio.geterror())}")

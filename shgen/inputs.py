@@ -91,7 +91,7 @@ def load_coefficients(paths: list[str], order: int | None, options: ImageOptions
             raise ShgenError("a coefficient file is given alone, not with other inputs")
         path = Path(paths[0])
         if not path.is_file():
-            raise ShgenError(f"{paths[0]}: no such file")
+            raise ShgenError(f"{paths[0]}: {'not a file' if path.exists() else 'no such file'}")
         stored = read_coefficient_file(path, file_sha256(path), paths[0])
         return stored if order is None else stored.truncated(order)
     if len(paths) not in (1, 6):

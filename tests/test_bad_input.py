@@ -41,6 +41,7 @@ def _cases(folder: Path) -> dict[str, tuple[list[str], tuple[str, ...]]]:
     faces = [f"face{k}.exr" for k in range(6)]
     return {
         "missing": (["missing.exr"], ("missing.exr", "no such file")),
+        "folder": ([str(folder)], ("not a file",)),
         "corrupt": (["corrupt.exr"], ("corrupt.exr",)),
         "no layout": (["odd.exr"], ("100x70", "fits no layout")),
         "face sizes": (faces, ("differ in size",)),
