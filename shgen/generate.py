@@ -194,6 +194,8 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         lines.append(
             f"Window: {prepared.window.describe()} ({options['window']}); the peak drops by {prepared.peak_loss:.3%}."
         )
+    elif options["window"] == "auto":
+        lines.append("Window: none needed (auto): the exact projection is already non-negative.")
     warning = negativity_warning(prepared, str(options["quantity"]))
     if warning:
         lines.append(f"Warning: {warning}.")
