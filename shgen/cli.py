@@ -10,11 +10,12 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from shgen import __version__, diagnostics
+from shgen import __version__, diagnostics, tradeoff
 from shgen.atomic import write_all_atomic, write_text_atomic
 from shgen.coefficients import CoefficientSet, coefficient_file_text
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
+from shgen.forms import FORMS, PRECISIONS
 from shgen.generate import (
     HIGH_PRECISION_TOLERANCE,
     EmitRequest,
@@ -88,18 +89,22 @@ def run_bake(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def load_for_measuring(
+    arguments: argparse.Namespace, highest_order: int
+) -> tuple[CoefficientSet, tradeoff.GroundTruth]:
+    """The coefficients to build variants from (a file's own order, or the image projected to
+    `highest_order`) and the ground truth to measure them against."""
+    options = image_options(arguments)
+    order = None if is_coefficient_file(arguments.inputs[0]) else highest_order
+    coefficients = load_coefficients(arguments.inputs, order, options)
+    return coefficients, tradeoff.ground_truth(arguments.inputs, options, arguments.quantity)
+
+
 def choose_variant(arguments: argparse.Namespace) -> str:
     """--max-error: measure every variant on the map, keep the cheapest that is good enough.
     Sets the order, form and precision on `arguments`; returns the banner's account of it."""
-    from shgen import tradeoff
-
-    options = image_options(arguments)
-    if is_coefficient_file(arguments.inputs[0]):
-        coefficients = load_coefficients(arguments.inputs, None, options)
-    else:
-        coefficients = load_coefficients(arguments.inputs, max(tradeoff.DEFAULT_ORDERS), options)
+    coefficients, truth = load_for_measuring(arguments, max(tradeoff.DEFAULT_ORDERS))
     orders = tuple(order for order in tradeoff.DEFAULT_ORDERS if order <= coefficients.order)
-    truth = tradeoff.ground_truth(arguments.inputs, options, arguments.quantity)
     measured = tradeoff.measure(
         coefficients, truth, arguments.quantity, orders, prune=arguments.prune, window=arguments.window
     )
@@ -122,15 +127,8 @@ def choose_variant(arguments: argparse.Namespace) -> str:
 
 
 def run_tradeoff(arguments: argparse.Namespace) -> int:
-    from shgen import tradeoff
-    from shgen.forms import FORMS, PRECISIONS
-
-    options = image_options(arguments)
     orders = arguments.orders or tradeoff.DEFAULT_ORDERS
-    coefficients = load_coefficients(
-        arguments.inputs, None if is_coefficient_file(arguments.inputs[0]) else max(orders), options
-    )
-    truth = tradeoff.ground_truth(arguments.inputs, options, arguments.quantity)
+    coefficients, truth = load_for_measuring(arguments, max(orders))
     measured = tradeoff.measure(
         coefficients,
         truth,

@@ -69,7 +69,8 @@ class EmitRequest:
 class Built:
     prepared: Prepared
     function: Function
-    max_error: float  # of the emitted evaluation against the float64 SH sum, fraction of max
+    target: np.ndarray  # the SH coefficients the snippet stands for: windowed, not pruned
+    max_error: float  # of the emitted evaluation against the float64 SH sum of `target`, fraction of max
 
 
 def build(
@@ -83,13 +84,14 @@ def build(
 ) -> Built:
     prepared = prepare(coefficients, quantity, prune, window)
     function = make_function(prepared, form, precision, normalize)
+    target = coefficients
+    if prepared.window is not None:
+        target = coefficients * per_coefficient(prepared.window.factors)[:, None]
     normals = check_normals()
-    reference = evaluate(coefficients, normals, quantity)
+    reference = evaluate(target, normals, quantity)
     emitted = interpret(function, normals, EVALUATION_TYPES[precision])
-    if prepared.window is not None and prepared.window.name != "none":
-        reference = evaluate(prepared_reference(coefficients, prepared), normals, quantity)
     scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
-    return Built(prepared, function, float(np.abs(emitted - reference).max() / scale))
+    return Built(prepared, function, target, float(np.abs(emitted - reference).max() / scale))
 
 
 def build_with(coefficients: np.ndarray, options: Mapping[str, object]) -> Built:
@@ -136,12 +138,6 @@ def band_zero_value(prepared: Prepared) -> tuple[float, float, float]:
     value = prepared.values[0] * Y00
     rgb = value * np.array(prepared.colour) if prepared.colour is not None else value
     return tuple(float(v) for v in np.broadcast_to(rgb, (3,)))  # type: ignore[return-value]
-
-
-def prepared_reference(coefficients: np.ndarray, prepared: Prepared) -> np.ndarray:
-    """The coefficients a windowed snippet stands for: windowed, not pruned."""
-    assert prepared.window is not None
-    return coefficients * per_coefficient(prepared.window.factors)[:, None]
 
 
 def negativity_warning(prepared: Prepared, quantity: str) -> str | None:

@@ -14,7 +14,7 @@ import numpy as np
 from shgen.diagnostics import silenced
 from shgen.errors import ShgenError
 from shgen.expr import interpret
-from shgen.generate import HIGH_PRECISION_TOLERANCE, REGENERATE_PREFIX, build_with, prepared_reference
+from shgen.generate import HIGH_PRECISION_TOLERANCE, REGENERATE_PREFIX, build_with
 from shgen.images import file_sha256
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.projection import evaluate
@@ -131,10 +131,7 @@ def check_snippet(path: Path) -> Outcome:
     coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, image_options)
     normals = check_normals()
     built = build_with(coefficients.values, recipe.options)
-    target = coefficients.values
-    if recipe.window != "none":
-        target = prepared_reference(coefficients.values, built.prepared)
-    reference = evaluate(target, normals, recipe.quantity)
+    reference = evaluate(built.target, normals, recipe.quantity)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
     if evaluates_in_half(recipe.language, recipe.precision):
