@@ -158,6 +158,7 @@ def run_tradeoff(arguments: argparse.Namespace) -> int:
 
 def run_emit(arguments: argparse.Namespace) -> int:
     chosen_by = choose_variant(arguments) if arguments.max_error is not None else ""
+    # Projected again at the chosen order, as the regenerate command will: the same bytes.
     coefficients = load_coefficients(arguments.inputs, arguments.order, image_options(arguments))
     request = EmitRequest(
         tuple(arguments.inputs), arguments.output, resolved_emit_options(arguments, coefficients), chosen_by

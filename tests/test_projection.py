@@ -85,3 +85,17 @@ def test_cube_irradiance_matches_brute_force() -> None:
     truth = brute_force_irradiance(cube, normals)
     high = evaluate(project(cube, 40), normals, "irradiance")
     assert np.abs(high - truth).max() < 1e-3 * truth.max()
+
+
+def test_tradeoff_ground_truth_is_the_independent_brute_force() -> None:
+    from shgen.tradeoff import brute_force_irradiance as product_brute_force
+
+    rng = np.random.default_rng(3)
+    normals = fibonacci_directions(64)
+    for environment in (
+        Equirect(rng.uniform(0, 4, (32, 64, 3)).astype(np.float32)),
+        CubeMap(tuple(rng.uniform(0, 4, (12, 12, 3)).astype(np.float32) for _ in range(6))),
+    ):
+        np.testing.assert_allclose(
+            product_brute_force(environment, normals), brute_force_irradiance(environment, normals), rtol=1e-12
+        )
