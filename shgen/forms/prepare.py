@@ -51,22 +51,23 @@ def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0, window:
     order = order_of(len(coefficients))
     scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]
     choice = choose_window(window, scaled)
-    unwindowed_peak = windows.peak(scaled)
-    scaled = scaled * per_coefficient(choice.factors)[:, None]
-    windowed_peak = windows.peak(scaled)
+    windowed_peak = unwindowed_peak = windows.peak(scaled)
+    if choice.name != "none":
+        scaled = scaled * per_coefficient(choice.factors)[:, None]
+        windowed_peak = windows.peak(scaled)
     peak_loss = 1.0 - windowed_peak / unwindowed_peak if unwindowed_peak > 0 else 0.0
     normals = check_normals()
     full = evaluate(scaled, normals, "sky")
     peak = max(float(np.abs(full).max()), np.finfo(float).tiny)
     dropped: tuple[int, ...] = ()
+    pruning_error = 0.0
     if prune > 0.0:
         contribution = np.abs(scaled).max(axis=1) * _largest_basis_values(order)
         mask = (contribution < prune * peak) & (contribution > 0.0)
         dropped = tuple(int(i) for i in np.flatnonzero(mask))
         scaled = scaled.copy()
         scaled[mask] = 0.0
-    pruned = evaluate(scaled, normals, "sky")
-    pruning_error = float(np.abs(pruned - full).max() / peak)
+        pruning_error = float(np.abs(evaluate(scaled, normals, "sky") - full).max() / peak)
     colour, values = _collapse_chroma(scaled, normals, peak, max(prune, EXACT_CHROMA))
     return Prepared(
         order,
