@@ -49,9 +49,7 @@ class MetalPrinter(FloatNPrinter):
     def wrapper(self, function: Function) -> tuple[str, ...]:
         if not function.uniforms:
             return ()
-        rows = ",\n".join(
-            "    float4(" + ", ".join(float_literal(v) + "f" for v in row) + ")" for row in function.uniforms
-        )
+        rows = ",\n".join(f"    {self.full_vector(row)}" for row in function.uniforms)
         return (
             f"constant {self._struct()} {self.name}_defaults = {{{{\n{rows}\n}}}};",
             "",
