@@ -3,5 +3,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-.venv/bin/ruff check shgen tests benchmarks docs
+.venv/bin/ruff check shgen tests benchmarks
 .venv/bin/python -m pytest -q "$@"

@@ -1,3 +1,5 @@
 """shgen: bake spherical-harmonic lighting from environment maps into shader snippets."""
 
-__version__ = "0.1.0"
+from shgen.version import __version__
+
+__all__ = ["__version__"]

@@ -1,4 +1,4 @@
-"""The real SH basis of CONVENTIONS.md by a normalized recursion (no factorials).
+"""The real SH basis of docs/conventions.md by a normalized recursion (no factorials).
 
 The recursion is written once over anything that supports +, - and * (numpy arrays for
 evaluation, polynomials for code generation), so the emitted polynomials and the numpy

@@ -9,9 +9,9 @@ from pathlib import Path
 
 import numpy as np
 
-from shgen import __version__
 from shgen.basis import MAX_ORDER
 from shgen.errors import ShgenError
+from shgen.version import __version__
 
 CONVENTIONS = (
     "shgen CONVENTIONS.md: right-handed +Y up; real orthonormal SH, no Condon-Shortley phase,"

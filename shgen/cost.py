@@ -10,15 +10,13 @@
 from __future__ import annotations
 
 import re
-import tempfile
 from collections import Counter
 from dataclasses import asdict, dataclass
 from functools import lru_cache
-from pathlib import Path
 
-from shgen.expr import Const, Construct, Function, Node, Swizzle, Uniform
-from shgen.validation.runners import glslang_compile, plain_glsl_harness
-from shgen.validation.tools import run_tool
+from shgen.expr import Const, Function, Node, children
+from shgen.languages import LANGUAGES
+from shgen.toolchain.spirv import optimised_disassembly
 
 _ADDS = {"OpFAdd", "OpFSub"}
 _MULS = {"OpFMul", "OpVectorTimesScalar"}
@@ -112,14 +110,8 @@ def constant_bytes(function: Function) -> int:
     def visit(node: Node) -> None:
         if isinstance(node, Const):
             literals.update(node.values)
-        elif isinstance(node, Construct):
-            for item in node.items:
-                visit(item)
-        elif isinstance(node, Swizzle):
-            visit(node.vector)
-        elif not isinstance(node, Uniform) and hasattr(node, "left"):
-            visit(node.left)  # type: ignore[union-attr]
-            visit(node.right)  # type: ignore[union-attr]
+        for child in children(node):
+            visit(child)
 
     for let in function.lets:
         visit(let.value)
@@ -131,13 +123,7 @@ def constant_bytes(function: Function) -> int:
 @lru_cache(maxsize=256)
 def measure_cost(function: Function, name: str = "shgen_cost") -> Cost:
     """Compile the function's GLSL with glslang, optimise with spirv-opt -O, count."""
-    with tempfile.TemporaryDirectory(prefix="shgen-cost-") as temporary:
-        workdir = Path(temporary)
-        spirv = glslang_compile(plain_glsl_harness(function, name), ".frag", workdir, ["-G"])
-        assert spirv is not None
-        optimised = workdir / "optimised.spv"
-        run_tool(["spirv-opt", "-O", str(spirv), "-o", str(optimised)])
-        disassembly = run_tool(["spirv-dis", str(optimised)]).decode()
+    disassembly = optimised_disassembly(LANGUAGES["glsl"].standalone_harness(function, name)("330"))
     counts = count_spirv(disassembly)
     return Cost(
         counts["adds"],

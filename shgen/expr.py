@@ -4,21 +4,32 @@ Printers render it (one per language) and `interpret` evaluates it op by op in n
 order the printers emit, so what is measured is what is emitted. Values are scalars (width 1)
 or vectors (width 3 or 4); a scalar combined with a vector is broadcast, as in every shading
 language.
+
+A function has a body, evaluated at its precision (high, or medium: mediump / min16float /
+half), and around it whatever must stay at full precision: normalizing the normal, the
+fallback for a normal with no direction, a power-of-two output scale and the band-0 offset.
+Those are nodes too (Convert marks each crossing between the two precisions), so the
+interpreter and the printers walk the same tree.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
 
 @dataclass(frozen=True)
 class Input:
-    """A component of the normal: 0, 1, 2 for n.x, n.y, n.z."""
+    """A component of the normal the body reads: 0, 1, 2 for x, y, z."""
 
     component: int
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """The function's argument n, a full-precision vec3."""
 
 
 @dataclass(frozen=True)
@@ -62,6 +73,13 @@ class Mul:
 
 
 @dataclass(frozen=True)
+class Sum:
+    """terms[0] + terms[1] + ..., left to right: a function's result, printed a term a line."""
+
+    terms: tuple[Node, ...]
+
+
+@dataclass(frozen=True)
 class Dot:
     """dot(left, right) of two vectors of the same width."""
 
@@ -84,40 +102,96 @@ class Swizzle:
     components: str
 
 
-Node = Input | Const | Uniform | Ref | Add | Sub | Mul | Dot | Construct | Swizzle
-
-
 @dataclass(frozen=True)
-class Let:
-    name: str
+class Rsqrt:
+    """1 / sqrt(value)."""
+
     value: Node
 
 
 @dataclass(frozen=True)
+class Greater:
+    """left > right, a scalar truth value (NaN compares false)."""
+
+    left: Node
+    right: Node
+
+
+@dataclass(frozen=True)
+class Select:
+    """value where condition holds, else fallback (componentwise on a vector)."""
+
+    condition: Greater
+    value: Node
+    fallback: Node
+
+
+@dataclass(frozen=True)
+class Convert:
+    """value taken to the body's precision (to_full False) or back to full precision."""
+
+    value: Node
+    to_full: bool
+
+
+Node = (
+    (Input | Parameter | Const | Uniform | Ref | Add | Sub | Mul | Sum | Dot | Construct | Swizzle | Rsqrt | Greater)
+    | Select
+    | Convert
+)
+
+
+@dataclass(frozen=True)
+class Let:
+    """A named temporary; `full` ones are evaluated at full precision whatever the body's."""
+
+    name: str
+    value: Node
+    full: bool = False
+
+
+@dataclass(frozen=True)
 class Function:
-    """Temporaries in order, then the RGB result; `uniforms` vec4 run-time constants."""
+    """Temporaries in order, then the RGB result; `uniforms` vec4 run-time constants.
+
+    The body reads the normal through Input nodes, from `source` (the parameter, or the
+    normalized or converted normal bound by a Let)."""
 
     lets: tuple[Let, ...]
     result: Node
     uniforms: tuple[tuple[float, float, float, float], ...] = ()
     uniform_labels: tuple[str, ...] = ()  # what each vec4's components multiply, e.g. "r: x y z 1"
     notes: tuple[str, ...] = ()  # what the arrangement relies on, for the banner
-    # Done at full precision around the body: the normal is normalized on entry (a zero or NaN
-    # normal then returns `fallback`, the band-0 value), and the result is multiplied by a
-    # power of two that keeps a half-precision body inside its range.
-    normalize: bool = False
-    fallback: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    output_scale: float = 1.0
-    output_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)  # added at full precision last
+    precision: str = "high"  # of the body
+    source: Node = Parameter()
+
+    @property
+    def medium(self) -> bool:
+        return self.precision == "medium"
 
 
 # The smallest squared length --normalize accepts; shorter normals (and NaN) get the fallback.
 SHORTEST_SQUARED = 1e-30
+LEAF_TYPES = (Input, Parameter, Const, Uniform, Ref)
+
+
+def children(node: Node) -> Iterator[Node]:
+    """The operands of a node, in evaluation order."""
+    if isinstance(node, LEAF_TYPES):
+        return
+    for item in fields(node):
+        value = getattr(node, item.name)
+        if isinstance(value, tuple):
+            yield from value
+        elif not isinstance(value, str | bool):
+            yield value
 
 
 def width(node: Node) -> int:
-    if isinstance(node, Input | Dot):
+    if isinstance(node, Input | Dot | Greater):
         return 1
+    if isinstance(node, Parameter):
+        return 3
     if isinstance(node, Const):
         return len(node.values)
     if isinstance(node, Uniform):
@@ -128,20 +202,81 @@ def width(node: Node) -> int:
         return len(node.items)
     if isinstance(node, Swizzle):
         return len(node.components)
-    return max(width(node.left), width(node.right))
+    if isinstance(node, Select):
+        return width(node.value)
+    return max(width(child) for child in children(node))
+
+
+def constant(values: object) -> Const:
+    """A literal from a number or an array of them."""
+    return Const(tuple(float(v) for v in np.atleast_1d(np.asarray(values, dtype=np.float64))))
 
 
 def sum_of(terms: list[Node]) -> Node:
-    """Left-to-right sum, which is also the order of evaluation."""
+    """Left-to-right sum of binary additions, which is also the order of evaluation."""
     total = terms[0]
     for term in terms[1:]:
         total = Add(total, term)
     return total
 
 
+def as_sum(node: Node) -> Sum:
+    """The left spine of additions of `node` as one Sum, in the same order."""
+    terms: list[Node] = []
+    while isinstance(node, Add):
+        terms.append(node.right)
+        node = node.left
+    terms.append(node)
+    return Sum(tuple(reversed(terms)))
+
+
+def with_full_precision_parts(
+    body: Function,
+    precision: str,
+    *,
+    normalize: bool = False,
+    fallback: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    scale: float = 1.0,
+    offset: tuple[float, float, float] = (0.0, 0.0, 0.0),
+) -> Function:
+    """A form's body with what runs at full precision around it.
+
+    The normal is normalized on entry (a zero or NaN normal then returns `fallback`), a medium
+    body gets its own copy of the normal, and its result is multiplied by `scale` and offset
+    by `offset` after it is taken back to full precision.
+    """
+    medium = precision == "medium"
+    entry: list[Let] = []
+    source: Node = Parameter()
+    if normalize:
+        entry.append(Let("len2", Dot(Parameter(), Parameter()), full=True))
+        entry.append(Let("u", Mul(Parameter(), Rsqrt(Ref("len2", 1))), full=True))
+        source = Ref("u", 3)
+    if medium:
+        entry.append(Let("m", Convert(source, to_full=False)))
+        source = Ref("m", 3)
+    value: Node = as_sum(body.result)
+    if medium:
+        value = Convert(value, to_full=True)
+    lets = [*entry, *body.lets]
+    if normalize or scale != 1.0 or any(offset):
+        lets.append(Let("result", value, full=True))
+        value = Ref("result", 3)
+        if scale != 1.0:
+            value = Mul(value, Const((scale,)))
+        if any(offset):
+            value = Add(value, Const(offset))
+        if normalize:
+            value = Select(Greater(Ref("len2", 1), Const((SHORTEST_SQUARED,))), value, Const(fallback))
+    return replace(body, lets=tuple(lets), result=value, precision=precision, source=source)
+
+
 def literal_value(value: float, dtype: type) -> np.ndarray:
     """A literal as the shader reads it: rounded to float32 text, then to the evaluation type."""
     return np.asarray(np.float32(value)).astype(dtype)
+
+
+_SWIZZLE_INDEX = {"x": 0, "y": 1, "z": 2, "w": 3}
 
 
 def interpret(
@@ -151,62 +286,75 @@ def interpret(
     uniforms: np.ndarray | None = None,
     observe: Callable[[Node, np.ndarray], None] | None = None,
 ) -> np.ndarray:
-    """Evaluate at (K, 3) normals, rounding to dtype after every operation: (K, 3).
+    """Evaluate at (K, 3) normals, rounding the body to dtype after every operation: (K, 3).
 
-    The normal is converted to dtype first and the result is returned as float64, which is
-    what a medium-precision body inside a full-precision signature does.
+    What runs at full precision rounds to float32 (float64 when the body does), as a medium
+    body inside a full-precision signature does; the result is returned as float64.
     """
-    n = np.asarray(normals, dtype=np.float64)
-    valid = np.ones(len(n), dtype=bool)
-    if function.normalize:  # at full precision (float32), as the printers emit it
-        full = n.astype(np.float32)
-        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-            squared = (full[:, 0] * full[:, 0] + full[:, 1] * full[:, 1]).astype(np.float32) + full[:, 2] * full[:, 2]
-            full = full * (np.float32(1.0) / np.sqrt(squared.astype(np.float32)))[:, None]
-        valid = squared > SHORTEST_SQUARED
-        n = full.astype(np.float64)
-    n = n.astype(dtype)
-    constants = np.asarray(function.uniforms if uniforms is None else uniforms, dtype=np.float32).astype(dtype)
+    count = len(normals)
+    full_dtype = np.float64 if dtype == np.float64 else np.float32
+    parameter = np.asarray(normals, dtype=np.float64).astype(full_dtype)
+    constants = np.asarray(function.uniforms if uniforms is None else uniforms, dtype=np.float32)
     env: dict[str, np.ndarray] = {}
-    swizzle_index = {"x": 0, "y": 1, "z": 2, "w": 3}
+    source: list[np.ndarray] = []
 
-    def value(node: Node) -> np.ndarray:
-        computed = compute(node)
+    def value(node: Node, kind: type) -> np.ndarray:
+        computed = compute(node, kind)
         if observe is not None:
             observe(node, computed)
         return computed
 
-    def compute(node: Node) -> np.ndarray:
+    def compute(node: Node, kind: type) -> np.ndarray:
         if isinstance(node, Input):
-            return n[:, node.component : node.component + 1]
+            return source[0][:, node.component : node.component + 1]
+        if isinstance(node, Parameter):
+            return parameter
         if isinstance(node, Const):
-            return np.array([literal_value(v, dtype) for v in node.values], dtype=dtype)[None, :]
+            return np.array([literal_value(v, kind) for v in node.values], dtype=kind)[None, :]
         if isinstance(node, Uniform):
-            return constants[node.index][None, :]
+            return constants[node.index].astype(kind)[None, :]
         if isinstance(node, Ref):
             return env[node.name]
+        if isinstance(node, Convert):
+            return value(node.value, dtype if node.to_full else full_dtype).astype(
+                full_dtype if node.to_full else dtype
+            )
         if isinstance(node, Construct):
-            return np.concatenate([np.broadcast_to(value(item), (len(n), 1)) for item in node.items], axis=1)
+            return np.concatenate([np.broadcast_to(value(item, kind), (count, 1)) for item in node.items], axis=1)
         if isinstance(node, Swizzle):
-            vector = value(node.vector)
-            return vector[:, [swizzle_index[c] for c in node.components]]
-        left, right = value(node.left), value(node.right)
+            return value(node.vector, kind)[:, [_SWIZZLE_INDEX[c] for c in node.components]]
+        if isinstance(node, Rsqrt):
+            return (kind(1.0) / np.sqrt(value(node.value, kind))).astype(kind)
+        if isinstance(node, Select):
+            condition = value(node.condition, kind)
+            return np.where(condition, value(node.value, kind), value(node.fallback, kind))
+        if isinstance(node, Sum):
+            total = value(node.terms[0], kind)
+            for term in node.terms[1:]:
+                total = (total + value(term, kind)).astype(kind)
+            return total
+        left, right = (value(child, kind) for child in children(node))
+        if isinstance(node, Greater):
+            return left > right
         if isinstance(node, Dot):
-            products = (left * right).astype(dtype)
+            products = (left * right).astype(kind)
             total = products[:, :1]
             for k in range(1, products.shape[1]):
-                total = (total + products[:, k : k + 1]).astype(dtype)
+                total = (total + products[:, k : k + 1]).astype(kind)
             return total
         if isinstance(node, Add):
-            return (left + right).astype(dtype)
+            return (left + right).astype(kind)
         if isinstance(node, Sub):
-            return (left - right).astype(dtype)
-        return (left * right).astype(dtype)
+            return (left - right).astype(kind)
+        return (left * right).astype(kind)
 
-    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+    with np.errstate(over="ignore", invalid="ignore", under="ignore", divide="ignore"):
+        if not isinstance(function.source, Ref):
+            source.append(parameter.astype(dtype))
         for let in function.lets:
-            env[let.name] = value(let.value)
-        result = value(function.result)
-    result = np.broadcast_to(result, (len(n), 3)).astype(np.float64) * function.output_scale
-    result = result + np.float32(function.output_offset)
-    return np.where(valid[:, None], result, np.array(function.fallback)[None, :])
+            env[let.name] = value(let.value, full_dtype if let.full else dtype)
+            if isinstance(function.source, Ref) and let.name == function.source.name:
+                source.append(env[let.name])
+        # A medium function's result is its full-precision part; any other's is the body's.
+        result = value(function.result, full_dtype if function.medium else dtype)
+    return np.broadcast_to(result, (count, 3)).astype(np.float64)

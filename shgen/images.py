@@ -27,7 +27,6 @@ def _is_linear_name(name: str) -> bool:
 class Image:
     """One decoded image: pixels are (rows, columns, 3) linear RGB, top row first."""
 
-    path: Path
     pixels: np.ndarray
     sha256: str
     encoding: str  # "float" (used as stored), "linear" or "srgb" (decoded from integers)
@@ -94,7 +93,7 @@ def read_image(path: Path, colorspace: str = "auto") -> Image:
     encoding = _decide_encoding(spec, is_float, colorspace)
     if encoding == "srgb":
         rgb = srgb_to_linear(rgb)
-    return Image(path=path, pixels=np.ascontiguousarray(rgb), sha256=file_sha256(path), encoding=encoding)
+    return Image(pixels=np.ascontiguousarray(rgb), sha256=file_sha256(path), encoding=encoding)
 
 
 def _to_rgb(pixels: np.ndarray, channels: int) -> np.ndarray:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -12,22 +11,46 @@ from shgen import projection
 from shgen.coefficients import CoefficientSet, SourceFile, read_coefficient_file
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.images import Image, file_sha256, handle_negative, handle_nonfinite, read_image
-from shgen.layouts import FACE_NAMES, CubeMap, EnvironmentMap, Equirect, assemble_faces, split_single_image
+from shgen.images import (
+    COLORSPACES,
+    NEGATIVE_POLICIES,
+    NONFINITE_POLICIES,
+    Image,
+    file_sha256,
+    handle_negative,
+    handle_nonfinite,
+    read_image,
+)
+from shgen.layouts import (
+    FACE_NAMES,
+    LAYOUTS,
+    CubeMap,
+    EnvironmentMap,
+    Equirect,
+    assemble_faces,
+    split_single_image,
+)
+from shgen.optionset import Option, OptionSet, option
 
 DEFAULT_ORDER = 3
 
 
 @dataclass(frozen=True)
-class ImageOptions:
-    layout: str = "auto"
-    colorspace: str = "auto"
-    nonfinite: str = "error"
-    negative: str = "keep"
+class ImageOptions(OptionSet):
+    """How the input images are read."""
 
-    @classmethod
-    def from_arguments(cls, options: Mapping[str, object]) -> ImageOptions:
-        return cls(*(str(options[name]) for name in ("layout", "colorspace", "nonfinite", "negative")))
+    layout: str = option(Option("--layout", "image layout; auto detects it from the shape", LAYOUTS, "auto"))
+    colorspace: str = option(
+        Option("--colorspace", "encoding of 8/16-bit images; HDR files are always linear", COLORSPACES, "auto")
+    )
+    nonfinite: str = option(
+        Option("--nonfinite", "what to do with NaN or infinite texels", NONFINITE_POLICIES, "error")
+    )
+    negative: str = option(
+        Option(
+            "--negative", "negative texels: keep them (with a warning) or clamp them to 0", NEGATIVE_POLICIES, "keep"
+        )
+    )
 
     def checked(self, pixels: np.ndarray, where: str) -> np.ndarray:
         return handle_negative(handle_nonfinite(pixels, self.nonfinite, where), self.negative, where)

@@ -8,7 +8,7 @@ QUANTITIES = ("radiance", "irradiance", "sky")
 
 
 def lambert_band_factor(l: int) -> float:
-    """A_l of CONVENTIONS.md: pi, 2 pi / 3, 0 for odd l > 1, and for even l >= 2
+    """A_l of docs/conventions.md: pi, 2 pi / 3, 0 for odd l > 1, and for even l >= 2
     A_l = 2 pi (-1)^(l/2 - 1) / ((l + 2)(l - 1)) * C(l, l/2) / 2^l,
     with C(l, l/2) / 2^l formed as a product of ratios so that nothing overflows at any l.
     """

@@ -1,6 +1,6 @@
 """Environment-map layouts: recognise equirect, cross and strip images and cut out cube faces.
 
-Face orientation follows CONVENTIONS.md: every face is stored top row first, as seen in the
+Face orientation follows docs/conventions.md: every face is stored top row first, as seen in the
 OpenGL cube-map face table, and the faces come in the order +X, -X, +Y, -Y, +Z, -Z.
 """
 

@@ -9,6 +9,7 @@ import numpy as np
 from shgen.basis import real_sh
 
 Monomial = tuple[int, int, int]  # exponents of x, y, z
+AXES = "xyz"
 RELIES_ON_UNIT_NORMAL = "relies on |n| = 1 (z*z is replaced by 1 - x*x - y*y)"
 
 

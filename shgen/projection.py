@@ -78,16 +78,10 @@ def project_cube(cube: CubeMap, order: int) -> np.ndarray:
 
 def orthogonality_defect(environment: EnvironmentMap, order: int) -> float:
     """max |sum over texels of Y_i Y_j dOmega - delta_ij|: the grid's aliasing at this order."""
-    if isinstance(environment, Equirect):
-        h, w = environment.pixels.shape[:2]
-        directions = sphere.equirect_directions(h, w).reshape(-1, 3)
-        weights = np.repeat(sphere.equirect_row_solid_angles(h, w), w)
-    else:
-        size = environment.size
-        directions = np.concatenate([sphere.cube_face_directions(size, f).reshape(-1, 3) for f in range(6)])
-        weights = np.tile(sphere.cube_texel_solid_angles(size).reshape(-1), 6)
-    basis = basis_matrix(order, directions)
-    gram = basis.T @ (basis * weights[:, None])
+    gram = np.zeros((order * order, order * order))
+    for directions, weights, _ in sphere.texel_blocks(environment):
+        basis = basis_matrix(order, directions)
+        gram += basis.T @ (basis * weights[:, None])
     return float(np.abs(gram - np.eye(order * order)).max())
 
 
@@ -162,7 +156,7 @@ def orthogonal_transform_matrix(order: int, transform: tuple[tuple[float, ...], 
     p = np.array(transform)
     matrix = np.zeros((order * order, order * order))
     for l in range(order):
-        e = fibonacci_directions(4 * (2 * l + 1) + 8)
+        e = sphere.fibonacci_directions(4 * (2 * l + 1) + 8)
         band = slice(l * l, (l + 1) * (l + 1))
         plain = basis_matrix(l + 1, e)[:, band]
         moved = basis_matrix(l + 1, e @ p.T)[:, band]
@@ -174,12 +168,3 @@ def orthogonal_transform_matrix(order: int, transform: tuple[tuple[float, ...], 
 
 
 _SWAP_Y_Z = ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 1.0, 0.0))
-
-
-def fibonacci_directions(count: int) -> np.ndarray:
-    """Nearly uniform unit directions on the sphere (the golden-angle spiral)."""
-    k = np.arange(count) + 0.5
-    z = 1.0 - 2.0 * k / count
-    azimuth = np.pi * (1.0 + np.sqrt(5.0)) * k
-    s = np.sqrt((1.0 - z) * (1.0 + z))
-    return np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)

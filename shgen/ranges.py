@@ -14,7 +14,7 @@ import numpy as np
 
 from shgen.errors import ShgenError
 from shgen.expr import Function, Input, Node, interpret
-from shgen.validation.normals import check_normals
+from shgen.sphere import check_normals
 
 HALF_LIMIT = 16384.0
 # Scale a medium body so that its largest value sits here: far from the limit, far above 2^-14.

@@ -12,7 +12,7 @@ import jinja2
 
 def template_root() -> Path:
     shipped = Path(str(resources.files("shgen"))) / "templates"  # inside a built wheel
-    if (shipped / "common").is_dir():
+    if (shipped / "snippet.j2").is_file():
         return shipped
     return Path(__file__).resolve().parent.parent / "templates"  # a checkout or an editable install
 
@@ -23,6 +23,8 @@ def environment() -> jinja2.Environment:
         loader=jinja2.FileSystemLoader(str(template_root())),
         undefined=jinja2.StrictUndefined,
         keep_trailing_newline=True,
+        trim_blocks=True,
+        lstrip_blocks=True,
         autoescape=False,
     )
 

@@ -1,10 +1,15 @@
-"""Texel directions and exact texel solid angles, in float64, per CONVENTIONS.md."""
+"""Sampling the sphere, in float64, per docs/conventions.md: texel directions and exact texel
+solid angles of every layout, and the nearly uniform normals every check runs on."""
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Iterator
 from functools import lru_cache
 
 import numpy as np
+
+from shgen.layouts import EnvironmentMap, Equirect
 
 
 def equirect_rows(height: int) -> tuple[np.ndarray, np.ndarray]:
@@ -99,3 +104,35 @@ def face_rectangle_solid_angles(a_edges: np.ndarray, b_edges: np.ndarray) -> np.
     p00, p01 = corner[:-1, :-1], corner[:-1, 1:]
     p10, p11 = corner[1:, :-1], corner[1:, 1:]
     return _triangle_solid_angle(p00, p01, p11) + _triangle_solid_angle(p00, p11, p10)
+
+
+def texel_blocks(environment: EnvironmentMap) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(directions (K, 3), solid angles (K,), radiance (K, 3)) of every texel, one block per
+    equirect map or cube face, so that no caller holds all six faces' directions at once."""
+    if isinstance(environment, Equirect):
+        h, w = environment.pixels.shape[:2]
+        yield (
+            equirect_directions(h, w).reshape(-1, 3),
+            np.repeat(equirect_row_solid_angles(h, w), w),
+            environment.pixels.reshape(-1, 3),
+        )
+        return
+    weights = cube_texel_solid_angles(environment.size).reshape(-1)
+    for face, pixels in enumerate(environment.faces):
+        yield cube_face_directions(environment.size, face).reshape(-1, 3), weights, pixels.reshape(-1, 3)
+
+
+def fibonacci_directions(count: int) -> np.ndarray:
+    """Nearly uniform unit directions on the sphere (the golden-angle spiral)."""
+    k = np.arange(count) + 0.5
+    z = 1.0 - 2.0 * k / count
+    azimuth = np.pi * (1.0 + np.sqrt(5.0)) * k
+    s = np.sqrt((1.0 - z) * (1.0 + z))
+    return np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)
+
+
+def check_normals(count: int = 4096) -> np.ndarray:
+    """The normals every check runs on: the axes, the cube diagonals and a Fibonacci sphere."""
+    axes = np.concatenate([np.eye(3), -np.eye(3)])
+    diagonals = np.array(list(itertools.product((-1.0, 1.0), repeat=3))) / np.sqrt(3.0)
+    return np.concatenate([axes, diagonals, fibonacci_directions(count)])

@@ -12,20 +12,16 @@ import numpy as np
 from shgen.coefficients import CoefficientSet
 from shgen.cost import Cost, measure_cost
 from shgen.errors import ShgenError
-from shgen.expr import interpret
+from shgen.expr import Construct, Function, Input, interpret
 from shgen.forms import FORMS, PRECISIONS, prepare
-from shgen.generate import EVALUATION_TYPES, make_function
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
-from shgen.layouts import CubeMap, Equirect
+from shgen.languages import LANGUAGES
+from shgen.layouts import EnvironmentMap
+from shgen.model import EVALUATION_TYPES, make_function
 from shgen.projection import evaluate
-from shgen.sphere import (
-    cube_face_directions,
-    cube_texel_solid_angles,
-    equirect_directions,
-    equirect_row_solid_angles,
-)
-from shgen.validation import gl
-from shgen.validation.normals import check_normals
+from shgen.sphere import check_normals, texel_blocks
+from shgen.table import format_table as table_lines
+from shgen.toolchain import gl
 
 DEFAULT_ORDERS = tuple(range(1, 10))
 COST_RULE = "scalar ALU ops from SPIR-V after spirv-opt -O; vecN = N, dot of vecN = N, mul + add = 1 fma"
@@ -65,31 +61,28 @@ class GroundTruth:
     description: str
 
 
-def brute_force_irradiance(environment: Equirect | CubeMap, normals: np.ndarray) -> np.ndarray:
+def brute_force_irradiance(environment: EnvironmentMap, normals: np.ndarray) -> np.ndarray:
     """E(n) = sum over texels of L * max(0, n.w) * dOmega, straight from the texels."""
-    if isinstance(environment, Equirect):
-        h, w = environment.pixels.shape[:2]
-        blocks = [
-            (
-                equirect_directions(h, w).reshape(-1, 3),
-                np.repeat(equirect_row_solid_angles(h, w), w),
-                environment.pixels.reshape(-1, 3),
-            )
-        ]
-    else:
-        size = environment.size
-        weights = cube_texel_solid_angles(size).reshape(-1)
-        blocks = [
-            (cube_face_directions(size, f).reshape(-1, 3), weights, face.reshape(-1, 3))
-            for f, face in enumerate(environment.faces)
-        ]
     total = np.zeros((len(normals), 3))
-    for directions, weights, radiance in blocks:
+    for directions, weights, radiance in texel_blocks(environment):
         weighted = radiance.astype(np.float64) * weights[:, None]
         for start in range(0, len(directions), 1 << 15):
             part = slice(start, start + (1 << 15))
             total += np.maximum(normals @ directions[part].T, 0.0) @ weighted[part]
     return total
+
+
+def time_per_normal(function: Function, repeats: int = 20) -> float:
+    """GPU nanoseconds per normal (= milliseconds per million normals) over a 1024 x 1024 grid,
+    timed with GL time queries, less the same pass with a function that returns its input."""
+    glsl = LANGUAGES["glsl"]
+    normals = np.random.default_rng(0).normal(size=(1024 * 1024, 3)).astype(np.float32)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    constants = np.asarray(function.uniforms) if function.uniforms else None
+    timed = gl.median_draw_time(glsl.standalone_harness(function)("330"), normals, constants, repeats)
+    baseline = Function((), Construct((Input(0), Input(1), Input(2))))
+    empty = gl.median_draw_time(glsl.standalone_harness(baseline)("330"), normals, None, repeats)
+    return max(timed - empty, 0.0) / len(normals)
 
 
 def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> GroundTruth:
@@ -107,6 +100,15 @@ def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> Grou
     irradiance = brute_force_irradiance(environment, normals)
     values = irradiance / math.pi if quantity == "radiance" else irradiance
     return GroundTruth(normals, values, f"brute-force integration over every texel at {len(normals)} normals")
+
+
+def load_for_measuring(
+    inputs: list[str], image: ImageOptions, quantity: str, highest_order: int
+) -> tuple[CoefficientSet, GroundTruth]:
+    """The coefficients to build variants from (a file's own order, or the image projected to
+    `highest_order`) and the ground truth to measure them against."""
+    order = None if is_coefficient_file(inputs[0]) else highest_order
+    return load_coefficients(inputs, order, image), ground_truth(inputs, image, quantity)
 
 
 def errors(result: np.ndarray, truth: np.ndarray) -> tuple[float, float, float]:
@@ -139,9 +141,9 @@ def measure(
         prepared = prepare(coefficients.values[: order * order], quantity, prune, window)
         for form in forms:
             for precision in precisions:
-                function = make_function(prepared, form, precision)
+                function = make_function(prepared, form, precision).function
                 cost = measure_cost(function)
-                timing = gl.time_per_normal(function) if gl.has_hardware_gpu() else None
+                timing = time_per_normal(function) if gl.has_hardware_gpu() else None
                 result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
                 measured.append(Measured(order, form, precision, cost, *errors(result, truth.values), timing))
     return mark_pareto(sorted(measured, key=lambda m: (m.cost.scalar_ops, m.max_error)))
@@ -205,13 +207,7 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
                 "*" if m.pareto else "",
             )
         )
-    widths = [max(len(r[k]) for r in rows) for k in range(len(header))]
-    lines = [
-        "  ".join(
-            cell.rjust(w) if k >= 3 else cell.ljust(w) for k, (cell, w) in enumerate(zip(r, widths, strict=True))
-        ).rstrip()
-        for r in rows
-    ]
+    lines = table_lines(rows, [k >= 3 for k in range(len(header))])
     gpu = "GPU time: n/a on the software renderer " + gl.renderer() if not gl.has_hardware_gpu() else ""
     notes = [
         f"errors against {truth.description}; * marks the Pareto front (cost against max error)",

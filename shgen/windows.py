@@ -13,7 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from shgen.basis import order_of
-from shgen.projection import evaluate, fibonacci_directions
+from shgen.projection import evaluate
+from shgen.sphere import fibonacci_directions
 
 WINDOWS = ("none", "hann", "lanczos", "sinc4", "auto")
 NEGATIVE = 1e-9  # of the peak: below this a function counts as going negative

@@ -96,3 +96,12 @@ def write_exr(path: Path, pixels: np.ndarray) -> Path:
 def unit_vectors(count: int, seed: int = 0) -> np.ndarray:
     v = np.random.default_rng(seed).normal(size=(count, 3))
     return v / np.linalg.norm(v, axis=1, keepdims=True)
+
+
+def run_snippet(
+    lang: str, snippet: str, name: str, normals: np.ndarray, constants: np.ndarray | None = None
+) -> np.ndarray:
+    """Compile and run a snippet with the language's own runner (glslang + GL, g++ for Metal)."""
+    from shgen.languages import LANGUAGES
+
+    return LANGUAGES[lang].run(snippet, name, normals, constants)

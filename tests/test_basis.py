@@ -1,4 +1,4 @@
-"""The SH basis against CONVENTIONS.md's table and an independent mpmath evaluation."""
+"""The SH basis against docs/conventions.md's table and an independent mpmath evaluation."""
 
 from __future__ import annotations
 
@@ -16,7 +16,7 @@ from shgen.projection import basis_matrix
 def test_bands_0_to_2_match_the_conventions_table() -> None:
     d = unit_vectors(50)
     x, y, z = d.T
-    # Exact forms of the constants that CONVENTIONS.md lists to six digits.
+    # Exact forms of the constants that docs/conventions.md lists to six digits.
     c0, c1, c2 = math.sqrt(1 / (4 * math.pi)), math.sqrt(3 / (4 * math.pi)), math.sqrt(15 / (4 * math.pi))
     expected = np.stack(
         [

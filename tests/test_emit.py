@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 from pathlib import Path
@@ -15,7 +16,7 @@ from shgen.forms import FORMS, build_function, prepare
 from shgen.literals import float_literal
 from shgen.polynomial import expand
 from shgen.projection import evaluate
-from shgen.validation.normals import check_normals
+from shgen.sphere import check_normals
 
 HANDMADE = ROOT / "tests" / "data" / "handmade.json"
 CASES = [
@@ -109,3 +110,15 @@ def test_every_form_equals_the_sh_sum(form: str, quantity: str, order: int) -> N
     # Expanded monomials lose digits to cancellation as the order grows (measured, reported).
     assert np.abs(exact - reference).max() < (1e-6 if order <= 5 or form == "recurrence" else 1e-5) * scale
     assert np.abs(interpret(function, normals, np.float32) - exact).max() < 1e-5 * scale
+
+
+@pytest.mark.parametrize("lang", ["glsl", "glsl-es", "hlsl", "metal"])
+def test_packed_constants_name_a_uniform_the_snippet_declares(workdir, cli, lang) -> None:
+    assert cli("emit", "handmade.json", "--lang", lang, "--form", "packed", "--name", "probe", "-o", "p.txt").code == 0
+    uniform = json.loads(Path("p.txt.json").read_text())["uniform"]
+    snippet = Path("p.txt").read_text()
+    container, _, member = uniform.rpartition(".")
+    if container:  # a struct member: the struct is declared and holds the array
+        assert re.search(rf"struct {container}\s*\{{\s*float4 {member}\[\d+\];", snippet), uniform
+    else:
+        assert re.search(rf"(uniform (highp )?vec4|float4) {member}\[\d+\];", snippet), uniform

@@ -10,7 +10,7 @@ from pathlib import Path
 import mpmath
 import numpy as np
 import pytest
-from conftest import SAMPLE_MAPS, SAMPLES, run_cli, unit_vectors, write_exr
+from conftest import SAMPLE_MAPS, SAMPLES, run_cli, run_snippet, unit_vectors, write_exr
 from reference import cap_map, single_basis_function
 from test_basis import _mpmath_real_sh
 
@@ -18,13 +18,12 @@ from shgen import ranges, sphere, windows
 from shgen.basis import flat_index
 from shgen.errors import ShgenError
 from shgen.expr import Const, Function, interpret
-from shgen.generate import build
 from shgen.images import read_image
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.layouts import Equirect, assemble_faces
-from shgen.projection import basis_matrix, evaluate, fibonacci_directions, project
-from shgen.validation.normals import check_normals
-from shgen.validation.runners import run_snippet
+from shgen.model import Variant, build
+from shgen.projection import basis_matrix, evaluate, project
+from shgen.sphere import check_normals, fibonacci_directions
 
 # Ramamoorthi and Hanrahan (2001), Table 1: Grace Cathedral, bands 0-2 (RGB).
 GRACE_CATHEDRAL = [
@@ -115,7 +114,7 @@ def test_auto_window_removes_the_ringing_and_reports_the_peak_loss(sun_file, tmp
     text = output.read_text()
     assert "Window: hann of width" in text and "the peak drops by" in text
     coefficients = load_coefficients([str(sun_file)], 3, ImageOptions()).values
-    built = build(coefficients, "irradiance", "folded", "high", 0.0, "auto")
+    built = build(coefficients, Variant("irradiance", "folded", "high", 0.0, "auto"))
     normals = fibonacci_directions(40000)
     emitted = interpret(built.function, normals)
     assert emitted.min() >= -1e-6 * emitted.max()
@@ -127,7 +126,7 @@ def test_auto_window_removes_the_ringing_and_reports_the_peak_loss(sun_file, tmp
 def test_auto_window_is_non_negative_at_every_order(sun_file, order: int) -> None:
     coefficients = load_coefficients([str(sun_file)], order, ImageOptions()).values
     for quantity in ("irradiance", "sky"):
-        prepared = build(coefficients, quantity, "folded", "high", 0.0, "auto").prepared
+        prepared = build(coefficients, Variant(quantity, "folded", "high", 0.0, "auto")).prepared
         assert prepared.lowest is not None and prepared.lowest.value >= -1e-6 * prepared.peak
 
 
@@ -146,7 +145,7 @@ def test_directional_light_textbook_figures(tmp_path) -> None:
     assert run_cli("emit", source, "--lang", "glsl", "--quantity", "irradiance", "-o", output).code == 0
     normals = fibonacci_directions(200000)
     exact = np.maximum(normals @ light, 0.0)
-    approximation = interpret(build(rows, "irradiance", "folded", "high", 0.0).function, normals)[:, 0]
+    approximation = interpret(build(rows, Variant("irradiance", "folded", "high", 0.0)).function, normals)[:, 0]
     error = approximation - exact
     assert np.abs(error).max() == pytest.approx(0.09375, abs=2e-4)
     assert np.sqrt(np.mean(error**2)) == pytest.approx(0.0361, abs=2e-4)
@@ -159,7 +158,7 @@ def test_directional_light_textbook_figures(tmp_path) -> None:
 
 
 def _half_errors(coefficients: np.ndarray, form: str) -> tuple[float, float, float]:
-    built = build(coefficients, "radiance", form, "medium", 0.0)
+    built = build(coefficients, Variant("radiance", form, "medium", 0.0))
     normals = check_normals(8192)
     half = interpret(built.function, normals, np.float16)
     exact = evaluate(coefficients, normals, "radiance")
@@ -275,7 +274,7 @@ def test_tiny_maps_scale_exactly(tmp_path, scale: float) -> None:
     dim = load_coefficients([str(source)], 3, ImageOptions()).values
     tolerance = 1e-6 if scale >= 1e-37 else 2e-3  # float32 subnormal texels keep fewer digits
     np.testing.assert_allclose(dim / scale, base, rtol=0, atol=tolerance * np.abs(base).max())
-    built = build(dim, "radiance", "folded", "high", 0.0)
+    built = build(dim, Variant("radiance", "folded", "high", 0.0))
     normals = check_normals(500)
     result = interpret(built.function, normals, np.float32)
     expected = evaluate(dim, normals, "radiance")

@@ -12,7 +12,8 @@ from reference import brute_force_irradiance, cap_map, cap_zonal_integrals
 from shgen import sphere
 from shgen.inputs import ImageOptions, load_environment
 from shgen.layouts import CubeMap, Equirect
-from shgen.projection import basis_matrix, evaluate, fibonacci_directions, project
+from shgen.projection import basis_matrix, evaluate, project
+from shgen.sphere import fibonacci_directions
 
 
 def test_constant_sky_has_only_band_zero_and_irradiance_pi() -> None:

@@ -13,10 +13,10 @@ from hypothesis import strategies as st
 
 from shgen import sphere
 from shgen.expr import interpret
-from shgen.generate import build
 from shgen.layouts import CubeMap
+from shgen.model import Variant, build
 from shgen.projection import project
-from shgen.validation.normals import check_normals
+from shgen.sphere import check_normals
 
 ROTATIONS = [
     np.array(m, dtype=float)
@@ -104,8 +104,8 @@ def test_a_constant_map_has_only_band_zero(value: float, size: int) -> None:
 @given(cubes(4), st.sampled_from(range(24)), st.sampled_from(["radiance", "irradiance", "sky"]))
 def test_rotated_map_function_is_the_function_at_the_rotated_normal(cube: CubeMap, which: int, quantity: str) -> None:
     rotation = ROTATIONS[which]
-    original = build(project(cube, 3), quantity, "folded", "high", 0.0).function
-    turned = build(project(rotate_cube(cube, rotation), 3), quantity, "folded", "high", 0.0).function
+    original = build(project(cube, 3), Variant(quantity, "folded", "high", 0.0)).function
+    turned = build(project(rotate_cube(cube, rotation), 3), Variant(quantity, "folded", "high", 0.0)).function
     normals = check_normals(300)
     expected = interpret(original, normals @ rotation)  # f(R^T n) for each row n
     scale = 1.0 + np.abs(expected).max()

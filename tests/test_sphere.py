@@ -1,4 +1,4 @@
-"""Texel directions and solid angles against CONVENTIONS.md and independent integration."""
+"""Texel directions and solid angles against docs/conventions.md and independent integration."""
 
 from __future__ import annotations
 

@@ -11,14 +11,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import SAMPLE_MAPS, SAMPLES, run_cli, write_exr
+from conftest import SAMPLE_MAPS, SAMPLES, run_cli, run_snippet, write_exr
 from reference import brute_force_irradiance, cap_map
 
 from shgen import sphere
 from shgen.inputs import ImageOptions, load_coefficients, load_environment
-from shgen.projection import basis_matrix, evaluate, fibonacci_directions, project
-from shgen.validation.normals import check_normals
-from shgen.validation.runners import run_snippet
+from shgen.projection import basis_matrix, evaluate, project
+from shgen.sphere import check_normals, fibonacci_directions
 
 LANGUAGES = {"glsl": ".glsl", "glsl-es": ".glsl", "hlsl": ".hlsl", "metal": ".metal"}
 TOLERANCE = 1e-5

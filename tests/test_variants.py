@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import SAMPLES, run_cli
+from conftest import SAMPLES, run_cli, run_snippet
 
 from shgen.cost import measure_cost
 from shgen.expr import interpret
@@ -17,8 +17,7 @@ from shgen.forms import FORMS, build_function, prepare
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.polynomial import expand, reduce_on_sphere
 from shgen.projection import evaluate
-from shgen.validation.normals import check_normals
-from shgen.validation.runners import run_snippet
+from shgen.sphere import check_normals
 
 FOREST = SAMPLES / "forest.exr"
 

@@ -11,16 +11,10 @@ from collections import defaultdict
 
 import numpy as np
 
-from shgen.expr import Add, Const, Function, Input, Let, Mul, Node, Ref
+from shgen.expr import Add, Const, Function, Input, Let, Mul, Node, Ref, constant
 from shgen.forms.colour import apply_colour
 from shgen.forms.prepare import Prepared
-from shgen.polynomial import RELIES_ON_UNIT_NORMAL, Monomial, expand, reduce_on_sphere
-
-_LETTERS = "xyz"
-
-
-def _constant(value: np.ndarray) -> Const:
-    return Const(tuple(float(v) for v in np.atleast_1d(value)))
+from shgen.polynomial import AXES, RELIES_ON_UNIT_NORMAL, Monomial, expand, reduce_on_sphere
 
 
 class _Horner:
@@ -31,7 +25,7 @@ class _Horner:
     def build(self, terms: dict[Monomial, np.ndarray], variable: int, prefix: str) -> Node:
         """terms only involve variables >= `variable`."""
         if variable == 3:
-            return _constant(terms[0, 0, 0])
+            return constant(terms[0, 0, 0])
         groups: dict[int, dict[Monomial, np.ndarray]] = defaultdict(dict)
         for monomial, value in terms.items():
             groups[monomial[variable]][monomial] = value
@@ -46,7 +40,7 @@ class _Horner:
     def _part(self, group: dict[Monomial, np.ndarray], variable: int, power: int, prefix: str) -> Node:
         """The coefficient polynomial of variable^power, named when it is a sum of several terms."""
         rest = {tuple(e if k != variable else 0 for k, e in enumerate(m)): v for m, v in group.items()}
-        name = prefix + _LETTERS[variable] + (str(power) if power != 1 else "")
+        name = prefix + AXES[variable] + (str(power) if power != 1 else "")
         node = self.build(rest, variable + 1, name)  # type: ignore[arg-type]
         if len(group) < 3 or variable == 2:
             return node

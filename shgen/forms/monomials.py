@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 from shgen.expr import Input, Let, Mul, Node, Ref
-from shgen.polynomial import Monomial
-
-_LETTERS = "xyz"
+from shgen.polynomial import AXES, Monomial
 
 
 def monomial_name(monomial: Monomial) -> str:
     return "".join(
-        letter + (str(power) if power > 1 else "") for letter, power in zip(_LETTERS, monomial, strict=True) if power
+        letter + (str(power) if power > 1 else "") for letter, power in zip(AXES, monomial, strict=True) if power
     )
 
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 import numpy as np
 
 from shgen.expr import (
-    Add,
     Const,
     Construct,
     Dot,
@@ -78,22 +77,20 @@ def packed_function(prepared: Prepared) -> Function:
             uniforms.append(tuple(float(value[channel]) for _, value in members))  # type: ignore[arg-type]
             labels.append(f"{'rgb'[channel] if channels == 3 else 'grey'}: " + " ".join(_label(m) for m, _ in members))
             channel_sums[channel].append(Dot(Uniform(len(uniforms) - 1), Ref(name, 4)))
-    result: Node | None = None
+    terms: list[Node] = []
     if full:
         names = ("red", "green", "blue") if channels == 3 else ("luma",)
         for name, sums in zip(names, channel_sums, strict=True):
             builder.lets.append(Let(name, sum_of(sums)))
         refs = tuple(Ref(name, 1) for name in names)
-        result = Construct(refs) if channels == 3 else refs[0]
+        terms.append(Construct(refs) if channels == 3 else refs[0])
     for monomial, value in listed[4 * full :]:
         rgb = [float(v) for v in value] + [0.0] * (3 - channels)
         uniforms.append((rgb[0], rgb[1], rgb[2], 0.0))
         labels.append(f"{'rgb' if channels == 3 else 'grey'}: {_label(monomial)}")
         column: Node = Swizzle(Uniform(len(uniforms) - 1), "xyz" if channels == 3 else "x")
-        term = Mul(column, monomial_node(monomial))
-        result = term if result is None else Add(result, term)
-    if result is None:
-        result = Const((0.0,) * 3)
+        terms.append(Mul(column, monomial_node(monomial)))
+    result = sum_of(terms) if terms else Const((0.0,) * 3)
     result = apply_colour(prepared, builder.lets, result)
     return Function(tuple(builder.lets), result, tuple(uniforms), tuple(labels), notes)
 

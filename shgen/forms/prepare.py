@@ -10,7 +10,7 @@ import numpy as np
 from shgen import windows
 from shgen.basis import order_of
 from shgen.projection import band_factors, basis_matrix, evaluate
-from shgen.validation.normals import check_normals
+from shgen.sphere import check_normals
 from shgen.windows import NEGATIVE, Extreme, WindowChoice, choose_window, per_coefficient
 
 # A rank-1 (grey times colour) fit this close to the RGB function is exact for float32.

@@ -12,15 +12,11 @@ import math
 import numpy as np
 
 from shgen.basis import SQRT2, flat_index, recurrence_constants, sectoral_constant
-from shgen.expr import Add, Const, Function, Input, Let, Mul, Node, Ref, Sub
+from shgen.expr import Add, Const, Function, Input, Let, Mul, Node, Ref, Sub, constant, sum_of
 from shgen.forms.colour import apply_colour
 from shgen.forms.prepare import Prepared
 
 X, Y, Z = Input(0), Input(1), Input(2)
-
-
-def _constant(value: np.ndarray) -> Const:
-    return Const(tuple(float(v) for v in value))
 
 
 def recurrence_function(prepared: Prepared) -> Function:
@@ -65,18 +61,13 @@ def recurrence_function(prepared: Prepared) -> Function:
             for l in range(m, top + 1):
                 coefficient = values[flat_index(l, sign * m)] * scale
                 if np.any(coefficient):
-                    sums.append(_constant(coefficient) if l == m else Mul(_constant(coefficient), ratios[l]))
+                    sums.append(constant(coefficient) if l == m else Mul(constant(coefficient), ratios[l]))
             if not sums:
                 continue
-            total = sums[0]
-            for term in sums[1:]:
-                total = Add(total, term)
+            total = sum_of(sums)
             partial = bind(f"{label}{m}", total, channels) if len(sums) > 1 else total
             terms.append(partial if m == 0 else Mul(partial, powers[m][0 if sign > 0 else 1]))
     if not terms:
         return Function((), Const((0.0, 0.0, 0.0)))
-    result = terms[0]
-    for term in terms[1:]:
-        result = Add(result, term)
-    result = apply_colour(prepared, lets, result)
+    result = apply_colour(prepared, lets, sum_of(terms))
     return Function(tuple(lets), result)

@@ -1,188 +1,205 @@
-"""The printer shared by all languages: dispatch on the node type of one expression tree."""
+"""The printer every language shares: it dispatches on the node type of one expression tree
+(as SymPy's printers do) and returns the finished function. A language differs only in its
+spellings, which are data on its subclass, and in a few declarations it overrides."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 from shgen.expr import (
-    SHORTEST_SQUARED,
     Add,
     Const,
     Construct,
+    Convert,
     Dot,
     Function,
+    Greater,
     Input,
+    Let,
     Mul,
     Node,
+    Parameter,
     Ref,
+    Rsqrt,
+    Select,
     Sub,
+    Sum,
     Swizzle,
     Uniform,
     width,
 )
 from shgen.literals import float_literal
+from shgen.polynomial import AXES
 
 _PRECEDENCE = {Add: 1, Sub: 1, Mul: 2}
 _SYMBOL = {Add: "+", Sub: "-", Mul: "*"}
 _POSTFIX = 9  # calls, constructors, names: never need parentheses
+INDENT = "    "
+CONTINUATION = "\n" + 2 * INDENT  # where each further term of a Sum starts
+FULL = "full"  # the kind of what runs at full precision; a body's kind is its precision
 
 
 @dataclass(frozen=True)
-class PrintedFunction:
-    """What a snippet template needs: declarations and statements as text, no arithmetic left."""
+class ByKind:
+    """One spelling for each kind of code: a high or a medium body, and the full-precision
+    parts around a body."""
 
-    return_type: str
-    parameters: str  # e.g. "vec3 n"
-    declarations: tuple[str, ...]  # before the function: run-time constants
-    prelude: tuple[str, ...]  # statements that set up the evaluation (precision conversion)
-    locals: tuple[str, ...]  # "type name = expression;" statements
-    result_terms: tuple[tuple[str, str], ...]  # (operator, term) of the returned sum; first op ""
-    result_open: str  # wraps the returned sum, e.g. "float3(" for a half body in Metal
-    result_close: str
-    wrapper: tuple[str, ...]  # a second function with the plain signature, where one is needed
-    result_declaration: str  # "vec3 result" when the sum is finished at full precision below
-    final_result: str  # what is returned then, e.g. "result * 256.0"
+    high: str
+    medium: str
+    full: str
+
+    @classmethod
+    def same(cls, spelling: str) -> ByKind:
+        return cls(spelling, spelling, spelling)
+
+    def __getitem__(self, kind: str) -> str:
+        return str(getattr(self, kind))
 
 
 class Printer:
-    """Subclasses name their types and constructors; everything else is shared."""
+    # Types by kind: the scalar's name and the vector's pattern; declarations also carry the
+    # kind's qualifier.
+    scalar_types = ByKind.same("float")
+    vector_types = ByKind.same("vec{}")
+    qualifiers = ByKind.same("")
+    literal_suffixes = ByKind.same("")
+    scalar_literals = ByKind.same("{}")  # how a lone literal is written
+    # Crossings between precisions; {type} is the target type, {value} the converted value.
+    to_body = "{value}"
+    to_full = "{value}"
+    rsqrt = "inversesqrt({})"
+    select = "mix({fallback}, {value}, bvec{width}({condition}))"
+    function_qualifier = ""
+    uniform_array = "{name}_packed"  # the name an engine uploads the packed vec4s to
+    uniform_elements = ByKind.same("{name}_packed[{index}]")
 
-    language = ""
-    literal_suffix = ""
-
-    def __init__(self, name: str, precision: str = "high") -> None:
+    def __init__(self, name: str) -> None:
         self.name = name
-        self.precision = precision
-        self._input = "n"
-        self._dispatch: dict[type, Callable[..., str]] = {
-            Input: self._print_input,
-            Const: self._print_const,
-            Uniform: self._print_uniform,
-            Ref: self._print_ref,
-            Add: self._print_binary,
-            Sub: self._print_binary,
-            Mul: self._print_binary,
-            Dot: self._print_dot,
-            Construct: self._print_construct,
-            Swizzle: self._print_swizzle,
-        }
+        self._function = Function((), Const((0.0,)))
+        self._kind = "high"
 
-    @property
-    def medium(self) -> bool:
-        return self.precision == "medium"
+    # Types and names.
+    def type_name(self, node_width: int, kind: str) -> str:
+        """The type without qualifier, as in a constructor."""
+        return self.scalar_types[kind] if node_width == 1 else self.vector_types[kind].format(node_width)
 
-    # Types and names: languages override these.
-    def type_name(self, node_width: int) -> str:
-        """The type of a local of this width in the function body."""
-        return "float" if node_width == 1 else f"vec{node_width}"
+    def declared_type(self, node_width: int, kind: str) -> str:
+        return self.qualifiers[kind] + self.type_name(node_width, kind)
 
-    def constructor(self, node_width: int) -> str:
-        return "float" if node_width == 1 else f"vec{node_width}"
+    def uniform_name(self) -> str:
+        return self.uniform_array.format(name=self.name)
 
-    def signature(self, function: Function) -> tuple[str, str]:
-        """(return type, parameter list)."""
-        return "vec3", "vec3 n"
+    def parameters(self, function: Function) -> str:
+        return f"{self.declared_type(3, FULL)} n"
 
-    def uniform_array(self) -> str:
-        return f"{self.name}_packed"
+    def uniform_declarations(self, count: int) -> list[str]:
+        return [f"uniform {self.declared_type(4, self._function.precision)} {self.uniform_name()}[{count}];"]
 
-    def uniform_element(self, index: int) -> str:
-        return f"{self.uniform_array()}[{index}]"
+    def wrapper(self, function: Function) -> list[str]:
+        """A second function after the first, where a language needs one."""
+        return []
 
-    def uniform_declarations(self, count: int) -> tuple[str, ...]:
-        return (f"uniform vec4 {self.uniform_array()}[{count}];",)
+    def literal(self, value: float, kind: str) -> str:
+        return float_literal(value) + self.literal_suffixes[kind]
 
-    # Full precision, for the normalization and the output scale around a medium body.
-    def full_type(self, node_width: int) -> str:
-        return "float" if node_width == 1 else f"vec{node_width}"
-
-    def full_literal(self, value: float) -> str:
-        return float_literal(value)
-
-    def full_vector(self, values: tuple[float, ...]) -> str:
-        return f"{self.full_type(len(values))}({', '.join(self.full_literal(v) for v in values)})"
-
-    def rsqrt(self, argument: str) -> str:
-        return f"inversesqrt({argument})"
-
-    def select(self, fallback: str, value: str, condition: str) -> str:
-        return f"mix({fallback}, {value}, bvec3({condition}))"
-
-    def medium_entry(self, source: str) -> str:
-        """The statement that converts the full-precision normal to the medium body's `m`."""
-        return f"{self.type_name(3)} m = {source};"
-
-    def result_wrap(self) -> tuple[str, str]:
-        """Converts a medium body's sum back to full precision, where a language needs that."""
-        return "", ""
-
-    def prelude(self, function: Function) -> tuple[str, ...]:
+    # The finished function.
+    def print_function(self, function: Function) -> str:
+        """Declarations, the function and any wrapper, as the lines of a snippet."""
+        self._function = function
         lines: list[str] = []
-        source = "n"
-        if function.normalize:
-            lines.append(f"{self.full_type(1)} len2 = dot(n, n);")
-            lines.append(f"{self.full_type(3)} u = n * {self.rsqrt('len2')};")
-            source = "u"
-        if self.medium:
-            lines.append(self.medium_entry(source))
-        return tuple(lines)
+        if function.uniforms:
+            lines += [*self.uniform_declarations(len(function.uniforms)), ""]
+        signature = f"{self.function_qualifier}{self.declared_type(3, FULL)} {self.name}({self.parameters(function)})"
+        lines += [signature, "{"]
+        lines += [INDENT + self._statement(let) for let in function.lets]
+        result_kind = FULL if function.medium else function.precision
+        lines.append(f"{INDENT}return {self._in_kind(function.result, result_kind)};")
+        lines.append("}")
+        wrapper = self.wrapper(function)
+        if wrapper:
+            lines += ["", *wrapper]
+        return "\n".join(lines) + "\n"
 
-    def input_name(self, function: Function) -> str:
-        return "m" if self.medium else ("u" if function.normalize else "n")
+    def _statement(self, let: Let) -> str:
+        kind = FULL if let.full else self._function.precision
+        value = self._in_kind(let.value, kind)
+        return f"{self.declared_type(width(let.value), kind)} {let.name} = {value};"
 
-    def finish(self, function: Function) -> tuple[str, str]:
-        """(declaration of the full-precision result, the returned expression), or ("", "")."""
-        offset = any(function.output_offset)
-        if not function.normalize and function.output_scale == 1.0 and not offset:
-            return "", ""
-        value = "result" if function.output_scale == 1.0 else f"result * {self.full_literal(function.output_scale)}"
-        if offset:
-            value = f"{value} + {self.full_vector(function.output_offset)}"
-        if function.normalize:
-            condition = f"len2 > {self.full_literal(SHORTEST_SQUARED)}"
-            value = self.select(self.full_vector(function.fallback), value, condition)
-        return f"{self.full_type(3)} result", value
+    def _in_kind(self, node: Node, kind: str, context: int = 0) -> str:
+        outer, self._kind = self._kind, kind
+        try:
+            return self.expression(node, context)
+        finally:
+            self._kind = outer
 
-    def wrapper(self, function: Function) -> tuple[str, ...]:
-        return ()
-
-    # Printing.
-    def literal(self, value: float) -> str:
-        return float_literal(value) + self.literal_suffix
-
-    def scalar_literal(self, value: float) -> str:
-        return self.literal(value)
-
+    # Dispatch on the node's type name.
     def expression(self, node: Node, context: int = 0) -> str:
-        return self._dispatch[type(node)](node, context)
+        return getattr(self, f"_print_{type(node).__name__}")(node, context)
 
-    def _print_input(self, node: Input, context: int = 0) -> str:
-        return f"{self._input}.{'xyz'[node.component]}"
+    def _print_Input(self, node: Input, context: int) -> str:
+        return f"{self.expression(self._function.source, _POSTFIX)}.{AXES[node.component]}"
 
-    def _print_const(self, node: Const, context: int = 0) -> str:
+    def _print_Parameter(self, node: Parameter, context: int) -> str:
+        return "n"
+
+    def _print_Const(self, node: Const, context: int) -> str:
         if len(node.values) == 1:
-            return self.scalar_literal(node.values[0])
-        items = ", ".join(self.literal(v) for v in node.values)
-        return f"{self.constructor(len(node.values))}({items})"
+            return self.scalar_literals[self._kind].format(self.literal(node.values[0], self._kind))
+        items = ", ".join(self.literal(v, self._kind) for v in node.values)
+        return f"{self.type_name(len(node.values), self._kind)}({items})"
 
-    def _print_uniform(self, node: Uniform, context: int = 0) -> str:
-        return self.uniform_element(node.index)
+    def _print_Uniform(self, node: Uniform, context: int) -> str:
+        return self.uniform_elements[self._kind].format(name=self.name, index=node.index)
 
-    def _print_ref(self, node: Ref, context: int = 0) -> str:
+    def _print_Ref(self, node: Ref, context: int) -> str:
         return node.name
 
-    def _print_dot(self, node: Dot, context: int = 0) -> str:
+    def _print_Dot(self, node: Dot, context: int) -> str:
         return f"dot({self.expression(node.left)}, {self.expression(node.right)})"
 
-    def _print_construct(self, node: Construct, context: int = 0) -> str:
+    def _print_Construct(self, node: Construct, context: int) -> str:
         items = ", ".join(self.expression(item) for item in node.items)
-        return f"{self.constructor(len(node.items))}({items})"
+        return f"{self.type_name(len(node.items), self._kind)}({items})"
 
-    def _print_swizzle(self, node: Swizzle, context: int = 0) -> str:
+    def _print_Swizzle(self, node: Swizzle, context: int) -> str:
         return f"{self.expression(node.vector, _POSTFIX)}.{node.components}"
 
-    def _print_binary(self, node: Add | Sub | Mul, context: int = 0) -> str:
+    def _print_Rsqrt(self, node: Rsqrt, context: int) -> str:
+        return self.rsqrt.format(self.expression(node.value))
+
+    def _print_Greater(self, node: Greater, context: int) -> str:
+        return f"{self.expression(node.left, 2)} > {self.expression(node.right, 2)}"
+
+    def _print_Select(self, node: Select, context: int) -> str:
+        return self.select.format(
+            condition=self.expression(node.condition),
+            value=self.expression(node.value),
+            fallback=self.expression(node.fallback),
+            width=width(node.value),
+        )
+
+    def _print_Convert(self, node: Convert, context: int) -> str:
+        pattern = self.to_full if node.to_full else self.to_body
+        inner = self._function.precision if node.to_full else FULL
+        target = FULL if node.to_full else self._function.precision
+        if pattern == "{value}":  # an implicit conversion: the value stands as it is
+            return self._in_kind(node.value, inner, context)
+        inner_context = 0 if "({value})" in pattern else _POSTFIX
+        value = self._in_kind(node.value, inner, inner_context)
+        return pattern.format(type=self.type_name(width(node.value), target), value=value)
+
+    def _print_Sum(self, node: Sum, context: int) -> str:
+        # The first term stands alone; a later one is parenthesized if it is a sum itself.
+        terms = [self.expression(term, 1 if k == 0 else 2) for k, term in enumerate(node.terms)]
+        return (CONTINUATION + "+ ").join(terms)
+
+    def _print_Add(self, node: Add, context: int) -> str:
+        return self._binary(node, context)
+
+    _print_Sub = _print_Add
+    _print_Mul = _print_Add
+
+    def _binary(self, node: Add | Sub | Mul, context: int) -> str:
         precedence = _PRECEDENCE[type(node)]
         # Left-associative: the right operand binds one level tighter, so the printed
         # grouping is exactly the tree's, and so is the order of evaluation.
@@ -190,34 +207,3 @@ class Printer:
         right = self.expression(node.right, precedence + 1)
         text = f"{left} {_SYMBOL[type(node)]} {right}"
         return f"({text})" if precedence < context else text
-
-    def print_function(self, function: Function) -> PrintedFunction:
-        self._input = self.input_name(function)
-        return_type, parameters = self.signature(function)
-        locals_ = tuple(
-            f"{self.type_name(width(let.value))} {let.name} = {self.expression(let.value)};" for let in function.lets
-        )
-        terms: list[Node] = []
-        node = function.result
-        while isinstance(node, Add):
-            terms.append(node.right)
-            node = node.left
-        terms.append(node)
-        terms.reverse()
-        printed = tuple(("+" if k else "", self.expression(t, 1 if k == 0 else 2)) for k, t in enumerate(terms))
-        declarations = self.uniform_declarations(len(function.uniforms)) if function.uniforms else ()
-        result_open, result_close = self.result_wrap()
-        result_declaration, final_result = self.finish(function)
-        return PrintedFunction(
-            return_type,
-            parameters,
-            declarations,
-            self.prelude(function),
-            locals_,
-            printed,
-            result_open,
-            result_close,
-            self.wrapper(function),
-            result_declaration,
-            final_result,
-        )

@@ -7,29 +7,20 @@ as float4 and are converted where they are read.
 
 from __future__ import annotations
 
-from shgen.printers.floatn import FloatNPrinter
+from shgen.printers.base import ByKind, Printer
 
 
-class HLSLPrinter(FloatNPrinter):
-    language = "hlsl"
-    medium_base = "min16float"
+class HLSLPrinter(Printer):
+    scalar_types = ByKind(high="float", medium="min16float", full="float")
+    vector_types = ByKind(high="float{}", medium="min16float{}", full="float{}")
+    scalar_literals = ByKind(high="{}", medium="min16float({})", full="{}")
+    to_body = "({type}){value}"
+    to_full = "({type})({value})"
+    rsqrt = "rsqrt({})"
+    select = "({condition}) ? {value} : {fallback}"
+    uniform_elements = ByKind(
+        high="{name}_packed[{index}]", medium="((min16float4){name}_packed[{index}])", full="{name}_packed[{index}]"
+    )
 
-    def scalar_literal(self, value: float) -> str:
-        text = self.literal(value)
-        return f"min16float({text})" if self.medium else text
-
-    def select(self, fallback: str, value: str, condition: str) -> str:
-        return f"({condition}) ? {value} : {fallback}"
-
-    def medium_entry(self, source: str) -> str:
-        return f"min16float3 m = (min16float3){source};"
-
-    def uniform_element(self, index: int) -> str:
-        element = f"{self.uniform_array()}[{index}]"
-        return f"((min16float4){element})" if self.medium else element
-
-    def uniform_declarations(self, count: int) -> tuple[str, ...]:
-        return (f"cbuffer {self.name}_constants", "{", f"    float4 {self.uniform_array()}[{count}];", "};")
-
-    def result_wrap(self) -> tuple[str, str]:
-        return ("(float3)(", ")") if self.medium else ("", "")
+    def uniform_declarations(self, count: int) -> list[str]:
+        return [f"cbuffer {self.name}_constants", "{", f"    float4 {self.uniform_name()}[{count}];", "};"]

@@ -12,6 +12,7 @@ INSTALL_HINTS = {
     "glslangValidator": "apt-get install glslang-tools",
     "spirv-cross": "apt-get install spirv-cross",
     "spirv-opt": "apt-get install spirv-tools",
+    "spirv-dis": "apt-get install spirv-tools",
     "g++": "apt-get install g++",
 }
 
@@ -27,11 +28,9 @@ def require(program: str) -> str:
     return found
 
 
-def run_tool(arguments: list[str], *, stdin: bytes | None = None, cwd: Path | None = None) -> bytes:
+def run_tool(arguments: list[str], *, stdin: bytes | None = None) -> bytes:
     """Run a tool; its output on success, ToolFailure with its own message otherwise."""
-    completed = subprocess.run(
-        [require(arguments[0]), *arguments[1:]], input=stdin, capture_output=True, cwd=cwd, check=False
-    )
+    completed = subprocess.run([require(arguments[0]), *arguments[1:]], input=stdin, capture_output=True, check=False)
     if completed.returncode != 0:
         message = (completed.stdout + completed.stderr).decode(errors="replace").strip()
         raise ToolFailure(f"{Path(arguments[0]).name} failed: {message}")

@@ -11,43 +11,38 @@ from typing import TextIO
 
 import numpy as np
 
+from shgen.commands.emit import REGENERATE_PREFIX
 from shgen.diagnostics import silenced
 from shgen.errors import ShgenError
 from shgen.expr import interpret
-from shgen.generate import HIGH_PRECISION_TOLERANCE, REGENERATE_PREFIX, build_with
 from shgen.images import file_sha256
-from shgen.inputs import ImageOptions, load_coefficients
+from shgen.inputs import load_coefficients
+from shgen.languages import LANGUAGES, Language
+from shgen.model import HIGH_PRECISION_TOLERANCE, build
+from shgen.options import EmitOptions, parse_emit_words
 from shgen.projection import evaluate
-from shgen.validation.normals import check_normals
-from shgen.validation.runners import backend_name, evaluates_in_half, run_snippet
-from shgen.validation.tools import ToolFailure
+from shgen.sphere import check_normals
+from shgen.table import format_table as table_lines
+from shgen.toolchain.tools import ToolFailure
 
 # Of the largest |value| over the sphere. A backend that really evaluates in half (the Metal
 # stand-in with a half body) is compared with the float16 emulation of the same expression,
 # within two half-precision steps at the maximum, since its compiler may keep a product in
 # float before it rounds; every other run is compared with the float64 SH sum.
-TOLERANCE = HIGH_PRECISION_TOLERANCE
 HALF_TOLERANCE = 2.0**-9
 
 
 @dataclass(frozen=True)
 class SnippetRecipe:
-    """What a snippet's banner says it was made from: its emit options, by name."""
+    """What a snippet's banner says it was made from."""
 
-    options: dict[str, object]
+    options: EmitOptions
     inputs: tuple[Path, ...]
     constants: Path | None
 
-    def _text(self, name: str) -> str:
-        return str(self.options[name])
-
-    language = property(lambda self: self._text("lang"))
-    name = property(lambda self: self._text("name"))
-    quantity = property(lambda self: self._text("quantity"))
-    form = property(lambda self: self._text("form"))
-    precision = property(lambda self: self._text("precision"))
-    window = property(lambda self: self._text("window"))
-    order = property(lambda self: int(self.options["order"]))  # type: ignore[arg-type]
+    @property
+    def language(self) -> Language:
+        return LANGUAGES[str(self.options.lang)]
 
 
 @dataclass(frozen=True)
@@ -63,7 +58,7 @@ class Outcome:
 
     @property
     def tolerance(self) -> float:
-        return HALF_TOLERANCE if self.compared_with == "float16" else TOLERANCE
+        return HALF_TOLERANCE if self.compared_with == "float16" else HIGH_PRECISION_TOLERANCE
 
     @property
     def ok(self) -> bool:
@@ -75,27 +70,23 @@ def _banner_sources(text: str) -> list[str]:
 
 
 def read_recipe(path: Path, text: str) -> SnippetRecipe:
-    from shgen.cli import build_parser
-
     line = next((line for line in text.splitlines() if line.startswith("// " + REGENERATE_PREFIX)), None)
     if line is None:
         raise ShgenError(f"{path}: not a shgen snippet (no '// {REGENERATE_PREFIX}...' line in its banner)")
     words = shlex.split(line[len("// " + REGENERATE_PREFIX) :])
     if words[:2] != ["shgen", "emit"]:
         raise ShgenError(f"{path}: the banner's regenerate line is not a 'shgen emit' command")
-    arguments = build_parser().parse_args(words[1:])
+    given_inputs, _, options = parse_emit_words(words[2:])
     hashes = _banner_sources(text)
-    if len(hashes) != len(arguments.inputs):
-        raise ShgenError(f"{path}: the banner names {len(arguments.inputs)} inputs but {len(hashes)} hashes")
-    inputs = tuple(_locate_input(path, given, digest) for given, digest in zip(arguments.inputs, hashes, strict=True))
+    if len(hashes) != len(given_inputs):
+        raise ShgenError(f"{path}: the banner names {len(given_inputs)} inputs but {len(hashes)} hashes")
+    inputs = tuple(_locate_input(path, given, digest) for given, digest in zip(given_inputs, hashes, strict=True))
     constants = None
-    if arguments.constants:
-        constants = next(
-            (c for c in (Path(arguments.constants), path.parent / arguments.constants) if c.is_file()), None
-        )
+    if options.constants:
+        constants = next((c for c in (Path(options.constants), path.parent / options.constants) if c.is_file()), None)
         if constants is None:
-            raise ShgenError(f"{path}: its constants file {arguments.constants} was not found")
-    return SnippetRecipe(vars(arguments), inputs, constants)
+            raise ShgenError(f"{path}: its constants file {options.constants} was not found")
+    return SnippetRecipe(options, inputs, constants)
 
 
 def _locate_input(snippet: Path, given: str, digest: str) -> Path:
@@ -127,19 +118,19 @@ def check_snippet(path: Path) -> Outcome:
     except (OSError, UnicodeDecodeError) as error:
         raise ShgenError(f"{path}: cannot read: {error}") from None
     recipe = read_recipe(path, text)
-    image_options = ImageOptions.from_arguments(recipe.options)
-    coefficients = load_coefficients([str(p) for p in recipe.inputs], recipe.order, image_options)
+    options, language = recipe.options, recipe.language
+    coefficients = load_coefficients([str(p) for p in recipe.inputs], options.order, options.image)
     normals = check_normals()
-    built = build_with(coefficients.values, recipe.options)
-    reference = evaluate(built.target, normals, recipe.quantity)
+    built = build(coefficients.values, options.variant)
+    reference = evaluate(built.target, normals, options.quantity)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
-    if evaluates_in_half(recipe.language, recipe.precision):
+    if language.evaluates_medium_in_half and options.precision == "medium":
         reference = interpret(built.function, normals, np.float16)
         compared_with = "float16"
-    backend = backend_name(recipe.language)
+    backend = language.backend()
     try:
-        result = run_snippet(recipe.language, text, recipe.name, normals, read_constants(recipe.constants))
+        result = language.run(text, str(options.name), normals, read_constants(recipe.constants))
     except ToolFailure as failure:
         return Outcome(path, recipe, backend, None, None, " ".join(str(failure).split())[:300])
     deviation = np.abs(result - reference) / scale
@@ -147,6 +138,25 @@ def check_snippet(path: Path) -> Outcome:
         return Outcome(path, recipe, backend, None, None, "the snippet returned NaN or infinity")
     rms = float(np.sqrt(np.mean(deviation**2)))
     return Outcome(path, recipe, backend, float(deviation.max()), rms, None, compared_with)
+
+
+def _row(outcome: Outcome) -> tuple[str, ...]:
+    options = outcome.recipe.options if outcome.recipe else None
+    described = (
+        (str(options.lang), str(options.order), options.form, options.precision, options.quantity)
+        if options
+        else ("?",) * 5
+    )
+    verdict = "ok" if outcome.ok else f"FAIL: {outcome.problem or f'deviation above {outcome.tolerance:g}'}"
+    return (
+        str(outcome.path),
+        *described,
+        outcome.backend,
+        outcome.compared_with,
+        f"{outcome.max_deviation:.2e}" if outcome.max_deviation is not None else "-",
+        f"{outcome.rms_deviation:.2e}" if outcome.rms_deviation is not None else "-",
+        verdict,
+    )
 
 
 def format_table(outcomes: list[Outcome]) -> str:
@@ -163,38 +173,17 @@ def format_table(outcomes: list[Outcome]) -> str:
         "rms dev",
         "result",
     )
-    rows = [header]
-    for outcome in outcomes:
-        recipe = outcome.recipe
-        rows.append(
-            (
-                str(outcome.path),
-                recipe.language if recipe else "?",
-                str(recipe.order) if recipe else "?",
-                recipe.form if recipe else "?",
-                recipe.precision if recipe else "?",
-                recipe.quantity if recipe else "?",
-                outcome.backend,
-                outcome.compared_with,
-                f"{outcome.max_deviation:.2e}" if outcome.max_deviation is not None else "-",
-                f"{outcome.rms_deviation:.2e}" if outcome.rms_deviation is not None else "-",
-                "ok" if outcome.ok else f"FAIL: {outcome.problem or f'deviation above {outcome.tolerance:g}'}",
-            )
-        )
-    widths = [max(len(row[k]) for row in rows) for k in range(len(header) - 1)]
-    lines = [
-        "  ".join(cell.ljust(w) for cell, w in zip(row[:-1], widths, strict=True)) + "  " + row[-1] for row in rows
-    ]
+    lines = table_lines([header, *(_row(outcome) for outcome in outcomes)])
     note = (
         f"deviations are |snippet - reference| / max |reference| over {len(check_normals())} normals;"
-        f" the reference is the float64 SH sum (tolerance {TOLERANCE:g}), or the float16 emulation of"
-        f" the emitted expression where the backend evaluates in half (tolerance {HALF_TOLERANCE:g})"
+        f" the reference is the float64 SH sum (tolerance {HIGH_PRECISION_TOLERANCE:g}), or the float16 emulation"
+        f" of the emitted expression where the backend evaluates in half (tolerance {HALF_TOLERANCE:g})"
     )
     return "\n".join([*lines, note]) + "\n"
 
 
-def validate_files(paths: list[Path], stream: TextIO) -> int:
+def run_validate(files: list[str], stream: TextIO) -> int:
     with silenced():
-        outcomes = [check_snippet(path) for path in paths]
+        outcomes = [check_snippet(Path(file)) for file in files]
     stream.write(format_table(outcomes))
     return 0 if all(outcome.ok for outcome in outcomes) else 1

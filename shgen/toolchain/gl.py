@@ -7,7 +7,7 @@ from functools import lru_cache
 import numpy as np
 
 from shgen.errors import ShgenError
-from shgen.validation.tools import ToolFailure
+from shgen.toolchain.tools import ToolFailure
 
 GRID_WIDTH = 64
 _GL_SAMPLER_2D = 0x8B5E
@@ -38,7 +38,7 @@ def renderer() -> str:
     return str(context().info["GL_RENDERER"])
 
 
-class _Pass:
+class FragmentPass:
     """One full-screen draw: a fragment per normal, the normals in a float texture, the result
     in a float32 framebuffer. Every GL object is released on exit."""
 
@@ -81,7 +81,7 @@ class _Pass:
         elif arrays:
             arrays[0].write(data)
 
-    def __enter__(self) -> _Pass:
+    def __enter__(self) -> FragmentPass:
         return self
 
     def __exit__(self, *_: object) -> None:
@@ -101,7 +101,7 @@ class _Pass:
 
 def run_fragment_shader(source: str, normals: np.ndarray, constants: np.ndarray | None = None) -> np.ndarray:
     """Run a harness fragment shader once per normal and read its RGB back from float32."""
-    with _Pass(source, normals, GRID_WIDTH, constants) as draw:
+    with FragmentPass(source, normals, GRID_WIDTH, constants) as draw:
         draw.draw()
         return draw.read()
 
@@ -113,8 +113,9 @@ def has_hardware_gpu() -> bool:
     return not any(name in renderer().lower() for name in SOFTWARE_RENDERERS)
 
 
-def _median_time(source: str, normals: np.ndarray, constants: np.ndarray | None, repeats: int) -> float:
-    with _Pass(source, normals, 1024, constants) as draw:
+def median_draw_time(source: str, normals: np.ndarray, constants: np.ndarray | None, repeats: int) -> float:
+    """Nanoseconds of one draw over the normals (GL time queries), the median of `repeats`."""
+    with FragmentPass(source, normals, 1024, constants) as draw:
         draw.draw()  # warm-up: the first draw compiles and uploads
         times = []
         for _ in range(repeats):
@@ -124,18 +125,3 @@ def _median_time(source: str, normals: np.ndarray, constants: np.ndarray | None,
             draw.ctx.finish()
             times.append(query.elapsed)
     return float(np.median(times))
-
-
-def time_per_normal(function, repeats: int = 20) -> float:
-    """GPU nanoseconds per normal (= milliseconds per million normals) over a 1024 x 1024 grid,
-    timed with GL time queries, less the same pass with a function that returns its input."""
-    from shgen.expr import Construct, Function, Input
-    from shgen.validation.runners import plain_glsl_harness
-
-    normals = np.random.default_rng(0).normal(size=(1024 * 1024, 3)).astype(np.float32)
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
-    constants = np.asarray(function.uniforms) if function.uniforms else None
-    timed = _median_time(plain_glsl_harness(function), normals, constants, repeats)
-    baseline = Function((), Construct((Input(0), Input(1), Input(2))))
-    empty = _median_time(plain_glsl_harness(baseline), normals, None, repeats)
-    return max(timed - empty, 0.0) / len(normals)

@@ -1,0 +1,43 @@
+"""`shgen tradeoff`: every variant's cost and accuracy on the user's map, as a table, JSON and
+a plot."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from shgen import tradeoff
+from shgen.atomic import write_all_atomic
+from shgen.forms import FORMS, PRECISIONS
+from shgen.options import TradeoffOptions
+
+
+def run_tradeoff(inputs: list[str], options: TradeoffOptions) -> int:
+    orders = options.orders or tradeoff.DEFAULT_ORDERS
+    coefficients, truth = tradeoff.load_for_measuring(inputs, options.image, options.quantity, max(orders))
+    measured = tradeoff.measure(
+        coefficients,
+        truth,
+        options.quantity,
+        orders,
+        options.forms or FORMS,
+        options.precisions or PRECISIONS,
+        options.prune,
+        options.window,
+    )
+    sys.stdout.write(tradeoff.format_table(measured, truth))
+    outputs = []
+    if options.json:
+        document = {
+            "inputs": list(inputs),
+            "quantity": options.quantity,
+            "ground_truth": truth.description,
+            "cost_rule": tradeoff.COST_RULE,
+            "variants": [m.as_dict() for m in measured],
+        }
+        outputs.append((Path(options.json), json.dumps(document, indent=2) + "\n"))
+    write_all_atomic(outputs)
+    if options.plot:
+        tradeoff.plot(measured, Path(options.plot), " ".join(Path(p).name for p in inputs))
+    return 0

@@ -1,0 +1,152 @@
+"""Every target language is one record: its printer, its templates, how its snippets run, and
+the names it reserves. Adding a language is one record, one printer, its harness template and
+its runner; nothing else changes."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from shgen.expr import Function
+from shgen.printers import GLSLESPrinter, GLSLPrinter, HLSLPrinter, MetalPrinter, Printer
+from shgen.rendering import render, template_root
+from shgen.toolchain import gl
+from shgen.toolchain.runners import Harness, Runner, metal_runner, run_glsl, run_glsl_es, run_hlsl
+
+# Reserved words and built-in names, from the GLSL ES 3.00 and GLSL 3.30 specifications
+# (keywords, reserved keywords, built-in types and functions), the HLSL reference (keywords,
+# types, intrinsics) and the Metal Shading Language specification (C++14 keywords, address
+# spaces, types, the functions snippets use). A function may not take any of these names.
+_GLSL_WORDS = """
+attribute const uniform varying layout centroid flat smooth noperspective break continue do for
+while switch case default if else in out inout float int void bool true false invariant discard
+return mat2 mat3 mat4 mat2x2 mat2x3 mat2x4 mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 vec2 vec3
+vec4 ivec2 ivec3 ivec4 bvec2 bvec3 bvec4 uint uvec2 uvec3 uvec4 lowp mediump highp precision
+sampler1D sampler2D sampler3D samplerCube sampler2DShadow samplerCubeShadow sampler2DArray
+sampler2DArrayShadow isampler2D isampler3D isamplerCube usampler2D usampler3D usamplerCube struct
+common partition active asm class union enum typedef template this goto inline noinline volatile
+public static extern external interface long short double half fixed unsigned superp input output
+hvec2 hvec3 hvec4 dvec2 dvec3 dvec4 fvec2 fvec3 fvec4 filter sizeof cast namespace using resource
+patch sample subroutine coherent restrict readonly writeonly
+radians degrees sin cos tan asin acos atan sinh cosh tanh asinh acosh atanh pow exp log exp2 log2
+sqrt inversesqrt abs sign floor trunc round roundEven ceil fract mod modf min max clamp mix step
+smoothstep isnan isinf floatBitsToInt floatBitsToUint intBitsToFloat uintBitsToFloat packSnorm2x16
+unpackSnorm2x16 packUnorm2x16 unpackUnorm2x16 packHalf2x16 unpackHalf2x16 length distance dot cross
+normalize faceforward reflect refract matrixCompMult outerProduct transpose determinant inverse
+lessThan lessThanEqual greaterThan greaterThanEqual equal notEqual any all not texture textureSize
+textureProj textureLod textureOffset texelFetch texelFetchOffset textureGrad dFdx dFdy fwidth main
+"""
+_HLSL_WORDS = """
+AppendStructuredBuffer asm asm_fragment BlendState bool break Buffer ByteAddressBuffer case cbuffer
+centroid class column_major compile compile_fragment CompileShader const continue ComputeShader
+ConsumeStructuredBuffer default DepthStencilState DepthStencilView discard do double DomainShader
+dword else export extern false float for fxgroup GeometryShader groupshared half HullShader if in
+inline inout InputPatch int interface line lineadj linear LineStream matrix min16float min10float
+min16int min12int min16uint namespace nointerpolation noperspective NULL out OutputPatch packoffset
+pass pixelfragment PixelShader point PointStream precise RasterizerState RenderTargetView return
+register row_major RWBuffer RWByteAddressBuffer RWStructuredBuffer RWTexture1D RWTexture2D
+RWTexture3D sample sampler SamplerState SamplerComparisonState shared snorm stateblock
+stateblock_state static string struct switch StructuredBuffer tbuffer technique technique10
+technique11 texture Texture1D Texture1DArray Texture2D Texture2DArray Texture2DMS Texture3D
+TextureCube TextureCubeArray triangle triangleadj TriangleStream uint uniform unorm unsigned vector
+vertexfragment VertexShader void volatile while true float1 float2 float3 float4 float2x2 float3x3
+float4x4 half2 half3 half4 int2 int3 int4 uint2 uint3 uint4 bool2 bool3 bool4 min16float2
+min16float3 min16float4 abs acos all any asfloat asin asint asuint atan atan2 ceil clamp clip cos
+cosh cross ddx ddy degrees determinant distance dot exp exp2 faceforward floor fmod frac frexp
+fwidth isfinite isinf isnan ldexp length lerp lit log log10 log2 mad max min modf mul normalize pow
+radians rcp reflect refract round rsqrt saturate sign sin sincos sinh smoothstep sqrt step tan tanh
+transpose trunc main
+"""
+_METAL_WORDS = """
+alignas alignof and and_eq asm auto bitand bitor bool break case catch char char16_t char32_t class
+compl const constexpr const_cast continue decltype default delete do double dynamic_cast else enum
+explicit export extern false float for friend goto if inline int long mutable namespace new noexcept
+not not_eq nullptr operator or or_eq private protected public register reinterpret_cast return
+short signed sizeof static static_assert static_cast struct switch template this thread_local throw
+true try typedef typeid typename union unsigned using virtual void volatile wchar_t while xor xor_eq
+kernel vertex fragment device constant threadgroup thread metal half half2 half3 half4 float2
+float3 float4 float2x2 float3x3 float4x4 int2 int3 int4 uint uint2 uint3 uint4 bool2 bool3 bool4
+packed_float3 packed_half3 texture2d texturecube sampler select rsqrt dot sqrt abs min max clamp
+mix normalize length fma saturate main
+"""
+# Names the snippet itself uses inside the function, and the harness's entry point.
+_SNIPPET_NAMES = "n u m len2 result constants"
+
+
+def _words(text: str) -> frozenset[str]:
+    return frozenset(text.split()) | frozenset(_SNIPPET_NAMES.split())
+
+
+@dataclass(frozen=True)
+class Language:
+    name: str  # as --lang spells it
+    printer: type[Printer]
+    harness_template: str
+    runner: Runner
+    evaluates_medium_in_half: bool  # whether the runner here really evaluates a medium body in half
+    extension: str
+    reserved: frozenset[str]
+    includes: tuple[str, ...] = ()
+    snippet_template: str = "snippet.j2"
+    backend: Callable[[], str] = gl.renderer  # what the runner executes on, in words
+
+    def guard(self, function_name: str) -> str:
+        return f"SHGEN_{function_name.upper()}_{self.name.upper().replace('-', '_')}"
+
+    def snippet(self, banner: list[str], function_name: str, function: Function) -> str:
+        """The whole file: banner, include guard, includes, the printed function."""
+        return render(
+            self.snippet_template,
+            banner=banner,
+            guard=self.guard(function_name),
+            includes=self.includes,
+            code=self.printer(function_name).print_function(function),
+        )
+
+    def harness(self, snippet: str, function_name: str) -> Harness:
+        def source(version: str) -> str:
+            return render(self.harness_template, snippet=snippet, name=function_name, version=version)
+
+        return source
+
+    def run(self, snippet: str, function_name: str, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
+        """Compile and run the snippet once per normal; `constants` feed the packed form."""
+        return self.runner(self.harness(snippet, function_name), normals, constants)
+
+    def standalone_harness(self, function: Function, function_name: str = "shgen_function") -> Harness:
+        """A function printed without a banner inside the harness: what cost counting and GPU
+        timing compile."""
+        return self.harness(self.snippet([], function_name, function), function_name)
+
+
+def _cpu() -> str:
+    return "g++ C++17, CPU"
+
+
+LANGUAGES: dict[str, Language] = {
+    language.name: language
+    for language in (
+        Language("glsl", GLSLPrinter, "harness/glsl.j2", run_glsl, False, ".glsl", _words(_GLSL_WORDS)),
+        Language("glsl-es", GLSLESPrinter, "harness/glsl.j2", run_glsl_es, False, ".glsl", _words(_GLSL_WORDS)),
+        Language("hlsl", HLSLPrinter, "harness/hlsl.j2", run_hlsl, False, ".hlsl", _words(_HLSL_WORDS)),
+        Language(
+            "metal",
+            MetalPrinter,
+            "harness/metal.j2",
+            metal_runner(template_root() / "harness"),
+            True,  # the stand-in's half is IEEE binary16
+            ".metal",
+            _words(_METAL_WORDS),
+            includes=("#include <metal_stdlib>", "using namespace metal;"),
+            backend=_cpu,
+        ),
+    )
+}
+LANGUAGE_NAMES = tuple(LANGUAGES)
+
+
+def reserved_by(name: str) -> list[str]:
+    """The languages that reserve `name`."""
+    return [language.name for language in LANGUAGES.values() if name in language.reserved]

@@ -1,0 +1,119 @@
+"""From radiance coefficients to the expression a snippet evaluates, and how close it is.
+
+prepare (band factors, window, pruning, chroma) -> one form's body -> the medium-precision
+range -> the full-precision parts around the body -> the error against the float64 SH sum.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from shgen import ranges
+from shgen.expr import Function, interpret, with_full_precision_parts
+from shgen.forms import Prepared, build_function, prepare
+from shgen.projection import evaluate
+from shgen.sphere import check_normals
+from shgen.windows import per_coefficient
+
+Y00 = 1.0 / math.sqrt(4.0 * math.pi)
+EVALUATION_TYPES = {"high": np.float32, "medium": np.float16}
+# A full-precision snippet matches the float64 SH sum this closely, of the maximum: what
+# `validate` checks and what emit refuses or warns about when an arrangement cannot reach it.
+HIGH_PRECISION_TOLERANCE = 1e-5
+
+
+@dataclass(frozen=True)
+class Variant:
+    """How a snippet turns coefficients into a function: everything but the language."""
+
+    quantity: str = "radiance"
+    form: str = "folded"
+    precision: str = "high"
+    prune: float = 0.0
+    window: str = "none"
+    normalize: bool = False
+
+
+@dataclass(frozen=True)
+class Shaped:
+    """A form's function with its full-precision parts, and what they do."""
+
+    function: Function
+    scale: float  # the body evaluates 1/scale times the result (a power of two)
+    offset: tuple[float, float, float]  # the band-0 term added at full precision
+
+
+@dataclass(frozen=True)
+class Built:
+    variant: Variant
+    prepared: Prepared
+    shaped: Shaped
+    target: np.ndarray  # the SH coefficients the snippet stands for: windowed, not pruned
+    max_error: float  # of the emitted evaluation against the float64 SH sum of `target`, fraction of max
+
+    @property
+    def function(self) -> Function:
+        return self.shaped.function
+
+
+def build(coefficients: np.ndarray, variant: Variant) -> Built:
+    prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window)
+    shaped = make_function(prepared, variant.form, variant.precision, variant.normalize)
+    target = coefficients
+    if prepared.window is not None:
+        target = coefficients * per_coefficient(prepared.window.factors)[:, None]
+    normals = check_normals()
+    reference = evaluate(target, normals, variant.quantity)
+    emitted = interpret(shaped.function, normals, EVALUATION_TYPES[variant.precision])
+    scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
+    return Built(variant, prepared, shaped, target, float(np.abs(emitted - reference).max() / scale))
+
+
+def make_function(prepared: Prepared, form: str, precision: str, normalize: bool = False) -> Shaped:
+    """The form's expression, with what surrounds the body at full precision.
+
+    A medium body leaves out the band-0 term (the average, usually the largest part of the
+    result) and it is added at full precision after the body: half precision then only has to
+    carry the variation, which roughly halves its error. The packed form keeps it, as a
+    run-time constant must stay in the constants."""
+    offset = (0.0, 0.0, 0.0)
+    body = prepared
+    if precision == "medium" and form != "packed" and np.any(prepared.values[0]):
+        offset = band_zero_value(prepared)
+        values = prepared.values.copy()
+        values[0] = 0.0
+        body = replace(prepared, values=values)
+    function = build_function(body, form)
+    exponent = ranges.scale_exponent(function, precision)
+    if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
+        function = build_function(replace(body, values=body.values * 2.0**-exponent), form)
+        ranges.check_range(function, precision)
+    fallback = band_zero_value(prepared) if normalize else (0.0, 0.0, 0.0)
+    scale = 2.0**exponent
+    whole = with_full_precision_parts(
+        function, precision, normalize=normalize, fallback=fallback, scale=scale, offset=offset
+    )
+    return Shaped(whole, scale, offset)
+
+
+def band_zero_value(prepared: Prepared) -> tuple[float, float, float]:
+    """What the function returns for a normal with no direction: its average over the sphere."""
+    value = prepared.values[0] * Y00
+    rgb = value * np.array(prepared.colour) if prepared.colour is not None else value
+    return tuple(float(v) for v in np.broadcast_to(rgb, (3,)))  # type: ignore[return-value]
+
+
+def negativity_warning(prepared: Prepared, quantity: str) -> str | None:
+    if not prepared.goes_negative or prepared.lowest is None:
+        return None
+    low = prepared.lowest
+    direction = ", ".join(f"{v:.4f}" for v in low.direction)
+    channel = f"channel {'rgb'[low.channel]}" if prepared.channels == 3 else "in every channel"
+    hint = "; --window auto removes the ringing" if prepared.window and prepared.window.name != "auto" else ""
+    return (
+        f"the emitted {quantity} goes negative: minimum {low.value:.4g} ({low.value / prepared.peak:.3g} of the"
+        f" peak {prepared.peak:.4g}) at n = ({direction}), {channel}{hint}"
+    )

@@ -1,0 +1,117 @@
+"""Options declared once: each is a field of a frozen dataclass that carries its command-line
+declaration, so one declaration drives argparse, the banner's option list, the regenerate
+command, `validate`'s re-read of it, and any other reader of option values by name."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable, Iterator, Mapping
+from dataclasses import dataclass, field, fields, replace
+from typing import Any, TypeVar
+
+Self = TypeVar("Self", bound="OptionSet")
+
+
+@dataclass(frozen=True)
+class Option:
+    flag: str
+    help: str
+    choices: tuple[str, ...] | None = None
+    default: object = None
+    parse: Callable[[str], object] = str
+    metavar: str | None = None
+    required: bool = False
+    switch: bool = False  # a flag without a value, off unless given
+    recorded: bool = True  # part of what a generated file records about how it was made
+
+    @property
+    def dest(self) -> str:
+        return self.flag.lstrip("-").replace("-", "_")
+
+    @property
+    def key(self) -> str:
+        """The long name without dashes, as a config file or an API caller writes it."""
+        return self.flag.lstrip("-")
+
+    def add_to(self, parser: argparse.ArgumentParser) -> None:
+        if self.switch:
+            parser.add_argument(self.flag, dest=self.dest, action="store_true", help=self.help)
+            return
+        parser.add_argument(
+            self.flag,
+            dest=self.dest,
+            type=self.parse,
+            choices=self.choices,
+            default=self.default,
+            metavar=self.metavar,
+            required=self.required,
+            help=self.help + (f" (default {self.default})" if self.default is not None else ""),
+        )
+
+    def words(self, value: object) -> list[str]:
+        """The value as command-line words; nothing for an unset option or an off switch."""
+        if self.switch:
+            return [self.flag] if value else []
+        return [] if value is None else [self.flag, str(value)]
+
+
+def option(declared: Option) -> Any:
+    """A dataclass field declared by its command-line option."""
+    default = False if declared.switch else declared.default
+    return field(default=default, metadata={"option": declared})
+
+
+def nested(options: type[OptionSet]) -> Any:
+    """A field holding another set of options, flattened on the command line after the rest."""
+    return field(default_factory=options, metadata={"nested": options})
+
+
+class OptionSet:
+    """Base of the frozen dataclasses whose fields are options (or nested sets of them)."""
+
+    @classmethod
+    def declared(cls) -> Iterator[Option]:
+        """Every option, nested ones included, in declaration order."""
+        for item in fields(cls):  # type: ignore[arg-type]
+            if "nested" in item.metadata:
+                yield from item.metadata["nested"].declared()
+            else:
+                yield item.metadata["option"]
+
+    @classmethod
+    def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+        for declared in cls.declared():
+            declared.add_to(parser)
+
+    @classmethod
+    def from_values(cls: type[Self], values: Mapping[str, object]) -> Self:
+        """The options from values by destination name (an argparse namespace's vars()); a
+        name not given keeps its default."""
+        chosen: dict[str, object] = {}
+        for item in fields(cls):  # type: ignore[arg-type]
+            if "nested" in item.metadata:
+                chosen[item.name] = item.metadata["nested"].from_values(values)
+            elif item.metadata["option"].dest in values:
+                chosen[item.name] = values[item.metadata["option"].dest]
+        return cls(**chosen)
+
+    def values(self) -> dict[str, object]:
+        """Destination name -> value, nested sets flattened."""
+        found: dict[str, object] = {}
+        for item in fields(self):  # type: ignore[arg-type]
+            value = getattr(self, item.name)
+            if "nested" in item.metadata:
+                found.update(value.values())
+            else:
+                found[item.metadata["option"].dest] = value
+        return found
+
+    def words(self) -> list[str]:
+        """The recorded options as command-line words, every one spelled out, in order."""
+        values = self.values()
+        return [
+            word for declared in self.declared() if declared.recorded for word in declared.words(values[declared.dest])
+        ]
+
+    def with_values(self: Self, **changes: object) -> Self:
+        return replace(self, **changes)  # type: ignore[type-var]

@@ -1,0 +1,50 @@
+"""One runner per way of executing a snippet: compile it with the real front end, then run it.
+
+Each takes the harness source for a `#version` line (the language's own template around the
+snippet), the normals and the packed form's run-time constants, and returns RGB per normal.
+
+- GLSL / GLSL ES: glslangValidator (after #version 330 / 300 es), then moderngl.
+- HLSL: glslangValidator's HLSL front end to SPIR-V, spirv-cross to GLSL 330, then moderngl.
+- Metal: g++ -std=c++17 against the project's metal_stdlib stand-in, run on the CPU.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from shgen.toolchain import cpp, gl, spirv
+
+Harness = Callable[[str], str]  # the harness source, given the #version it starts with
+Runner = Callable[[Harness, np.ndarray, "np.ndarray | None"], np.ndarray]
+
+
+def run_glsl(harness: Harness, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
+    spirv.check_with_glslang(harness("330"), ".frag", ["-G"])
+    return gl.run_fragment_shader(harness("330"), normals, constants)
+
+
+def run_glsl_es(harness: Harness, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
+    # GLSL ES 3.00 has no SPIR-V target: glslang checks it as ES 3.00 without one. llvmpipe
+    # runs desktop GL, so the snippet then runs after #version 330, where precision qualifiers
+    # are accepted and have no effect (float32 throughout).
+    spirv.check_with_glslang(harness("300 es"), ".frag", [])
+    return gl.run_fragment_shader(harness("330"), normals, constants)
+
+
+def run_hlsl(harness: Harness, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
+    return gl.run_fragment_shader(spirv.hlsl_to_glsl(harness("")), normals, constants)
+
+
+def metal_runner(standin: Path) -> Runner:
+    """Metal as C++ against the stand-in header in `standin`; the snippet carries its packed
+    defaults, so the constants are not passed."""
+
+    def run_metal(harness: Harness, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
+        stdin = np.ascontiguousarray(normals, dtype=np.float32).tobytes()
+        output = cpp.build_and_run(harness(""), standin, stdin)
+        return np.frombuffer(output, dtype=np.float32).reshape(-1, 3).astype(np.float64)
+
+    return run_metal

@@ -1,1 +1,0 @@
-"""Proof that emitted snippets are right: compile them, run them, compare with numpy."""

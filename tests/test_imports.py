@@ -1,0 +1,63 @@
+"""The code keeps the shape docs/design.md draws: no import cycle, and every import points down
+the layers (function-level imports included). The checker is shown to catch both on a fixture."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from conftest import ROOT
+from imports import cycles, import_graph, layering_violations, layers_from_design
+
+DESIGN = (ROOT / "docs" / "design.md").read_text(encoding="utf-8")
+
+
+def test_no_import_cycle_in_shgen() -> None:
+    assert cycles(import_graph(ROOT / "shgen")) == []
+
+
+def test_every_import_points_down_the_layers_of_the_design() -> None:
+    layers = layers_from_design(DESIGN)
+    assert len(set(layers.values())) == 10
+    assert layering_violations(import_graph(ROOT / "shgen"), layers) == []
+
+
+def test_every_layer_unit_exists() -> None:
+    units = {path.stem if path.is_file() else path.name for path in (ROOT / "shgen").iterdir()}
+    assert set(layers_from_design(DESIGN)) <= units
+
+
+def _package(root: Path, files: dict[str, str]) -> Path:
+    package = root / "pkg"
+    for name, text in {"__init__.py": "", **files}.items():
+        (package / name).parent.mkdir(parents=True, exist_ok=True)
+        (package / name).write_text(text)
+    return package
+
+
+def test_a_cycle_through_a_function_level_import_is_found(tmp_path) -> None:
+    package = _package(
+        tmp_path,
+        {
+            "a.py": "from pkg.b import helper\n",
+            "b.py": "def helper():\n    from pkg import a\n    return a\n",
+            "c.py": "import pkg.a\n",
+        },
+    )
+    assert cycles(import_graph(package)) == [["pkg.a", "pkg.b"]]
+
+
+def test_a_relative_import_cycle_in_a_subpackage_is_found(tmp_path) -> None:
+    package = _package(
+        tmp_path, {"sub/__init__.py": "", "sub/x.py": "from . import y\n", "sub/y.py": "from .x import z\n"}
+    )
+    assert cycles(import_graph(package)) == [["pkg.sub.x", "pkg.sub.y"]]
+
+
+def test_an_upward_import_is_found(tmp_path) -> None:
+    package = _package(tmp_path, {"low.py": "def f():\n    import pkg.high\n", "high.py": "import pkg.low\n"})
+    table = "## Layers\n\n| layer | what | modules |\n|---|---|---|\n| 1. low | x | `low` |\n| 2. high | y | `high`, `__init__` |\n"
+    graph = import_graph(package)
+    assert cycles(graph) == [["pkg.high", "pkg.low"]]
+    assert layering_violations(graph, layers_from_design(table)) == ["pkg.low (layer 1) imports pkg.high (layer 2)"]
+    graph["pkg.low"].clear()
+    assert layering_violations(graph, layers_from_design(table)) == []
