@@ -52,8 +52,18 @@ class ByKind:
     def same(cls, spelling: str) -> ByKind:
         return cls(spelling, spelling, spelling)
 
+    @classmethod
+    def with_medium(cls, spelling: str, medium: str) -> ByKind:
+        """Full precision spelled as high precision is, medium otherwise."""
+        return cls(spelling, medium, spelling)
+
     def __getitem__(self, kind: str) -> str:
         return str(getattr(self, kind))
+
+
+def float_n_types(medium: str) -> tuple[ByKind, ByKind]:
+    """Scalar and vector types of the float, float3 family (HLSL, Metal) with a medium type."""
+    return ByKind.with_medium("float", medium), ByKind.with_medium("float{}", medium + "{}")
 
 
 class Printer:

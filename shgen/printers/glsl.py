@@ -9,11 +9,11 @@ class GLSLPrinter(Printer):
     """Desktop GLSL accepts precision qualifiers and ignores them; medium still writes them, so
     the same text means the same thing on a GLES driver."""
 
-    qualifiers = ByKind(high="", medium="mediump ", full="")
+    qualifiers = ByKind.with_medium("", "mediump ")
 
 
 class GLSLESPrinter(Printer):
     """Every declaration states its precision: the fragment stage has no default for float.
     The signature is always highp; a medium body converts the normal on entry."""
 
-    qualifiers = ByKind(high="highp ", medium="mediump ", full="highp ")
+    qualifiers = ByKind.with_medium("highp ", "mediump ")

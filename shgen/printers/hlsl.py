@@ -7,20 +7,17 @@ as float4 and are converted where they are read.
 
 from __future__ import annotations
 
-from shgen.printers.base import ByKind, Printer
+from shgen.printers.base import ByKind, Printer, float_n_types
 
 
 class HLSLPrinter(Printer):
-    scalar_types = ByKind(high="float", medium="min16float", full="float")
-    vector_types = ByKind(high="float{}", medium="min16float{}", full="float{}")
-    scalar_literals = ByKind(high="{}", medium="min16float({})", full="{}")
+    scalar_types, vector_types = float_n_types(medium="min16float")
+    scalar_literals = ByKind.with_medium("{}", "min16float({})")
     to_body = "({type}){value}"
     to_full = "({type})({value})"
     rsqrt = "rsqrt({})"
     select = "({condition}) ? {value} : {fallback}"
-    uniform_elements = ByKind(
-        high="{name}_packed[{index}]", medium="((min16float4){name}_packed[{index}])", full="{name}_packed[{index}]"
-    )
+    uniform_elements = ByKind.with_medium("{name}_packed[{index}]", "((min16float4){name}_packed[{index}])")
 
     def uniform_declarations(self, count: int) -> list[str]:
         return [f"cbuffer {self.name}_constants", "{", f"    float4 {self.uniform_name()}[{count}];", "};"]

@@ -7,22 +7,19 @@ second function with the plain signature passes the baked defaults."""
 from __future__ import annotations
 
 from shgen.expr import Function
-from shgen.printers.base import FULL, ByKind, Printer
+from shgen.printers.base import FULL, ByKind, Printer, float_n_types
 
 
 class MetalPrinter(Printer):
-    scalar_types = ByKind(high="float", medium="half", full="float")
-    vector_types = ByKind(high="float{}", medium="half{}", full="float{}")
-    literal_suffixes = ByKind(high="f", medium="h", full="f")
+    scalar_types, vector_types = float_n_types(medium="half")
+    literal_suffixes = ByKind.with_medium("f", "h")
     to_body = "{type}({value})"
     to_full = "{type}({value})"
     rsqrt = "rsqrt({})"
     select = "select({fallback}, {value}, {condition})"
     function_qualifier = "inline "
     uniform_array = "{name}_Constants.packed"
-    uniform_elements = ByKind(
-        high="constants.packed[{index}]", medium="half4(constants.packed[{index}])", full="constants.packed[{index}]"
-    )
+    uniform_elements = ByKind.with_medium("constants.packed[{index}]", "half4(constants.packed[{index}])")
 
     def _struct(self) -> str:
         return f"{self.name}_Constants"
