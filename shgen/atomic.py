@@ -1,48 +1,178 @@
-"""Output files appear whole or not at all: written to a temporary file, then renamed."""
+"""Outputs that lose nothing: every path is checked before any work, and a command's files
+appear all together or not at all.
+
+Each file is first written to an anonymous file in its target folder (O_TMPFILE: it has no
+name, so a process killed while writing leaves nothing behind), and only when every file of
+the command is complete is each one given a name and renamed over its target. A failure before
+that leaves every existing output byte for byte as it was.
+"""
 
 from __future__ import annotations
 
+import ctypes
+import errno
 import os
-import tempfile
+import unicodedata
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from shgen.errors import ShgenError
 
-
-def _umask() -> int:
-    current = os.umask(0)
-    os.umask(current)
-    return current
-
-
-def write_all_atomic(outputs: list[tuple[Path, str]]) -> None:
-    """Several files that belong together; each appears whole (checked before any is written)."""
-    for path, _ in outputs:
-        _check_target(path)
-    for path, text in outputs:
-        write_text_atomic(path, text)
+# Characters that must never reach a generated file's comments or a terminal line: controls,
+# format characters (bidirectional overrides), undecodable bytes, line and paragraph separators.
+_UNSAFE_CATEGORIES = {"Cc", "Cf", "Cs", "Co", "Cn", "Zl", "Zp"}
+_TEMPORARY_PREFIX = ".shgen-"
 
 
-def _check_target(path: Path) -> None:
-    directory = path.parent if str(path.parent) else Path(".")
-    if not directory.is_dir():
-        raise ShgenError(f"{path}: the output folder {directory} does not exist")
-    if path.is_dir():
-        raise ShgenError(f"{path}: is a folder, not a file")
+def shown(text: str) -> str:
+    """A path or name as one safe line: quoted, with anything unsafe escaped."""
+    return ascii(text) if not is_safe_text(text) else repr(text)
 
 
-def write_text_atomic(path: Path, text: str) -> None:
-    _check_target(path)
-    directory = path.parent if str(path.parent) else Path(".")
-    descriptor, temporary = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
+def is_safe_text(text: str) -> bool:
+    return not any(unicodedata.category(c) in _UNSAFE_CATEGORIES for c in text)
+
+
+def check_safe_text(text: str, what: str) -> None:
+    """Refuse a path or name that could end a comment line or hide text in a generated file."""
+    if not is_safe_text(text):
+        bad = next(c for c in text if unicodedata.category(c) in _UNSAFE_CATEGORIES)
+        raise ShgenError(
+            f"{what} {shown(text)} contains the character U+{ord(bad):04X}, which shgen does not write into"
+            " files or banners; rename it"
+        )
+
+
+@dataclass(frozen=True)
+class Output:
+    """A file a command will write, checked before any work."""
+
+    path: Path
+    option: str  # how the user named it: -o, --constants, --json, --plot
+    extensions: tuple[str, ...] = ()  # the endings it may have; empty: any
+
+    def describe(self) -> str:
+        return f"{self.option} {shown(str(self.path))}"
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    """The same file: the same resolved path (./sub/.., symlinks) or the same inode (hard links)."""
     try:
-        with os.fdopen(descriptor, "w", encoding="utf-8", newline="\n") as stream:
-            stream.write(text)
-        os.chmod(temporary, 0o666 & ~_umask())  # mkstemp makes it private; a normal file is not
-        os.replace(temporary, path)
+        if os.path.realpath(a) == os.path.realpath(b):
+            return True
+        return a.exists() and b.exists() and os.path.samefile(a, b)
+    except (OSError, ValueError):
+        return False
+
+
+def check_outputs(outputs: Sequence[Output], inputs: Sequence[str | Path] = ()) -> None:
+    """Refuse, before any work, paths that could not be written into a banner, and outputs that
+    would overwrite an input or each other, that have an unknown extension, or whose folder is
+    missing or not writable."""
+    for given in inputs:
+        check_safe_text(str(given), "input path")
+    for index, output in enumerate(outputs):
+        check_safe_text(str(output.path), f"{output.option} path")
+        _check_target(output)
+        for given in inputs:
+            if _same_file(output.path, Path(given)):
+                raise ShgenError(f"{output.describe()} is the input {shown(str(given))}: it would be overwritten")
+        for other in outputs[:index]:
+            if _same_file(output.path, other.path):
+                raise ShgenError(f"{output.describe()} and {other.describe()} are the same file")
+
+
+def _check_target(output: Output) -> None:
+    path = output.path
+    name = path.name
+    if output.extensions and not name.lower().endswith(output.extensions):
+        raise ShgenError(f"{output.describe()}: expected a file ending in {' or '.join(output.extensions)}")
+    directory = path.parent if str(path.parent) else Path(".")
+    try:
+        if not directory.is_dir():
+            raise ShgenError(f"{output.describe()}: the output folder {shown(str(directory))} does not exist")
+        if path.is_dir():
+            raise ShgenError(f"{output.describe()}: is a folder, not a file")
+        limit = os.pathconf(directory, "PC_NAME_MAX")
     except OSError as error:
-        Path(temporary).unlink(missing_ok=True)
-        raise ShgenError(f"{path}: cannot write: {error.strerror or error}") from None
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
+        raise ShgenError(f"{output.describe()}: {error.strerror or error}") from None
+    if len(os.fsencode(name)) + len(_TEMPORARY_PREFIX) + 16 > limit:
+        raise ShgenError(f"{output.describe()}: the file name is longer than this file system allows ({limit} bytes)")
+    if not os.access(directory, os.W_OK | os.X_OK):
+        raise ShgenError(f"{output.describe()}: the folder {shown(str(directory))} is not writable")
+
+
+_AT_FDCWD, _AT_SYMLINK_FOLLOW = -100, 0x400
+
+
+def _link_anonymous(descriptor: int, path: Path) -> None:
+    """Give an O_TMPFILE file a name: linkat through /proc with AT_SYMLINK_FOLLOW (os.link
+    would link the /proc symlink itself)."""
+    libc = ctypes.CDLL(None, use_errno=True)
+    source = os.fsencode(f"/proc/self/fd/{descriptor}")
+    if libc.linkat(_AT_FDCWD, source, _AT_FDCWD, os.fsencode(path), _AT_SYMLINK_FOLLOW) != 0:
+        number = ctypes.get_errno()
+        raise OSError(number, os.strerror(number), str(path))
+
+
+class _Pending:
+    """One output written but not yet named: an anonymous file, or a hidden temporary where
+    the file system has no O_TMPFILE."""
+
+    def __init__(self, path: Path, data: bytes) -> None:
+        self.path = path
+        directory = path.parent if str(path.parent) else Path(".")
+        self.directory = directory
+        self.descriptor: int | None = None
+        self.temporary: Path | None = None
+        try:
+            self.descriptor = os.open(directory, os.O_TMPFILE | os.O_WRONLY, 0o666)
+        except (AttributeError, OSError) as error:
+            if isinstance(error, OSError) and error.errno not in (errno.EOPNOTSUPP, errno.EISDIR, errno.EINVAL):
+                raise
+            self.temporary = directory / f"{_TEMPORARY_PREFIX}{os.getpid()}-{path.name}"
+            self.descriptor = os.open(self.temporary, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o666)
+        view = memoryview(data)
+        while view:
+            view = view[os.write(self.descriptor, view) :]
+        os.fsync(self.descriptor)
+
+    def commit(self) -> None:
+        assert self.descriptor is not None
+        if self.temporary is None:
+            self.temporary = self.directory / f"{_TEMPORARY_PREFIX}{os.getpid()}-{self.path.name}"
+            _link_anonymous(self.descriptor, self.temporary)
+        os.replace(self.temporary, self.path)
+        self.temporary = None
+
+    def discard(self) -> None:
+        if self.temporary is not None:
+            self.temporary.unlink(missing_ok=True)
+            self.temporary = None
+
+    def close(self) -> None:
+        if self.descriptor is not None:
+            os.close(self.descriptor)
+            self.descriptor = None
+
+
+def write_files(files: Sequence[tuple[Path, str | bytes]]) -> None:
+    """Write every file, then name them all: all appear, or none changes."""
+    pending: list[_Pending] = []
+    try:
+        for path, content in files:
+            data = content.encode("utf-8") if isinstance(content, str) else content
+            try:
+                pending.append(_Pending(path, data))
+            except OSError as error:
+                raise ShgenError(f"{shown(str(path))}: cannot write: {error.strerror or error}") from None
+        for item in pending:
+            try:
+                item.commit()
+            except OSError as error:
+                raise ShgenError(f"{shown(str(item.path))}: cannot write: {error.strerror or error}") from None
+    finally:
+        for item in pending:
+            item.discard()
+            item.close()

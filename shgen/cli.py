@@ -61,6 +61,7 @@ COMMANDS = (
 def build_parser() -> argparse.ArgumentParser:
     parser = ArgumentParser(prog="shgen", description="Bake SH lighting from environment maps into shader snippets.")
     parser.add_argument("--version", action="version", version=f"shgen {__version__}")
+    parser.add_argument("--debug", action="store_true", help="show the traceback of an internal error")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=ArgumentParser)
     for command in COMMANDS:
         sub = commands.add_parser(command.name, help=command.summary, description=command.summary)
@@ -71,8 +72,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    words = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in words
     try:
-        arguments = build_parser().parse_args(argv)
+        arguments = build_parser().parse_args([word for word in words if word != "--debug"])
         if arguments.command == "validate":
             code = run_validate(arguments.files, sys.stdout)
         else:
@@ -86,3 +89,18 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         diagnostics.discard()
         return 130
+    except MemoryError:
+        diagnostics.discard()
+        print("shgen: error: out of memory (a smaller image, a lower --order or --max-pixels help)", file=sys.stderr)
+        return 2
+    except RecursionError:
+        diagnostics.discard()
+        print("shgen: error: the input is nested too deeply to read", file=sys.stderr)
+        return 2
+    except Exception as error:  # no traceback for the user; --debug shows it
+        if debug:
+            raise
+        diagnostics.discard()
+        message = " ".join(f"{type(error).__name__}: {error}".split())[:500]
+        print(f"shgen: error: internal error ({message}); run again with --debug for the traceback", file=sys.stderr)
+        return 2

@@ -1,8 +1,18 @@
-"""Reading images with OpenImageIO into linear float32 RGB arrays."""
+"""Reading images with OpenImageIO into linear float32 RGB, a strip of rows at a time.
+
+Colour is found by channel name, never by position: R, G, B (or Y as grey) of the file's
+default layer, or of the layer `--layer` names. The display window is what maps to the
+sphere. A truncated or corrupt file is refused with one line, and the decoders' own messages
+are kept off stderr.
+"""
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
+import os
+import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -14,6 +24,8 @@ from shgen.errors import ShgenError
 COLORSPACES = ("auto", "linear", "srgb")
 NONFINITE_POLICIES = ("error", "zero", "clamp")
 NEGATIVE_POLICIES = ("keep", "clamp")
+MAX_PIXELS = 16384 * 8192  # the largest common equirect map; --max-pixels raises it
+STRIP_BYTES = 1 << 22  # decoded float32 RGB per strip: bounds the memory of a read
 
 # Colour-space names OpenImageIO reports for linear data ("lin_rec709_scene", "linear", ...).
 _LINEAR_NAMES = {"raw", "acescg", "aces2065-1", "scene_linear"}
@@ -23,20 +35,14 @@ def _is_linear_name(name: str) -> bool:
     return name.startswith("lin") or "linear" in name or name in _LINEAR_NAMES
 
 
-@dataclass(frozen=True)
-class Image:
-    """One decoded image: pixels are (rows, columns, 3) linear RGB, top row first."""
-
-    pixels: np.ndarray
-    sha256: str
-    encoding: str  # "float" (used as stored), "linear" or "srgb" (decoded from integers)
-
-
 def file_sha256(path: Path) -> str:
     digest = hashlib.sha256()
-    with path.open("rb") as stream:
-        for block in iter(lambda: stream.read(1 << 20), b""):
-            digest.update(block)
+    try:
+        with path.open("rb") as stream:
+            for block in iter(lambda: stream.read(1 << 20), b""):
+                digest.update(block)
+    except OSError as error:
+        raise ShgenError(f"{path}: cannot read: {error.strerror or error}") from None
     return digest.hexdigest()
 
 
@@ -56,51 +62,18 @@ def _import_oiio():
     return oiio
 
 
-def _decide_encoding(spec: object, is_float: bool, colorspace: str) -> str:
-    if is_float:
-        return "float"
-    if colorspace != "auto":
-        return colorspace
-    declared = str(spec.get_string_attribute("oiio:ColorSpace", "")).strip().lower()  # type: ignore[attr-defined]
-    gamma = spec.get_float_attribute("oiio:Gamma", 0.0)  # type: ignore[attr-defined]
-    if _is_linear_name(declared) or gamma == 1.0:
-        return "linear"
-    return "srgb"
-
-
-def read_image(path: Path, colorspace: str = "auto") -> Image:
-    """Read one image file as linear RGB. Integer files are sRGB-decoded unless declared linear."""
-    oiio = _import_oiio()
-    if not path.exists():
-        raise ShgenError(f"{path}: no such file")
-    if not path.is_file():
-        raise ShgenError(f"{path}: not a file")
-    source = oiio.ImageInput.open(str(path))
-    if source is None:
-        raise ShgenError(f"{path}: cannot read image: {_first_line(oiio.geterror())}")
-    try:
-        spec = source.spec()
-        if spec.width <= 0 or spec.height <= 0:
-            raise ShgenError(f"{path}: image has no pixels ({spec.width}x{spec.height})")
-        is_float = spec.format.basetype in (oiio.FLOAT, oiio.HALF, oiio.DOUBLE)
-        pixels = source.read_image(0, 0, 0, spec.nchannels, oiio.FLOAT)
-        if pixels is None or not isinstance(pixels, np.ndarray):
-            raise ShgenError(f"{path}: cannot decode image: {_first_line(source.geterror())}")
-    finally:
-        source.close()
-    pixels = np.asarray(pixels, dtype=np.float32).reshape(spec.height, spec.width, spec.nchannels)
-    rgb = _to_rgb(pixels, spec.nchannels)
-    encoding = _decide_encoding(spec, is_float, colorspace)
-    if encoding == "srgb":
-        rgb = srgb_to_linear(rgb)
-    return Image(pixels=np.ascontiguousarray(rgb), sha256=file_sha256(path), encoding=encoding)
-
-
-def _to_rgb(pixels: np.ndarray, channels: int) -> np.ndarray:
-    if channels >= 3:
-        return pixels[:, :, :3]  # alpha and extra channels are ignored
-    grey = pixels[:, :, :1]  # luminance, or luminance + alpha
-    return np.repeat(grey, 3, axis=2)
+@contextlib.contextmanager
+def _decoder_messages() -> Iterator[None]:
+    """Keep what the C decoders print themselves (libpng's 'libpng error: ...') off stderr:
+    shgen reports a failure in its own single line."""
+    with tempfile.TemporaryFile() as sink:
+        saved = os.dup(2)
+        os.dup2(sink.fileno(), 2)
+        try:
+            yield
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
 
 
 def _first_line(message: str) -> str:
@@ -108,41 +81,260 @@ def _first_line(message: str) -> str:
     return lines[0] if lines else "unknown error"
 
 
-def handle_nonfinite(pixels: np.ndarray, policy: str, where: str) -> np.ndarray:
-    """Refuse NaN/Inf texels (naming how many and the first), or replace them by zero or clamp."""
-    bad = ~np.isfinite(pixels)
-    count = int(np.count_nonzero(bad.any(axis=-1)))
-    if count == 0:
+@dataclass(frozen=True)
+class Picked:
+    """Where the colour is: a subimage, a layer name, and R, G, B (or Y) channel indices."""
+
+    subimage: int
+    layer: str
+    channels: tuple[int, ...]
+
+    @property
+    def grey(self) -> bool:
+        return len(self.channels) == 1
+
+
+def _split_name(name: str) -> tuple[str, str]:
+    layer, _, channel = name.rpartition(".")
+    return layer, channel.upper()
+
+
+def _colour_layers(subimage: int, part: str, names: tuple[str, ...]) -> list[Picked]:
+    """Every layer of one subimage that has R, G, B or Y, named 'part.layer' where both exist."""
+    by_layer: dict[str, dict[str, int]] = {}
+    for index, name in enumerate(names):
+        layer, channel = _split_name(name)
+        by_layer.setdefault(layer, {}).setdefault(channel, index)
+    found = []
+    for layer, channels in by_layer.items():
+        label = ".".join(part for part in (part, layer) if part)
+        if all(c in channels for c in "RGB"):
+            found.append(Picked(subimage, label, (channels["R"], channels["G"], channels["B"])))
+        elif "Y" in channels:
+            found.append(Picked(subimage, label, (channels["Y"],)))
+    return found
+
+
+def pick_channels(specs: list[tuple[str, tuple[str, ...]]], layer: str | None, where: str) -> Picked:
+    """The colour channels to read, from each subimage's (name, channel names)."""
+    candidates = [picked for k, (part, names) in enumerate(specs) for picked in _colour_layers(k, part, names)]
+    if layer is not None:
+        chosen = [picked for picked in candidates if picked.layer == layer]
+        if chosen:
+            return chosen[0]
+        listing = ", ".join(repr(p.layer) for p in candidates) or "none"
+        raise ShgenError(f"{where}: no layer {layer!r} with R, G, B or Y channels; the layers with colour: {listing}")
+    if not candidates:
+        channels = ", ".join(name for _, names in specs for name in names) or "none"
+        raise ShgenError(f"{where}: no colour channels (R, G, B or Y); the file has: {channels}")
+    default = [p for p in candidates if p.subimage == 0 and p.layer == ""]
+    if default:
+        return default[0]
+    if len(candidates) == 1:
+        return candidates[0]
+    listing = ", ".join(repr(p.layer) for p in candidates)
+    raise ShgenError(f"{where}: several layers have colour ({listing}); choose one with --layer NAME")
+
+
+class ImageReader:
+    """An open image: its display window as linear RGB rows, read a strip at a time."""
+
+    def __init__(self, path: Path, colorspace: str = "auto", layer: str | None = None, max_pixels: int = MAX_PIXELS):
+        self.path = path
+        oiio = _import_oiio()
+        self._oiio = oiio
+        if not path.exists():
+            raise ShgenError(f"{path}: no such file")
+        if not path.is_file():
+            raise ShgenError(f"{path}: not a file")
+        if not os.access(path, os.R_OK):
+            raise ShgenError(f"{path}: cannot read: permission denied")
+        with _decoder_messages():
+            self._input = oiio.ImageInput.open(str(path))
+        if self._input is None:
+            raise ShgenError(f"{path}: cannot read image: {_first_line(oiio.geterror())}")
+        try:
+            self._inspect(colorspace, layer, max_pixels)
+        except BaseException:
+            self.close()
+            raise
+
+    def _inspect(self, colorspace: str, layer: str | None, max_pixels: int) -> None:
+        oiio, source = self._oiio, self._input
+        specs = []
+        while True:
+            spec = source.spec()
+            specs.append((str(spec.getattribute("oiio:subimagename") or ""), tuple(spec.channelnames)))
+            if not source.seek_subimage(len(specs), 0):
+                source.geterror()  # seeking past the last subimage is how its count is found
+                break
+        self.picked = pick_channels(specs, layer, str(self.path))
+        source.seek_subimage(self.picked.subimage, 0)
+        spec = source.spec()
+        self._data = (spec.x, spec.y, spec.width, spec.height)
+        full = (spec.full_x, spec.full_y, spec.full_width, spec.full_height)
+        self._display = full if full[2] > 0 and full[3] > 0 else self._data
+        x, y, w, h = self._display
+        dx, dy, dw, dh = self._data
+        if w <= 0 or h <= 0:
+            raise ShgenError(f"{self.path}: image has no pixels ({w}x{h})")
+        if dx > x or dy > y or dx + dw < x + w or dy + dh < y + h:
+            raise ShgenError(
+                f"{self.path}: the data window ({dw}x{dh} at {dx},{dy}) does not cover the display window"
+                f" ({w}x{h} at {x},{y}), so part of the sphere has no pixels; crop the display window to the"
+                " data or fill the image"
+            )
+        if w * h > max_pixels:
+            raise ShgenError(f"{self.path}: {w}x{h} is {w * h} pixels, more than --max-pixels {max_pixels}")
+        self.width, self.height = w, h
+        formats = {spec.channelformat(index).basetype for index in self.picked.channels}
+        is_float = bool(formats & {oiio.FLOAT, oiio.HALF, oiio.DOUBLE})
+        if is_float and colorspace != "auto":
+            warn(f"{self.path}: --colorspace {colorspace} has no effect: floating-point images are linear")
+        self.encoding = "float" if is_float else self._integer_encoding(spec, colorspace)
+
+    @staticmethod
+    def _integer_encoding(spec: object, colorspace: str) -> str:
+        if colorspace != "auto":
+            return colorspace
+        declared = str(spec.get_string_attribute("oiio:ColorSpace", "")).strip().lower()  # type: ignore[attr-defined]
+        gamma = spec.get_float_attribute("oiio:Gamma", 0.0)  # type: ignore[attr-defined]
+        return "linear" if _is_linear_name(declared) or gamma == 1.0 else "srgb"
+
+    def rows(self, start: int, stop: int) -> np.ndarray:
+        """Display rows start..stop as (rows, width, 3) linear float32."""
+        x, y, _, _ = self._display
+        dx = self._data[0]
+        first, last = min(self.picked.channels), max(self.picked.channels) + 1
+        with _decoder_messages():
+            pixels = self._input.read_scanlines(
+                self.picked.subimage, 0, y + start, y + stop, 0, first, last, self._oiio.FLOAT
+            )
+            failed = self._input.has_error
+            message = self._input.geterror() if failed else ""
+        if pixels is None or failed or not isinstance(pixels, np.ndarray):
+            raise ShgenError(f"{self.path}: the file is truncated or corrupt: {_first_line(message)}")
+        pixels = np.asarray(pixels, dtype=np.float32).reshape(stop - start, -1, last - first)
+        columns = slice(x - dx, x - dx + self.width)
+        picked = [index - first for index in self.picked.channels]
+        rgb = pixels[:, columns, picked]
+        if self.picked.grey:
+            rgb = np.repeat(rgb, 3, axis=2)
+        if self.encoding == "srgb":
+            rgb = srgb_to_linear(rgb)
+        return np.ascontiguousarray(rgb, dtype=np.float32)
+
+    def strips(self) -> Iterator[tuple[int, np.ndarray]]:
+        """(first row, rows) over the whole display window, a few MiB at a time."""
+        step = max(1, STRIP_BYTES // (12 * self.width))
+        for start in range(0, self.height, step):
+            yield start, self.rows(start, min(start + step, self.height))
+
+    def close(self) -> None:
+        if self._input is not None:
+            with _decoder_messages():
+                self._input.close()
+            self._input = None
+
+    def __enter__(self) -> ImageReader:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.close()
+
+
+@dataclass(frozen=True)
+class Image:
+    """One decoded image: pixels are (rows, columns, 3) linear RGB, top row first."""
+
+    pixels: np.ndarray
+    sha256: str
+    encoding: str  # "float" (used as stored), "linear" or "srgb" (decoded from integers)
+
+
+def read_image(path: Path, colorspace: str = "auto", layer: str | None = None, max_pixels: int = MAX_PIXELS) -> Image:
+    """Read one whole image file as linear RGB."""
+    with ImageReader(path, colorspace, layer, max_pixels) as reader:
+        pixels = np.empty((reader.height, reader.width, 3), dtype=np.float32)
+        for start, rows in reader.strips():
+            pixels[start : start + len(rows)] = rows
+        encoding = reader.encoding
+    return Image(pixels=pixels, sha256=file_sha256(path), encoding=encoding)
+
+
+class TexelCheck:
+    """NaN/Inf and negative texels of one image, found strip by strip: NaN/Inf are refused
+    (naming how many and the first) or replaced; negatives are kept with a warning that says
+    how many and where, or clamped to zero."""
+
+    def __init__(self, where: str, nonfinite: str, negative: str, ceiling: float | None = None) -> None:
+        self.where, self.nonfinite, self.negative = where, nonfinite, negative
+        self.ceiling = ceiling  # the largest finite value, for --nonfinite clamp
+        self.bad = 0
+        self.first_bad: tuple[int, int] | None = None
+        self.negatives = 0
+        self.lowest: tuple[float, int, int] | None = None
+        self.saw_positive_infinity = False
+
+    def apply(self, top: int, pixels: np.ndarray) -> np.ndarray:
+        bad = ~np.isfinite(pixels)
+        if bad.any():
+            rows = bad.any(axis=-1)
+            self.bad += int(np.count_nonzero(rows))
+            if self.first_bad is None:
+                row, column = (int(i) for i in np.argwhere(rows)[0])
+                self.first_bad = (top + row, column)
+            self.saw_positive_infinity |= bool(np.isposinf(pixels).any())
+            if self.nonfinite != "error":
+                pixels = pixels.copy()
+                pixels[np.isnan(pixels) | np.isneginf(pixels)] = 0.0
+                pixels[np.isposinf(pixels)] = 0.0 if self.nonfinite == "zero" else (self.ceiling or 0.0)
+        with np.errstate(invalid="ignore"):
+            negative = pixels < 0.0
+        if negative.any():
+            self.negatives += int(np.count_nonzero(negative.any(axis=-1)))
+            safe = np.where(np.isfinite(pixels), pixels, np.inf)
+            row, column, _ = np.unravel_index(int(np.argmin(safe)), pixels.shape)
+            value = float(safe[row, column].min())
+            if self.lowest is None or value < self.lowest[0]:
+                self.lowest = (value, top + int(row), int(column))
+            if self.negative == "clamp":
+                pixels = np.maximum(pixels, 0.0)
         return pixels
-    if policy == "error":
-        first = tuple(int(i) for i in np.argwhere(bad.any(axis=-1))[0])
-        position = ", ".join(f"{axis} {index}" for axis, index in zip(("row", "column"), first, strict=True))
-        raise ShgenError(
-            f"{where}: {count} texel(s) are NaN or infinite, the first at {position};"
-            " use --nonfinite zero or --nonfinite clamp to accept them"
-        )
-    fixed = pixels.astype(np.float32, copy=True)
-    if policy == "zero":
-        fixed[bad] = 0.0
-    else:  # clamp: +Inf to the largest finite value of the image, -Inf and NaN to zero
+
+    def finish(self) -> None:
+        if self.bad and self.nonfinite == "error":
+            assert self.first_bad is not None
+            raise ShgenError(
+                f"{self.where}: {self.bad} texel(s) are NaN or infinite, the first at row {self.first_bad[0]},"
+                f" column {self.first_bad[1]}; use --nonfinite zero or --nonfinite clamp to accept them"
+            )
+        if self.negatives and self.lowest is not None:
+            verdict = "clamped to 0" if self.negative == "clamp" else "kept (--negative clamp sets them to 0)"
+            value, row, column = self.lowest
+            warn(
+                f"{self.where}: {self.negatives} texel(s) have negative values, the lowest {value:.4g}"
+                f" at row {row}, column {column}; {verdict}"
+            )
+
+
+def largest_finite(reader: ImageReader) -> float:
+    """The largest finite texel value of an image (what --nonfinite clamp puts for +Inf)."""
+    largest = 0.0
+    for _, rows in reader.strips():
+        finite = rows[np.isfinite(rows)]
+        if finite.size:
+            largest = max(largest, float(finite.max()))
+    return largest
+
+
+def checked_pixels(pixels: np.ndarray, where: str, nonfinite: str, negative: str) -> np.ndarray:
+    """The texel checks over a whole image at once."""
+    ceiling = None
+    if nonfinite == "clamp" and np.isposinf(pixels).any():
         finite = pixels[np.isfinite(pixels)]
         ceiling = float(finite.max()) if finite.size else 0.0
-        fixed[np.isposinf(pixels)] = ceiling
-        fixed[np.isnan(pixels) | np.isneginf(pixels)] = 0.0
+    check = TexelCheck(where, nonfinite, negative, ceiling)
+    fixed = check.apply(0, pixels)
+    check.finish()
     return fixed
-
-
-def handle_negative(pixels: np.ndarray, policy: str, where: str) -> np.ndarray:
-    """Negative radiance is unphysical but can be real data (a denoiser's undershoot): it is kept
-    with a warning that says how much and where, or clamped to zero on request."""
-    negative = pixels < 0.0
-    count = int(np.count_nonzero(negative.any(axis=-1)))
-    if count == 0:
-        return pixels
-    lowest = np.unravel_index(int(np.argmin(pixels)), pixels.shape)
-    verdict = "clamped to 0" if policy == "clamp" else "kept (--negative clamp sets them to 0)"
-    warn(
-        f"{where}: {count} texel(s) have negative values, the lowest {float(pixels[lowest]):.4g}"
-        f" at row {lowest[0]}, column {lowest[1]}; {verdict}"
-    )
-    return np.maximum(pixels, 0.0) if policy == "clamp" else pixels

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -13,26 +14,41 @@ from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 from shgen.images import (
     COLORSPACES,
+    MAX_PIXELS,
     NEGATIVE_POLICIES,
     NONFINITE_POLICIES,
     Image,
+    ImageReader,
+    TexelCheck,
+    checked_pixels,
     file_sha256,
-    handle_negative,
-    handle_nonfinite,
+    largest_finite,
     read_image,
 )
 from shgen.layouts import (
     FACE_NAMES,
     LAYOUTS,
-    CubeMap,
     EnvironmentMap,
-    Equirect,
+    Plan,
     assemble_faces,
+    face_rows,
+    plan_single_image,
     split_single_image,
 )
 from shgen.optionset import Option, OptionSet, option
+from shgen.sphere import Grid
 
 DEFAULT_ORDER = 3
+
+
+def _pixel_count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number of pixels, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected at least 1 pixel, got {value}")
+    return value
 
 
 @dataclass(frozen=True)
@@ -51,59 +67,129 @@ class ImageOptions(OptionSet):
             "--negative", "negative texels: keep them (with a warning) or clamp them to 0", NEGATIVE_POLICIES, "keep"
         )
     )
+    layer: str | None = option(
+        Option("--layer", "the layer whose R, G, B (or Y) to read, when a file has several", metavar="NAME")
+    )
+    max_pixels: int = option(
+        Option(
+            "--max-pixels",
+            "refuse images with more pixels than this, before decoding them",
+            default=MAX_PIXELS,
+            parse=_pixel_count,
+            metavar="N",
+            quiet_default=True,
+        )
+    )
 
-    def checked(self, pixels: np.ndarray, where: str) -> np.ndarray:
-        return handle_negative(handle_nonfinite(pixels, self.nonfinite, where), self.negative, where)
+    def reader(self, path: str) -> ImageReader:
+        return ImageReader(Path(path), self.colorspace, self.layer, self.max_pixels)
+
+    def check(self, where: str, reader: ImageReader) -> TexelCheck:
+        ceiling = largest_finite(reader) if self.nonfinite == "clamp" else None
+        return TexelCheck(where, self.nonfinite, self.negative, ceiling)
 
 
 def is_coefficient_file(path: str) -> bool:
     return Path(path).suffix.lower() == ".json"
 
 
+def _face_names(paths: list[str]) -> list[str]:
+    return [f"{path} ({name})" for path, name in zip(paths, FACE_NAMES, strict=False)]
+
+
 def load_environment(paths: list[str], options: ImageOptions) -> tuple[EnvironmentMap, list[Image]]:
-    images = [read_image(Path(p), options.colorspace) for p in paths]
+    """The whole map in memory (for integrating over its texels)."""
+    _check_count(paths, options)
+    images = [read_image(Path(p), options.colorspace, options.layer, options.max_pixels) for p in paths]
     if len(images) == 1:
-        pixels = options.checked(images[0].pixels, paths[0])
+        pixels = checked_pixels(images[0].pixels, paths[0], options.nonfinite, options.negative)
         return split_single_image(pixels, options.layout), images
-    if options.layout not in ("auto", "faces"):
-        raise ShgenError(f"--layout {options.layout} takes one image; six face images need --layout faces or auto")
     faces = [
-        options.checked(image.pixels, f"{path} ({name})")
-        for image, path, name in zip(images, paths, FACE_NAMES, strict=False)
+        checked_pixels(image.pixels, where, options.nonfinite, options.negative)
+        for image, where in zip(images, _face_names(paths), strict=True)
     ]
     return assemble_faces(faces, paths), images
 
 
-def layout_name(environment: EnvironmentMap, options: ImageOptions, count: int) -> str:
-    if isinstance(environment, Equirect):
-        return "equirect"
-    if count == 6:
-        return "faces"
-    return options.layout if options.layout != "auto" else "cube"
+def _check_count(paths: list[str], options: ImageOptions) -> None:
+    if len(paths) not in (1, 6):
+        raise ShgenError(f"expected one image or six cube faces (+X -X +Y -Y +Z -Z), got {len(paths)} files")
+    if len(paths) == 6 and options.layout not in ("auto", "faces"):
+        raise ShgenError(f"--layout {options.layout} takes one image; six face images need --layout faces or auto")
 
 
-def check_resolution(environment: EnvironmentMap, order: int, where: str) -> None:
+def check_resolution(grid: Grid, order: int, where: str) -> None:
     """Warn when the texel grid is too coarse for the order, with the error to expect: how far
     the basis is from orthonormal when summed over this grid."""
-    if isinstance(environment, Equirect):
-        texels = environment.pixels.shape[0] * environment.pixels.shape[1]
-        small_face = False
-    else:
-        texels = 6 * environment.size**2
-        small_face = environment.size < order - 1
-    if texels >= 4 * order * order and not small_face:
+    small_face = bool(grid.size) and grid.size < order - 1
+    if grid.texels >= 4 * order * order and not small_face:
         return
-    defect = projection.orthogonality_defect(environment, order)
+    defect = projection.orthogonality_defect(grid, order)
     reason = (
-        f"a {texels // 6 and int(np.sqrt(texels // 6))}-texel-wide face is smaller than band {order - 1}"
+        f"a {grid.size}-texel-wide face is smaller than band {order - 1}"
         if small_face
-        else (f"{texels} texels for {order * order} coefficients (fewer than 4 each)")
+        else (f"{grid.texels} texels for {order * order} coefficients (fewer than 4 each)")
     )
     warn(f"{where}: {reason}: expect coefficient errors of about {defect:.2g} of a unit basis function")
 
 
+@dataclass
+class _Projected:
+    values: np.ndarray
+    grid: Grid
+    layout: str
+    encodings: set[str]
+
+
+def _project_single(path: str, order: int, options: ImageOptions) -> _Projected:
+    with options.reader(path) as reader:
+        plan: Plan = plan_single_image(reader.height, reader.width, options.layout)
+        check = options.check(path, reader)
+        if plan.layout == "equirect":
+            equirect = projection.EquirectProjection(reader.height, reader.width, order)
+            for top, rows in reader.strips():
+                equirect.add_rows(top, check.apply(top, rows))
+            check.finish()
+            return _Projected(equirect.result(), Grid(reader.height, reader.width), "equirect", {reader.encoding})
+        cube = projection.CubeProjection(plan.size, order)
+        for top, rows in reader.strips():
+            rows = check.apply(top, rows)
+            for cell in plan.cells:
+                placed = face_rows(cell, plan.size, top, rows)
+                if placed is not None:
+                    cube.add_face_rows(cell.face, *placed)
+        check.finish()
+        return _Projected(cube.result(), Grid(size=plan.size), plan.layout, {reader.encoding})
+
+
+def _project_faces(paths: list[str], order: int, options: ImageOptions) -> _Projected:
+    readers = []
+    try:
+        for path in paths:
+            readers.append(options.reader(path))
+        for reader, path in zip(readers, paths, strict=True):
+            if reader.width != reader.height:
+                raise ShgenError(f"{path}: a cube face must be square, this one is {reader.width}x{reader.height}")
+        sizes = {reader.width for reader in readers}
+        if len(sizes) != 1:
+            listing = ", ".join(f"{FACE_NAMES[k]} {r.width}" for k, r in enumerate(readers))
+            raise ShgenError(f"the six cube faces differ in size ({listing})")
+        size = sizes.pop()
+        cube = projection.CubeProjection(size, order)
+        for face, (reader, where) in enumerate(zip(readers, _face_names(paths), strict=True)):
+            check = options.check(where, reader)
+            for top, rows in reader.strips():
+                cube.add_face_rows(face, top, check.apply(top, rows))
+            check.finish()
+        return _Projected(cube.result(), Grid(size=size), "faces", {reader.encoding for reader in readers})
+    finally:
+        for reader in readers:
+            reader.close()
+
+
 def load_coefficients(paths: list[str], order: int | None, options: ImageOptions) -> CoefficientSet:
-    """Coefficients of the given order (default 3, or a coefficient file's own order)."""
+    """Coefficients of the given order (default 3, or a coefficient file's own order). Images
+    are read and projected a strip at a time: memory stays bounded whatever their size."""
     if not paths:
         raise ShgenError("no input given: name an image, six face images or a coefficient file")
     if order is not None and order < 1:
@@ -115,24 +201,24 @@ def load_coefficients(paths: list[str], order: int | None, options: ImageOptions
         path = Path(paths[0])
         if not path.is_file():
             raise ShgenError(f"{paths[0]}: {'not a file' if path.exists() else 'no such file'}")
+        changed = [o.flag for o in ImageOptions.declared() if getattr(options, o.dest) != o.default]
+        if changed:
+            warn(f"{' '.join(changed)} has no effect on a coefficient file (no image is read)")
         stored = read_coefficient_file(path, file_sha256(path), paths[0])
         return stored if order is None else stored.truncated(order)
-    if len(paths) not in (1, 6):
-        raise ShgenError(f"expected one image or six cube faces (+X -X +Y -Y +Z -Z), got {len(paths)} files")
+    _check_count(paths, options)
     order = DEFAULT_ORDER if order is None else order
-    environment, images = load_environment(paths, options)
     try:
-        values = projection.project(environment, order)
+        projected = (
+            _project_single(paths[0], order, options) if len(paths) == 1 else _project_faces(paths, order, options)
+        )
     except ValueError as error:
         raise ShgenError(str(error)) from None
-    check_resolution(environment, order, " ".join(paths) if len(paths) == 1 else "the cube faces")
-    details: dict[str, object] = {
-        "layout": layout_name(environment, options, len(paths)),
-        "encoding": sorted({image.encoding for image in images}),
-    }
-    if isinstance(environment, CubeMap):
-        details["face_size"] = environment.size
+    check_resolution(projected.grid, order, " ".join(paths) if len(paths) == 1 else "the cube faces")
+    details: dict[str, object] = {"layout": projected.layout, "encoding": sorted(projected.encodings)}
+    if projected.grid.size:
+        details["face_size"] = projected.grid.size
     else:
-        details["size"] = [int(environment.pixels.shape[1]), int(environment.pixels.shape[0])]
-    sources = tuple(SourceFile(p, image.sha256) for p, image in zip(paths, images, strict=True))
-    return CoefficientSet(order, values, sources, details)
+        details["size"] = [projected.grid.width, projected.grid.height]
+    sources = tuple(SourceFile(p, file_sha256(Path(p))) for p in paths)
+    return CoefficientSet(order, projected.values, sources, details)

@@ -71,6 +71,7 @@ float3 float4 float2x2 float3x3 float4x4 int2 int3 int4 uint uint2 uint3 uint4 b
 packed_float3 packed_half3 texture2d texturecube sampler select rsqrt dot sqrt abs min max clamp
 mix normalize length fma saturate main
 """
+_GLSL_FILES = (".glsl", ".glslinc", ".frag", ".fs", ".fsh", ".vert", ".vs", ".vsh", ".comp", ".inc", ".h")
 # Names the snippet itself uses inside the function, and the harness's entry point.
 _SNIPPET_NAMES = "n u m len2 result constants"
 
@@ -86,7 +87,7 @@ class Language:
     harness_template: str
     runner: Runner
     evaluates_medium_in_half: bool  # whether the runner here really evaluates a medium body in half
-    extension: str
+    extensions: tuple[str, ...]  # what a snippet file may end in, the usual one first
     reserved: frozenset[str]
     includes: tuple[str, ...] = ()
     snippet_template: str = "snippet.j2"
@@ -128,16 +129,24 @@ def _cpu() -> str:
 LANGUAGES: dict[str, Language] = {
     language.name: language
     for language in (
-        Language("glsl", GLSLPrinter, "harness/glsl.j2", run_glsl, False, ".glsl", _words(_GLSL_WORDS)),
-        Language("glsl-es", GLSLESPrinter, "harness/glsl.j2", run_glsl_es, False, ".glsl", _words(_GLSL_WORDS)),
-        Language("hlsl", HLSLPrinter, "harness/hlsl.j2", run_hlsl, False, ".hlsl", _words(_HLSL_WORDS)),
+        Language("glsl", GLSLPrinter, "harness/glsl.j2", run_glsl, False, _GLSL_FILES, _words(_GLSL_WORDS)),
+        Language("glsl-es", GLSLESPrinter, "harness/glsl.j2", run_glsl_es, False, _GLSL_FILES, _words(_GLSL_WORDS)),
+        Language(
+            "hlsl",
+            HLSLPrinter,
+            "harness/hlsl.j2",
+            run_hlsl,
+            False,
+            (".hlsl", ".hlsli", ".fx", ".fxh", ".inc", ".h"),
+            _words(_HLSL_WORDS),
+        ),
         Language(
             "metal",
             MetalPrinter,
             "harness/metal.j2",
             metal_runner(template_root() / "harness"),
             True,  # the stand-in's half is IEEE binary16
-            ".metal",
+            (".metal", ".h", ".hpp", ".inc"),
             _words(_METAL_WORDS),
             includes=("#include <metal_stdlib>", "using namespace metal;"),
             backend=_cpu,

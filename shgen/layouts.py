@@ -63,29 +63,69 @@ def _check_shape(height: int, width: int, layout: str) -> int:
     return width // columns
 
 
-def split_single_image(pixels: np.ndarray, layout: str) -> EnvironmentMap:
-    height, width = pixels.shape[:2]
+@dataclass(frozen=True)
+class FaceCell:
+    """Where one cube face sits in a single image, in texels."""
+
+    face: int
+    top: int
+    left: int
+    turned: bool = False  # stored turned 180 degrees (the -Z of a vertical cross)
+
+
+@dataclass(frozen=True)
+class Plan:
+    """How one image maps to the sphere: an equirect map, or six face cells of one size."""
+
+    layout: str
+    size: int = 0
+    cells: tuple[FaceCell, ...] = ()
+
+
+def plan_single_image(height: int, width: int, layout: str) -> Plan:
     if layout == "auto":
         layout = detect_layout(height, width)
     if layout == "equirect":
         if width != 2 * height:
             raise ShgenError(f"a {width}x{height} image is not an equirect map (width must be twice the height)")
-        return Equirect(pixels)
+        return Plan("equirect")
     if layout == "faces":
         raise ShgenError("--layout faces needs six face images, one per file")
     size = _check_shape(height, width, layout)
-
-    def cell(row: int, column: int) -> np.ndarray:
-        return pixels[row * size : (row + 1) * size, column * size : (column + 1) * size]
-
     if layout in ("hstrip", "vstrip"):
-        faces = [cell(0, k) if layout == "hstrip" else cell(k, 0) for k in range(6)]
+        cells = tuple(FaceCell(k, 0, k * size) if layout == "hstrip" else FaceCell(k, k * size, 0) for k in range(6))
     else:
-        cells = _HCROSS_CELLS if layout == "hcross" else _VCROSS_CELLS
-        faces = [cell(row, column) for row, column in cells]
-        if layout == "vcross":
-            faces[5] = np.rot90(faces[5], 2)  # -Z hangs below -Y, turned 180 degrees
-    return CubeMap(tuple(np.ascontiguousarray(face) for face in faces))
+        places = _HCROSS_CELLS if layout == "hcross" else _VCROSS_CELLS
+        cells = tuple(
+            # -Z hangs below -Y in a vertical cross, turned 180 degrees
+            FaceCell(face, row * size, column * size, turned=layout == "vcross" and face == 5)
+            for face, (row, column) in enumerate(places)
+        )
+    return Plan(layout, size, cells)
+
+
+def face_rows(cell: FaceCell, size: int, top: int, rows: np.ndarray) -> tuple[int, np.ndarray] | None:
+    """The part of an image strip (rows starting at image row `top`) that falls in a cell, as
+    (first face row, face rows in face orientation); None when the strip misses the cell."""
+    start, stop = max(top, cell.top), min(top + len(rows), cell.top + size)
+    if start >= stop:
+        return None
+    block = rows[start - top : stop - top, cell.left : cell.left + size]
+    if cell.turned:
+        return size - (stop - cell.top), block[::-1, ::-1]
+    return start - cell.top, block
+
+
+def split_single_image(pixels: np.ndarray, layout: str) -> EnvironmentMap:
+    plan = plan_single_image(pixels.shape[0], pixels.shape[1], layout)
+    if plan.layout == "equirect":
+        return Equirect(pixels)
+    faces = []
+    for cell in plan.cells:
+        placed = face_rows(cell, plan.size, 0, pixels)
+        assert placed is not None
+        faces.append(np.ascontiguousarray(placed[1]))
+    return CubeMap(tuple(faces))
 
 
 def assemble_faces(faces: list[np.ndarray], names: list[str]) -> CubeMap:

@@ -145,8 +145,6 @@ class EmitOptions(OptionSet):
 
     def resolved(self, order: int, output: str) -> EmitOptions:
         """With the order, the function name and the constants path filled in, as recorded."""
-        if self.form != "packed" and self.constants:
-            raise ShgenError("--constants is for --form packed, which has run-time constants")
         constants = (self.constants or f"{output}.json") if self.form == "packed" else None
         return self.with_values(order=order, name=self.name or DEFAULT_NAMES[self.quantity], constants=constants)
 

@@ -23,6 +23,7 @@ class Option:
     required: bool = False
     switch: bool = False  # a flag without a value, off unless given
     recorded: bool = True  # part of what a generated file records about how it was made
+    quiet_default: bool = False  # recorded only when it differs from the default (a limit, say)
 
     @property
     def dest(self) -> str:
@@ -52,7 +53,9 @@ class Option:
         """The value as command-line words; nothing for an unset option or an off switch."""
         if self.switch:
             return [self.flag] if value else []
-        return [] if value is None else [self.flag, str(value)]
+        if value is None or (self.quiet_default and value == self.default):
+            return []
+        return [self.flag, str(value)]
 
 
 def option(declared: Option) -> Any:

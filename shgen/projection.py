@@ -16,7 +16,7 @@ from shgen.basis import (
     real_sh,
 )
 from shgen.kernels import quantity_band_factor
-from shgen.layouts import CubeMap, EnvironmentMap, Equirect
+from shgen.layouts import EnvironmentMap, Equirect
 
 # Texels per chunk: bounds the basis table at CHUNK x L*L doubles.
 CHUNK_TEXELS = 1 << 16
@@ -51,35 +51,49 @@ def project(environment: EnvironmentMap, order: int) -> np.ndarray:
     """Radiance coefficients L_lm = sum over texels of L * Y_lm * dOmega: (L*L, 3) float64."""
     check_order(order)
     if isinstance(environment, Equirect):
-        return project_equirect(environment.pixels, order)
-    return project_cube(environment, order)
+        equirect = EquirectProjection(*environment.pixels.shape[:2], order)
+        equirect.add_rows(0, environment.pixels)
+        return equirect.result()
+    cube = CubeProjection(environment.size, order)
+    for face, pixels in enumerate(environment.faces):
+        cube.add_face_rows(face, 0, pixels)
+    return cube.result()
 
 
-def project_cube(cube: CubeMap, order: int) -> np.ndarray:
-    """Cube projection with the basis evaluated once, on the +Z face.
+class CubeProjection:
+    """Cube projection with the basis evaluated on the +Z face only, fed face rows in any order.
 
     Every face's direction at (a, b) is a signed permutation P_f of the +Z face's, so
     Y(d_f) = M_f Y(d_z) with M_f the fixed per-band matrix of P_f: each face only adds a
-    matrix product with its texels, and the basis is computed for one face instead of six.
+    matrix product with its texels, and the basis is computed on +Z rows.
     """
-    size = cube.size
-    weights = sphere.cube_texel_solid_angles(size).reshape(-1)
-    directions = sphere.cube_face_directions(size, CANONICAL_FACE).reshape(-1, 3)
-    faces = [face.reshape(-1, 3) for face in cube.faces]
-    per_face = np.zeros((6, order * order, 3))
-    chunk = basis_chunk(order)
-    for start in range(0, size * size, chunk):
-        block = slice(start, start + chunk)
-        basis = basis_matrix(order, directions[block]).T
-        for f, face in enumerate(faces):
-            per_face[f] += basis @ (face[block] * weights[block, None])
-    return sum((face_transform_matrix(order, f) @ per_face[f] for f in range(6)), start=np.zeros((order * order, 3)))
+
+    def __init__(self, size: int, order: int) -> None:
+        check_order(order)
+        self.size, self.order = size, order
+        self.per_face = np.zeros((6, order * order, 3))
+
+    def add_face_rows(self, face: int, top: int, pixels: np.ndarray) -> None:
+        chunk_rows = max(1, basis_chunk(self.order) // self.size)
+        for start in range(0, len(pixels), chunk_rows):
+            block = pixels[start : start + chunk_rows]
+            first, stop = top + start, top + start + len(block)
+            directions = sphere.cube_face_row_directions(self.size, CANONICAL_FACE, first, stop).reshape(-1, 3)
+            weights = sphere.cube_row_solid_angles(self.size, first, stop).reshape(-1)
+            texels = block.reshape(-1, 3).astype(np.float64) * weights[:, None]
+            self.per_face[face] += basis_matrix(self.order, directions).T @ texels
+
+    def result(self) -> np.ndarray:
+        total = np.zeros((self.order * self.order, 3))
+        for face in range(6):
+            total += face_transform_matrix(self.order, face) @ self.per_face[face]
+        return total
 
 
-def orthogonality_defect(environment: EnvironmentMap, order: int) -> float:
+def orthogonality_defect(grid: sphere.Grid, order: int) -> float:
     """max |sum over texels of Y_i Y_j dOmega - delta_ij|: the grid's aliasing at this order."""
     gram = np.zeros((order * order, order * order))
-    for directions, weights, _ in sphere.texel_blocks(environment):
+    for directions, weights in grid.blocks():
         basis = basis_matrix(order, directions)
         gram += basis.T @ (basis * weights[:, None])
     return float(np.abs(gram - np.eye(order * order)).max())
@@ -90,43 +104,49 @@ def basis_chunk(order: int) -> int:
     return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, 16384))
 
 
-def project_equirect(pixels: np.ndarray, order: int) -> np.ndarray:
-    """Separable projection of an equirect map.
+class EquirectProjection:
+    """Separable projection of an equirect map, fed rows in any order.
 
     In the frame P d = (x, z, y), whose polar axis is the map's +Y, every basis function is a
     function of the row (elevation) times a function of the column (azimuth). So each row is
-    first reduced to its Fourier sums over the columns (one matrix product), then the rows are
-    combined with the Legendre factors, and the result is turned back into the CONVENTIONS
-    basis by the fixed per-band matrix of the coordinate swap.
+    first reduced to its Fourier sums over the columns (one matrix product, as rows arrive),
+    then the rows are combined with the Legendre factors, and the result is turned back into
+    the CONVENTIONS basis by the fixed per-band matrix of the coordinate swap.
     """
-    height, width = pixels.shape[:2]
-    sin_b, cos_b = sphere.equirect_rows(height)
-    row_weights = sphere.equirect_row_solid_angles(height, width)
-    phi = sphere.equirect_azimuths(width)
 
-    # Columns: cos(m phi) for m = 0..L-1, then sin(m phi) for m = 1..L-1.
-    m = np.arange(order)
-    trig = np.concatenate([np.cos(np.outer(phi, m)), np.sin(np.outer(phi, m[1:]))], axis=1)
-    rows_per_chunk = max(1, CHUNK_TEXELS // width)
-    fourier = np.empty((height, 3, trig.shape[1]))
-    for top in range(0, height, rows_per_chunk):
-        chunk = pixels[top : top + rows_per_chunk].astype(np.float64)
-        fourier[top : top + rows_per_chunk] = np.swapaxes(chunk, 1, 2) @ trig
+    def __init__(self, height: int, width: int, order: int) -> None:
+        check_order(order)
+        self.height, self.width, self.order = height, width, order
+        # Columns: cos(m phi) for m = 0..L-1, then sin(m phi) for m = 1..L-1.
+        phi = sphere.equirect_azimuths(width)
+        m = np.arange(order)
+        self.trig = np.concatenate([np.cos(np.outer(phi, m)), np.sin(np.outer(phi, m[1:]))], axis=1)
+        self.fourier = np.zeros((height, 3, self.trig.shape[1]))
 
-    q = legendre_q(order, sin_b, np.ones_like(sin_b))
-    cos_power = np.ones_like(cos_b)
-    swapped = np.zeros((order * order, 3))
-    for mm in range(order):
-        polar_weight = cos_power * row_weights
-        for l in range(mm, order):
-            profile = q[l, mm] * polar_weight
-            if mm == 0:
-                swapped[flat_index(l, 0)] = profile @ fourier[:, :, 0]
-            else:
-                swapped[flat_index(l, mm)] = SQRT2 * (profile @ fourier[:, :, mm])
-                swapped[flat_index(l, -mm)] = SQRT2 * (profile @ fourier[:, :, order - 1 + mm])
-        cos_power = cos_power * cos_b
-    return orthogonal_transform_matrix(order, _SWAP_Y_Z) @ swapped  # Y(d) = M Y(P d), P = P^-1
+    def add_rows(self, top: int, pixels: np.ndarray) -> None:
+        rows_per_chunk = max(1, CHUNK_TEXELS // self.width)
+        for start in range(0, len(pixels), rows_per_chunk):
+            chunk = pixels[start : start + rows_per_chunk].astype(np.float64)
+            self.fourier[top + start : top + start + len(chunk)] = np.swapaxes(chunk, 1, 2) @ self.trig
+
+    def result(self) -> np.ndarray:
+        order, fourier = self.order, self.fourier
+        sin_b, cos_b = sphere.equirect_rows(self.height)
+        row_weights = sphere.equirect_row_solid_angles(self.height, self.width)
+        q = legendre_q(order, sin_b, np.ones_like(sin_b))
+        cos_power = np.ones_like(cos_b)
+        swapped = np.zeros((order * order, 3))
+        for mm in range(order):
+            polar_weight = cos_power * row_weights
+            for l in range(mm, order):
+                profile = q[l, mm] * polar_weight
+                if mm == 0:
+                    swapped[flat_index(l, 0)] = profile @ fourier[:, :, 0]
+                else:
+                    swapped[flat_index(l, mm)] = SQRT2 * (profile @ fourier[:, :, mm])
+                    swapped[flat_index(l, -mm)] = SQRT2 * (profile @ fourier[:, :, order - 1 + mm])
+            cos_power = cos_power * cos_b
+        return orthogonal_transform_matrix(order, _SWAP_Y_Z) @ swapped  # Y(d) = M Y(P d), P = P^-1
 
 
 CANONICAL_FACE = 4  # +Z

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterator
+from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
@@ -75,6 +76,20 @@ def cube_face_directions(size: int, face: int) -> np.ndarray:
     return vector / np.linalg.norm(vector, axis=-1, keepdims=True)
 
 
+def cube_face_row_directions(size: int, face: int, top: int, stop: int) -> np.ndarray:
+    """(rows, N, 3) unit directions of face rows top..stop, without the whole face's table."""
+    centres = 2.0 * (np.arange(size) + 0.5) / size - 1.0
+    b, a = np.meshgrid(centres[top:stop], centres, indexing="ij")
+    vector = face_vector(face, a, b)
+    return vector / np.linalg.norm(vector, axis=-1, keepdims=True)
+
+
+def cube_row_solid_angles(size: int, top: int, stop: int) -> np.ndarray:
+    """(rows, N) exact solid angles of the texels of face rows top..stop (the same on every face)."""
+    edges = 2.0 * np.arange(size + 1) / size - 1.0
+    return face_rectangle_solid_angles(edges, edges[top : stop + 1])
+
+
 def _triangle_solid_angle(p: np.ndarray, q: np.ndarray, r: np.ndarray) -> np.ndarray:
     """Solid angle of the spherical triangle (p, q, r) (Van Oosterom and Strackee, 1983).
 
@@ -106,20 +121,44 @@ def face_rectangle_solid_angles(a_edges: np.ndarray, b_edges: np.ndarray) -> np.
     return _triangle_solid_angle(p00, p01, p11) + _triangle_solid_angle(p00, p11, p10)
 
 
+@dataclass(frozen=True)
+class Grid:
+    """The texel grid of a map: an equirect map (height, width) or six faces of `size`."""
+
+    height: int = 0
+    width: int = 0
+    size: int = 0
+
+    @classmethod
+    def of(cls, environment: EnvironmentMap) -> Grid:
+        if isinstance(environment, Equirect):
+            return cls(height=environment.pixels.shape[0], width=environment.pixels.shape[1])
+        return cls(size=environment.size)
+
+    @property
+    def texels(self) -> int:
+        return self.height * self.width if not self.size else 6 * self.size * self.size
+
+    def blocks(self) -> Iterator[tuple[np.ndarray, np.ndarray]]:
+        """(directions (K, 3), solid angles (K,)) of every texel, one block per map or face, in
+        the order of a map's pixels (faces +X -X +Y -Y +Z -Z)."""
+        if not self.size:
+            yield (
+                equirect_directions(self.height, self.width).reshape(-1, 3),
+                np.repeat(equirect_row_solid_angles(self.height, self.width), self.width),
+            )
+            return
+        weights = cube_texel_solid_angles(self.size).reshape(-1)
+        for face in range(6):
+            yield cube_face_directions(self.size, face).reshape(-1, 3), weights
+
+
 def texel_blocks(environment: EnvironmentMap) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """(directions (K, 3), solid angles (K,), radiance (K, 3)) of every texel, one block per
     equirect map or cube face, so that no caller holds all six faces' directions at once."""
-    if isinstance(environment, Equirect):
-        h, w = environment.pixels.shape[:2]
-        yield (
-            equirect_directions(h, w).reshape(-1, 3),
-            np.repeat(equirect_row_solid_angles(h, w), w),
-            environment.pixels.reshape(-1, 3),
-        )
-        return
-    weights = cube_texel_solid_angles(environment.size).reshape(-1)
-    for face, pixels in enumerate(environment.faces):
-        yield cube_face_directions(environment.size, face).reshape(-1, 3), weights, pixels.reshape(-1, 3)
+    pixels = [environment.pixels] if isinstance(environment, Equirect) else list(environment.faces)
+    for (directions, weights), block in zip(Grid.of(environment).blocks(), pixels, strict=True):
+        yield directions, weights, block.reshape(-1, 3)
 
 
 def fibonacci_directions(count: int) -> np.ndarray:

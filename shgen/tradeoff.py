@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
@@ -216,7 +215,10 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
     return "\n".join([*lines, *notes, *([gpu] if gpu else [])]) + "\n"
 
 
-def plot(measured: list[Measured], path: Path, title: str) -> None:
+def plot(measured: list[Measured], title: str) -> bytes:
+    """Max error against cost, as PNG bytes (no time stamp: the same bytes every time)."""
+    import io
+
     import matplotlib
 
     matplotlib.use("Agg")
@@ -264,5 +266,7 @@ def plot(measured: list[Measured], path: Path, title: str) -> None:
     axes.grid(True, which="both", linewidth=0.3)
     axes.legend(fontsize=7)
     figure.tight_layout()
-    figure.savefig(path, metadata={"Software": None, "Creation Time": None})
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})
     plt.close(figure)
+    return buffer.getvalue()

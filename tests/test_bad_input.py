@@ -63,12 +63,12 @@ def _cases(folder: Path) -> dict[str, tuple[list[str], tuple[str, ...]]]:
 @pytest.mark.parametrize("command", ["bake", "emit"])
 def test_each_bad_input_is_refused_cleanly(folder, command: str) -> None:
     for name, (arguments, fragments) in _cases(folder).items():
-        output = folder / f"{command}-{name.replace(' ', '_')}.out"
+        output = folder / f"{command}-{name.replace(' ', '_')}.{'json' if command == 'bake' else 'glsl'}"
         extra = ["--lang", "glsl"] if command == "emit" else []
         result = run_cli(command, *arguments, *extra, "-o", output)
         _assert_refused(result, *fragments)
         assert not output.exists(), name
-    assert not list(folder.glob(".*.tmp")), "no temporary file is left behind"
+    assert not list(folder.glob(".shgen-*")), "no temporary file is left behind"
 
 
 def test_a_failed_run_leaves_the_old_output_untouched(folder) -> None:

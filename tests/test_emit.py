@@ -69,8 +69,8 @@ def test_literal_format(value: float, text: str) -> None:
 
 @pytest.mark.parametrize("lang", ["glsl", "glsl-es", "hlsl", "metal"])
 def test_no_bare_integers_loops_or_trig(workdir, cli, lang) -> None:
-    assert cli("emit", "handmade.json", "--lang", lang, "--order", "4", "-o", "s.txt").code == 0
-    body = "\n".join(line for line in Path("s.txt").read_text().splitlines() if not line.startswith(("//", "#")))
+    assert cli("emit", "handmade.json", "--lang", lang, "--order", "4", "-o", "s.h").code == 0
+    body = "\n".join(line for line in Path("s.h").read_text().splitlines() if not line.startswith(("//", "#")))
     numbers = re.findall(r"(?<![\w.])(\d+(?:\.\d*)?(?:e-?\d+)?)[fh]?(?![\w.])", body)
     assert numbers, "the snippet has literals"
     assert all("." in n or "e" in n for n in numbers), [n for n in numbers if "." not in n and "e" not in n]
@@ -114,9 +114,9 @@ def test_every_form_equals_the_sh_sum(form: str, quantity: str, order: int) -> N
 
 @pytest.mark.parametrize("lang", ["glsl", "glsl-es", "hlsl", "metal"])
 def test_packed_constants_name_a_uniform_the_snippet_declares(workdir, cli, lang) -> None:
-    assert cli("emit", "handmade.json", "--lang", lang, "--form", "packed", "--name", "probe", "-o", "p.txt").code == 0
-    uniform = json.loads(Path("p.txt.json").read_text())["uniform"]
-    snippet = Path("p.txt").read_text()
+    assert cli("emit", "handmade.json", "--lang", lang, "--form", "packed", "--name", "probe", "-o", "p.h").code == 0
+    uniform = json.loads(Path("p.h.json").read_text())["uniform"]
+    snippet = Path("p.h").read_text()
     container, _, member = uniform.rpartition(".")
     if container:  # a struct member: the struct is declared and holds the array
         assert re.search(rf"struct {container}\s*\{{\s*float4 {member}\[\d+\];", snippet), uniform

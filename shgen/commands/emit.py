@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from shgen import diagnostics, tradeoff
-from shgen.atomic import write_all_atomic
+from shgen.atomic import Output, check_outputs, write_files
 from shgen.basis import band_of
 from shgen.coefficients import CoefficientSet
 from shgen.diagnostics import warn
@@ -166,7 +166,19 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     return chosen, account
 
 
+def planned_outputs(output: str, options: EmitOptions) -> list[Output]:
+    """The snippet and, for the packed form (or a --max-error that may choose it), its constants."""
+    language = LANGUAGES[str(options.lang)]
+    planned = [Output(Path(output), "-o", language.extensions)]
+    if options.form == "packed" or options.max_error is not None:
+        planned.append(Output(Path(options.constants or f"{output}.json"), "--constants", (".json",)))
+    return planned
+
+
 def run_emit(inputs: list[str], output: str, options: EmitOptions) -> int:
+    if options.constants and options.form != "packed" and options.max_error is None:
+        raise ShgenError("--constants is for --form packed, which has run-time constants")
+    check_outputs(planned_outputs(output, options), inputs)
     chosen_by = ""
     if options.max_error is not None:
         options, chosen_by = choose_variant(inputs, options)
@@ -187,5 +199,5 @@ def run_emit(inputs: list[str], output: str, options: EmitOptions) -> int:
     outputs = [(Path(output), snippet_text(request, coefficients, built))]
     if resolved.form == "packed":
         outputs.append((Path(str(resolved.constants)), constants_text(request, built)))
-    write_all_atomic(outputs)
+    write_files(outputs)
     return 0

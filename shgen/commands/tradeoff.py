@@ -8,12 +8,15 @@ import sys
 from pathlib import Path
 
 from shgen import tradeoff
-from shgen.atomic import write_all_atomic
+from shgen.atomic import Output, check_outputs, write_files
 from shgen.forms import FORMS, PRECISIONS
 from shgen.options import TradeoffOptions
 
 
 def run_tradeoff(inputs: list[str], options: TradeoffOptions) -> int:
+    planned = [Output(Path(options.json), "--json", (".json",))] if options.json else []
+    planned += [Output(Path(options.plot), "--plot", (".png",))] if options.plot else []
+    check_outputs(planned, inputs)
     orders = options.orders or tradeoff.DEFAULT_ORDERS
     coefficients, truth = tradeoff.load_for_measuring(inputs, options.image, options.quantity, max(orders))
     measured = tradeoff.measure(
@@ -27,7 +30,7 @@ def run_tradeoff(inputs: list[str], options: TradeoffOptions) -> int:
         options.window,
     )
     sys.stdout.write(tradeoff.format_table(measured, truth))
-    outputs = []
+    outputs: list[tuple[Path, str | bytes]] = []
     if options.json:
         document = {
             "inputs": list(inputs),
@@ -37,7 +40,7 @@ def run_tradeoff(inputs: list[str], options: TradeoffOptions) -> int:
             "variants": [m.as_dict() for m in measured],
         }
         outputs.append((Path(options.json), json.dumps(document, indent=2) + "\n"))
-    write_all_atomic(outputs)
     if options.plot:
-        tradeoff.plot(measured, Path(options.plot), " ".join(Path(p).name for p in inputs))
+        outputs.append((Path(options.plot), tradeoff.plot(measured, " ".join(Path(p).name for p in inputs))))
+    write_files(outputs)
     return 0
