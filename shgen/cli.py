@@ -1,92 +1,183 @@
-"""shgen's command line: bake, emit, tradeoff and validate. Every failure the user can fix is
-one line on stderr and exit code 2; `validate` exits 1 when a snippet disagrees with its
-reference."""
+"""shgen's command line. Exit codes: 0 success, 1 findings (a snippet that disagrees with its
+reference, a file that drifted), 2 usage or input errors; every failure the user can fix is
+one line on stderr. Each command's modules are imported when it runs, so a bake does not pay
+for the printers, the toolchain or matplotlib."""
 
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from shgen import diagnostics
-from shgen.commands.bake import run_bake
-from shgen.commands.emit import run_emit
-from shgen.commands.tradeoff import run_tradeoff
-from shgen.commands.validate import run_validate
 from shgen.errors import ShgenError
-from shgen.options import ArgumentParser, BakeOptions, EmitOptions, TradeoffOptions, add_command_arguments
-from shgen.optionset import OptionSet
 from shgen.version import __version__
+
+
+class Interrupted(Exception):
+    """SIGTERM: stop as Ctrl-C would, so that nothing half-written is left."""
 
 
 @dataclass(frozen=True)
 class Command:
     name: str
     summary: str
-    options: type[OptionSet]
-    writes_output: bool
+    add_arguments: Callable[[argparse.ArgumentParser], None]
     run: Callable[[argparse.Namespace], int]
 
 
-def _options(arguments: argparse.Namespace, options: type[OptionSet]):
-    return options.from_values(vars(arguments))
+def _formats(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--format", choices=("text", "json"), default="text", help="report as text or JSON")
+
+
+def _config_arguments(parser: argparse.ArgumentParser) -> None:
+    from shgen.options import EmitOptions
+
+    parser.add_argument("--config", metavar="FILE", help="the project config (default: shgen.toml or pyproject.toml)")
+    _formats(parser)
+    overrides = parser.add_argument_group("options that override the config file")
+    EmitOptions.add_arguments(overrides, overrides=True)
+
+
+def _overrides(arguments: argparse.Namespace) -> dict[str, object]:
+    from shgen.options import EmitOptions
+
+    return {o.dest: getattr(arguments, o.dest) for o in EmitOptions.declared() if hasattr(arguments, o.dest)}
+
+
+def _bake_arguments(parser: argparse.ArgumentParser) -> None:
+    from shgen.options import BakeOptions, add_command_arguments
+
+    add_command_arguments(parser, BakeOptions, output=True)
+
+
+def _run_bake(arguments: argparse.Namespace) -> int:
+    from shgen.commands.bake import run_bake
+    from shgen.options import BakeOptions
+
+    return run_bake(arguments.inputs, arguments.output, BakeOptions.from_values(vars(arguments)))
+
+
+def _emit_arguments(parser: argparse.ArgumentParser) -> None:
+    from shgen.options import EmitOptions, add_command_arguments
+
+    add_command_arguments(parser, EmitOptions, output=True)
+
+
+def _run_emit(arguments: argparse.Namespace) -> int:
+    from shgen.commands.emit import run_emit
+    from shgen.options import EmitOptions
+
+    return run_emit(arguments.inputs, arguments.output, EmitOptions.from_values(vars(arguments)))
+
+
+def _tradeoff_arguments(parser: argparse.ArgumentParser) -> None:
+    from shgen.options import TradeoffOptions, add_command_arguments
+
+    add_command_arguments(parser, TradeoffOptions, output=False)
+
+
+def _run_tradeoff(arguments: argparse.Namespace) -> int:
+    from shgen.commands.tradeoff import run_tradeoff
+    from shgen.options import TradeoffOptions
+
+    return run_tradeoff(arguments.inputs, TradeoffOptions.from_values(vars(arguments)))
+
+
+def _validate_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("files", nargs="+", metavar="FILE")
+    _formats(parser)
+
+
+def _run_validate(arguments: argparse.Namespace) -> int:
+    from shgen.commands.validate import run_validate
+
+    return run_validate(arguments.files, sys.stdout, arguments.format)
+
+
+def _build_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--jobs", type=int, default=1, metavar="N", help="probes built at once (processes)")
+    parser.add_argument("--scheduler", metavar="ADDRESS", help="a dask.distributed scheduler to build on")
+    parser.add_argument("--no-cache", action="store_true", help="project every input again")
+    parser.add_argument("--quiet", action="store_true", help="no progress")
+    _config_arguments(parser)
+
+
+def _run_build(arguments: argparse.Namespace) -> int:
+    from shgen.commands.build import run_build
+
+    if arguments.jobs < 1:
+        raise ShgenError(f"--jobs must be at least 1, got {arguments.jobs}")
+    return run_build(
+        arguments.config,
+        _overrides(arguments),
+        jobs=arguments.jobs,
+        scheduler=arguments.scheduler,
+        use_cache=not arguments.no_cache,
+        output_format=arguments.format,
+        quiet=arguments.quiet,
+    )
+
+
+def _run_check(arguments: argparse.Namespace) -> int:
+    from shgen.commands.build import run_check
+
+    return run_check(arguments.config, _overrides(arguments), output_format=arguments.format)
 
 
 COMMANDS = (
+    Command("bake", "project an environment map onto SH and write the coefficients", _bake_arguments, _run_bake),
+    Command("emit", "write a shader function with every constant folded in", _emit_arguments, _run_emit),
     Command(
-        "bake",
-        "project an environment map onto SH and write the coefficients",
-        BakeOptions,
-        True,
-        lambda a: run_bake(a.inputs, a.output, _options(a, BakeOptions)),
+        "tradeoff", "measure the cost and the accuracy of every variant on this map", _tradeoff_arguments, _run_tradeoff
     ),
+    Command("validate", "compile, run and check emitted snippets", _validate_arguments, _run_validate),
+    Command("build", "write every output of a project config", _build_arguments, _run_build),
     Command(
-        "emit",
-        "write a shader function with every constant folded in",
-        EmitOptions,
-        True,
-        lambda a: run_emit(a.inputs, a.output, _options(a, EmitOptions)),
-    ),
-    Command(
-        "tradeoff",
-        "measure the cost and the accuracy of every variant on this map",
-        TradeoffOptions,
-        False,
-        lambda a: run_tradeoff(a.inputs, _options(a, TradeoffOptions)),
+        "check", "compare a project's files with what it would build, byte for byte", _config_arguments, _run_check
     ),
 )
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The parser; with `command`, only that command's arguments are declared (and imported)."""
+    from shgen.options import ArgumentParser
+
     parser = ArgumentParser(prog="shgen", description="Bake SH lighting from environment maps into shader snippets.")
     parser.add_argument("--version", action="version", version=f"shgen {__version__}")
     parser.add_argument("--debug", action="store_true", help="show the traceback of an internal error")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=ArgumentParser)
-    for command in COMMANDS:
-        sub = commands.add_parser(command.name, help=command.summary, description=command.summary)
-        add_command_arguments(sub, command.options, command.writes_output)
-    validate = commands.add_parser("validate", help="compile, run and check emitted snippets")
-    validate.add_argument("files", nargs="+", metavar="FILE")
+    for entry in COMMANDS:
+        sub = commands.add_parser(entry.name, help=entry.summary, description=entry.summary)
+        if command is None or entry.name == command:
+            entry.add_arguments(sub)
     return parser
+
+
+def _interrupt(signum: int, frame: object) -> None:
+    raise Interrupted()
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     words = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in words
+    named = next((w for w in words if w in {c.name for c in COMMANDS}), None)
     try:
-        arguments = build_parser().parse_args([word for word in words if word != "--debug"])
-        if arguments.command == "validate":
-            code = run_validate(arguments.files, sys.stdout)
-        else:
-            code = next(c for c in COMMANDS if c.name == arguments.command).run(arguments)
+        previous = signal.signal(signal.SIGTERM, _interrupt)
+    except ValueError:  # not the main thread (an embedding host): leave signals alone
+        previous = None
+    try:
+        arguments = build_parser(named).parse_args(words)
+        code = next(c for c in COMMANDS if c.name == arguments.command).run(arguments)
         diagnostics.flush()
         return code
     except ShgenError as error:
         diagnostics.discard()
         print(f"shgen: error: {error}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Interrupted):
         diagnostics.discard()
         return 130
     except MemoryError:
@@ -104,3 +195,6 @@ def main(argv: Sequence[str] | None = None) -> int:
         message = " ".join(f"{type(error).__name__}: {error}".split())[:500]
         print(f"shgen: error: internal error ({message}); run again with --debug for the traceback", file=sys.stderr)
         return 2
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)

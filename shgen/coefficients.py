@@ -39,6 +39,11 @@ class CoefficientSet:
             raise ShgenError(f"order {order} asked for, but the coefficients only go up to order {self.order}")
         return CoefficientSet(order, self.values[: order * order], self.sources, self.details)
 
+    def renamed(self, paths: list[str], digests: list[str]) -> CoefficientSet:
+        """The same values, from these input files."""
+        sources = tuple(SourceFile(p, d) for p, d in zip(paths, digests, strict=True))
+        return CoefficientSet(self.order, self.values, sources, self.details)
+
 
 def _format_number(value: float) -> str:
     return repr(float(value))  # shortest text that reads back as the same double
@@ -67,6 +72,8 @@ def read_coefficient_file(path: Path, sha256: str, given_as: str) -> Coefficient
         raise ShgenError(f"{where}: cannot read coefficient file: {error}") from None
     except json.JSONDecodeError as error:
         raise ShgenError(f"{where}: not valid JSON: {error.msg} at line {error.lineno}") from None
+    except RecursionError:
+        raise ShgenError(f"{where}: not a coefficient file: the JSON is nested too deeply") from None
     if not isinstance(document, dict):
         raise ShgenError(f"{where}: a coefficient file is a JSON object with 'order' and 'coefficients'")
     order = document.get("order")

@@ -14,14 +14,24 @@ _pending: list[str] = []
 _silenced = 0
 
 
+def _hold(line: str) -> None:
+    if line not in _pending:  # a command says each thing once, however often it meets it
+        _pending.append(line)
+
+
 def warn(message: str) -> None:
     if not _silenced:
-        _pending.append(f"shgen: warning: {' '.join(message.split())}")
+        _hold(f"shgen: warning: {' '.join(message.split())}")
 
 
 def note(message: str) -> None:
     """Information the user asked for (what --max-error chose), held like a warning."""
-    _pending.append(f"shgen: {' '.join(message.split())}")
+    _hold(f"shgen: {' '.join(message.split())}")
+
+
+def pending() -> list[str]:
+    """The lines held so far (for a batch that reports them per probe)."""
+    return list(_pending)
 
 
 def flush() -> None:

@@ -8,10 +8,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 import numpy as np
 
 from shgen import ranges
+from shgen.basis import order_of
+from shgen.errors import ShgenError
 from shgen.expr import Function, interpret, with_full_precision_parts
 from shgen.forms import Prepared, build_function, prepare
 from shgen.projection import evaluate
@@ -51,25 +54,63 @@ class Built:
     variant: Variant
     prepared: Prepared
     shaped: Shaped
-    target: np.ndarray  # the SH coefficients the snippet stands for: windowed, not pruned
+    target: np.ndarray  # the SH coefficients the snippet stands for: windowed and pruned
     max_error: float  # of the emitted evaluation against the float64 SH sum of `target`, fraction of max
+    float32_error: float  # the same with the body in float32: what a float32 backend must reach
 
     @property
     def function(self) -> Function:
         return self.shaped.function
 
 
+# Beyond these orders the expanded polynomial of the folded and packed forms cancels away more
+# than float32 keeps (on the sample maps it already misses HIGH_PRECISION_TOLERANCE at order
+# 20), and expanding it takes minutes: they are refused at once.
+EXPANDED_ORDER_LIMIT = 20
+FLOAT32_LIMIT = float(np.finfo(np.float32).max) / 4.0
+
+
 def build(coefficients: np.ndarray, variant: Variant) -> Built:
+    order = order_of(len(coefficients))
+    if variant.form != "recurrence" and order > EXPANDED_ORDER_LIMIT:
+        raise ShgenError(
+            f"the {variant.form} form expands the SH sum into monomials, which cancel beyond float32 above"
+            f" order {EXPANDED_ORDER_LIMIT}: use --form recurrence at order {order}"
+        )
     prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window)
+    if not np.isfinite(prepared.peak) or prepared.peak > FLOAT32_LIMIT:
+        raise ShgenError(
+            f"the {variant.quantity} reaches {prepared.peak:.3g}, beyond what a float32 shader can hold"
+            f" ({FLOAT32_LIMIT:.3g}); scale the map down"
+        )
     shaped = make_function(prepared, variant.form, variant.precision, variant.normalize)
     target = coefficients
     if prepared.window is not None:
         target = coefficients * per_coefficient(prepared.window.factors)[:, None]
+    if prepared.dropped:  # what the snippet is meant to be: the pruned sum
+        target = target.copy()
+        target[list(prepared.dropped)] = 0.0
     normals = check_normals()
     reference = evaluate(target, normals, variant.quantity)
-    emitted = interpret(shaped.function, normals, EVALUATION_TYPES[variant.precision])
     scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
-    return Built(variant, prepared, shaped, target, float(np.abs(emitted - reference).max() / scale))
+
+    def error(dtype: type) -> float:
+        return float(np.abs(interpret(shaped.function, normals, dtype) - reference).max() / scale)
+
+    measured = error(EVALUATION_TYPES[variant.precision])
+    float32 = measured if variant.precision == "high" else error(np.float32)
+    return Built(variant, prepared, shaped, target, measured, float32)
+
+
+@lru_cache(maxsize=32)
+def _build_from_bytes(data: bytes, shape: tuple[int, int], variant: Variant) -> Built:
+    return build(np.frombuffer(data, dtype=np.float64).reshape(shape), variant)
+
+
+def build_cached(coefficients: np.ndarray, variant: Variant) -> Built:
+    """build(), remembered: several outputs of one probe share one model."""
+    values = np.ascontiguousarray(coefficients, dtype=np.float64)
+    return _build_from_bytes(values.tobytes(), values.shape, variant)
 
 
 def make_function(prepared: Prepared, form: str, precision: str, normalize: bool = False) -> Shaped:

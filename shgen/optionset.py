@@ -5,9 +5,12 @@ command, `validate`'s re-read of it, and any other reader of option values by na
 from __future__ import annotations
 
 import argparse
+import difflib
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, TypeVar
+
+from shgen.errors import ShgenError
 
 Self = TypeVar("Self", bound="OptionSet")
 
@@ -34,20 +37,42 @@ class Option:
         """The long name without dashes, as a config file or an API caller writes it."""
         return self.flag.lstrip("-")
 
-    def add_to(self, parser: argparse.ArgumentParser) -> None:
+    def add_to(self, parser: argparse._ActionsContainer, overrides: bool = False) -> None:
+        """Declare it; `overrides`: not required, and absent from the namespace unless given."""
+        default = argparse.SUPPRESS if overrides else (False if self.switch else self.default)
         if self.switch:
-            parser.add_argument(self.flag, dest=self.dest, action="store_true", help=self.help)
+            parser.add_argument(self.flag, dest=self.dest, action="store_true", default=default, help=self.help)
             return
         parser.add_argument(
             self.flag,
             dest=self.dest,
             type=self.parse,
             choices=self.choices,
-            default=self.default,
+            default=default,
             metavar=self.metavar,
-            required=self.required,
+            required=self.required and not overrides,
             help=self.help + (f" (default {self.default})" if self.default is not None else ""),
         )
+
+    def read(self, value: object, where: str) -> object:
+        """A value given by a config file or a caller, checked as the command line would."""
+        if self.switch:
+            if not isinstance(value, bool):
+                raise ShgenError(f"{where}: {self.key} is a switch: true or false, got {value!r}")
+            return value
+        if isinstance(value, bool) or value is None:
+            raise ShgenError(f"{where}: {self.key} takes a value, got {value!r}")
+        if isinstance(value, list | tuple):
+            value = ",".join(str(item) for item in value)
+        if not isinstance(value, str | int | float):
+            raise ShgenError(f"{where}: {self.key}: expected a string or a number, got {type(value).__name__}")
+        try:
+            parsed = self.parse(str(value))
+        except (argparse.ArgumentTypeError, ValueError) as error:
+            raise ShgenError(f"{where}: {self.key}: {error}") from None
+        if self.choices is not None and parsed not in self.choices:
+            raise ShgenError(f"{where}: {self.key}: {value!r} is not one of {', '.join(self.choices)}")
+        return parsed
 
     def words(self, value: object) -> list[str]:
         """The value as command-line words; nothing for an unset option or an off switch."""
@@ -56,6 +81,16 @@ class Option:
         if value is None or (self.quiet_default and value == self.default):
             return []
         return [self.flag, str(value)]
+
+
+def nearest(key: str, valid: list[str]) -> str:
+    """'; did you mean ...?' for the closest valid key, or nothing."""
+    close = difflib.get_close_matches(key, sorted(set(valid)), n=1, cutoff=0.5)
+    return (
+        f"; did you mean {close[0]!r}?"
+        if close
+        else f"; valid keys: {', '.join(sorted({v.replace('_', '-') for v in valid}))}"
+    )
 
 
 def option(declared: Option) -> Any:
@@ -82,9 +117,34 @@ class OptionSet:
                 yield item.metadata["option"]
 
     @classmethod
-    def add_arguments(cls, parser: argparse.ArgumentParser) -> None:
+    def add_arguments(cls, parser: argparse._ActionsContainer, overrides: bool = False) -> None:
         for declared in cls.declared():
-            declared.add_to(parser)
+            declared.add_to(parser, overrides)
+
+    @classmethod
+    def keys(cls) -> dict[str, Option]:
+        """Every option by the name a config file or a caller uses: 'max-error' or 'max_error'."""
+        found: dict[str, Option] = {}
+        for declared in cls.declared():
+            found[declared.key] = found[declared.dest] = declared
+        return found
+
+    @classmethod
+    def read_settings(
+        cls, settings: Mapping[str, object], where: str, extra: tuple[str, ...] = ()
+    ) -> dict[str, object]:
+        """Destination name -> checked value, from settings keyed by option names. An unknown
+        key is refused with its place and the nearest valid key; `extra` keys are skipped."""
+        known = cls.keys()
+        values: dict[str, object] = {}
+        for key, value in settings.items():
+            if key in extra:
+                continue
+            if key not in known:
+                raise ShgenError(f"{where}: unknown key {key!r}{nearest(key, [*known, *extra])}")
+            declared = known[key]
+            values[declared.dest] = declared.read(value, where)
+        return values
 
     @classmethod
     def from_values(cls: type[Self], values: Mapping[str, object]) -> Self:

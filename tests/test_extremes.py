@@ -196,7 +196,7 @@ def test_half_precision_scale_is_emitted_at_full_precision(tmp_path) -> None:
         "hlsl": "float3 result = (float3)(",
         "metal": "float3 result = float3(",
     }.items():
-        output = tmp_path / f"g.{lang}"
+        output = tmp_path / f"g-{lang}.h"
         assert run_cli("emit", source, "--lang", lang, "--precision", "medium", "-o", output).code == 0
         text = output.read_text()
         assert pattern in text and "scaled back at full precision" in text
@@ -215,7 +215,7 @@ def test_a_medium_body_that_cannot_fit_is_refused() -> None:
 
 @pytest.mark.parametrize("lang", ["glsl", "metal"])
 def test_normalize_handles_zero_nan_and_unnormalized_normals(tmp_path, lang: str) -> None:
-    plain, normalized = tmp_path / f"plain.{lang}", tmp_path / f"normalized.{lang}"
+    plain, normalized = tmp_path / f"plain-{lang}.h", tmp_path / f"normalized-{lang}.h"
     source = SAMPLES / "courtyard.exr"
     assert run_cli("emit", source, "--lang", lang, "-o", plain).code == 0
     assert run_cli("emit", source, "--lang", lang, "--normalize", "-o", normalized).code == 0

@@ -149,7 +149,7 @@ def test_cube_inputs_emit_and_validate(tmp_path) -> None:
     cross[32:48, 16:32] = rng.uniform(0.0, 3.0, (16, 16, 3))
     crossed = write_exr(tmp_path / "cross.exr", cross)
     for inputs, lang in (([*faces], "hlsl"), ([crossed], "metal")):
-        output = tmp_path / f"cube.{lang}"
+        output = tmp_path / f"cube-{lang}.h"
         result = run_cli("emit", *inputs, "--lang", lang, "--order", 4, "-o", output)
         assert result.code == 0, result.stderr
         text = output.read_text()

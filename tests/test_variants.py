@@ -113,7 +113,7 @@ def test_medium_precision_text_per_language(tmp_path) -> None:
         "metal": ("inline float3 shRadiance(float3 n)", "half3 m = half3(n);", "float3 result = float3("),
     }
     for lang, fragments in expected.items():
-        output = tmp_path / f"m.{lang}"
+        output = tmp_path / f"m-{lang}.h"
         assert (
             run_cli("emit", FOREST, "--lang", lang, "--precision", "medium", "--form", "recurrence", "-o", output).code
             == 0

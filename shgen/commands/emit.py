@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 import math
 import shlex
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from shgen import diagnostics, tradeoff
@@ -18,7 +18,7 @@ from shgen.errors import ShgenError
 from shgen.inputs import load_coefficients
 from shgen.languages import LANGUAGES, Language
 from shgen.literals import float_literal
-from shgen.model import HIGH_PRECISION_TOLERANCE, Built, build, negativity_warning
+from shgen.model import HIGH_PRECISION_TOLERANCE, Built, build, build_cached, negativity_warning
 from shgen.options import EmitOptions
 from shgen.sphere import check_normals
 from shgen.version import __version__
@@ -71,7 +71,10 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
     options = request.options
     prepared, shaped = built.prepared, built.shaped
     lines = [BANNER_HEAD, ""]
-    lines += [f"Source: {source.path} sha256:{source.sha256}" for source in coefficients.sources]
+    lines += [
+        f"Source: {given} sha256:{source.sha256}"
+        for given, source in zip(request.inputs, coefficients.sources, strict=True)
+    ]
     lines.append("Options: " + " ".join(options.words()))
     lines.append(REGENERATE_PREFIX + request.regenerate_command())
     if request.chosen_by:
@@ -107,12 +110,14 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
     if prepared.dropped:
         lines.append(
             f"Pruned {len(prepared.dropped)} of {prepared.order**2} coefficients (l,m: "
-            f"{_coefficient_names(prepared.dropped)}) below {options.prune} of the maximum."
+            f"{_coefficient_names(prepared.dropped)}) below {options.prune} of the maximum; that changes the"
+            f" function by at most {prepared.pruning_error:.2e} of its maximum."
         )
     evaluation = "float16" if options.precision == "medium" else "float32"
     lines.append(
         f"Measured: max |error| {built.max_error:.2e} of the maximum against the float64 SH sum of order"
-        f" {prepared.order} ({evaluation} evaluation, {len(check_normals())} normals)."
+        f" {prepared.order}{' as pruned' if prepared.dropped else ''} ({evaluation} evaluation,"
+        f" {len(check_normals())} normals)."
     )
     return lines
 
@@ -166,6 +171,24 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     return chosen, account
 
 
+def check_accuracy(coefficients: CoefficientSet, built: Built) -> None:
+    """Refuse a snippet that would fail `validate`: its float32 evaluation must match the SH sum
+    it stands for within the tolerance. Name a variant that passes, where one does."""
+    if built.float32_error <= HIGH_PRECISION_TOLERANCE:
+        return
+    variant, order = built.variant, built.prepared.order
+    advice = f"no form reaches it at order {order}; a lower --order may"
+    if variant.form != "recurrence":
+        other = build(coefficients.values, replace(variant, form="recurrence"))
+        if other.float32_error <= HIGH_PRECISION_TOLERANCE:
+            advice = f"--form recurrence at order {order} measures {other.float32_error:.2e}"
+    raise ShgenError(
+        f"the {variant.form} form at order {order} loses digits to cancellation in float32: measured max error"
+        f" {built.float32_error:.2e} of the maximum, above the {HIGH_PRECISION_TOLERANCE:g} that validate"
+        f" requires; {advice}"
+    )
+
+
 def planned_outputs(output: str, options: EmitOptions) -> list[Output]:
     """The snippet and, for the packed form (or a --max-error that may choose it), its constants."""
     language = LANGUAGES[str(options.lang)]
@@ -175,29 +198,60 @@ def planned_outputs(output: str, options: EmitOptions) -> list[Output]:
     return planned
 
 
-def run_emit(inputs: list[str], output: str, options: EmitOptions) -> int:
+@dataclass(frozen=True)
+class Emitted:
+    """What `emit` writes, in memory: the snippet and, for the packed form, its constants."""
+
+    request: EmitRequest
+    snippet: str
+    constants: str | None
+
+    def files(self, snippet_path: Path | None = None, constants_path: Path | None = None) -> list[tuple[Path, str]]:
+        """(path, text) of each file: where the request names them, unless told otherwise."""
+        files = [(snippet_path or Path(self.request.output), self.snippet)]
+        if self.constants is not None:
+            files.append((constants_path or Path(str(self.request.options.constants)), self.constants))
+        return files
+
+
+def _check_constants(options: EmitOptions) -> None:
     if options.constants and options.form != "packed" and options.max_error is None:
         raise ShgenError("--constants is for --form packed, which has run-time constants")
-    check_outputs(planned_outputs(output, options), inputs)
+
+
+def emit_files(
+    inputs: list[str],
+    output: str,
+    options: EmitOptions,
+    coefficients: CoefficientSet | None = None,
+    read_from: list[str] | None = None,
+) -> Emitted:
+    """What `emit` writes, in memory. `inputs` and `output` are as the banner records them;
+    `read_from` are the inputs' paths from here where they differ (a config file's folder), and
+    `coefficients`, when given, are theirs, loaded at least to the order asked for."""
+    _check_constants(options)
+    sources = read_from or inputs
     chosen_by = ""
     if options.max_error is not None:
-        options, chosen_by = choose_variant(inputs, options)
-    # Projected again at the chosen order, as the regenerate command will: the same bytes.
-    coefficients = load_coefficients(inputs, options.order, options.image)
+        options, chosen_by = choose_variant(sources, options)
+    if coefficients is None or options.order is None or options.order > coefficients.order:
+        # Projected again at the chosen order, as the regenerate command will: the same bytes.
+        coefficients = load_coefficients(sources, options.order, options.image)
+    elif options.order < coefficients.order:
+        coefficients = coefficients.truncated(options.order)
     request = EmitRequest(tuple(inputs), output, options.resolved(coefficients.order, output), chosen_by)
     resolved = request.options
-    built = build(coefficients.values, resolved.variant)
+    built = build_cached(coefficients.values, resolved.variant)
     warning = negativity_warning(built.prepared, resolved.quantity)
     if warning:
         warn(warning)
-    if resolved.precision == "high" and built.max_error > HIGH_PRECISION_TOLERANCE:
-        warn(
-            f"the {resolved.form} form at order {resolved.order} loses digits to"
-            f" cancellation: measured max error {built.max_error:.2e} of the maximum; --form recurrence"
-            " stays accurate at high orders"
-        )
-    outputs = [(Path(output), snippet_text(request, coefficients, built))]
-    if resolved.form == "packed":
-        outputs.append((Path(str(resolved.constants)), constants_text(request, built)))
-    write_files(outputs)
+    check_accuracy(coefficients, built)
+    constants = constants_text(request, built) if resolved.form == "packed" else None
+    return Emitted(request, snippet_text(request, coefficients, built), constants)
+
+
+def run_emit(inputs: list[str], output: str, options: EmitOptions) -> int:
+    _check_constants(options)
+    check_outputs(planned_outputs(output, options), inputs)
+    write_files(emit_files(inputs, output, options).files())
     return 0

@@ -73,7 +73,10 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
     line = next((line for line in text.splitlines() if line.startswith("// " + REGENERATE_PREFIX)), None)
     if line is None:
         raise ShgenError(f"{path}: not a shgen snippet (no '// {REGENERATE_PREFIX}...' line in its banner)")
-    words = shlex.split(line[len("// " + REGENERATE_PREFIX) :])
+    try:
+        words = shlex.split(line[len("// " + REGENERATE_PREFIX) :])
+    except ValueError as error:
+        raise ShgenError(f"{path}: the banner's regenerate line cannot be read: {error}") from None
     if words[:2] != ["shgen", "emit"]:
         raise ShgenError(f"{path}: the banner's regenerate line is not a 'shgen emit' command")
     given_inputs, _, options = parse_emit_words(words[2:])
@@ -83,22 +86,29 @@ def read_recipe(path: Path, text: str) -> SnippetRecipe:
     inputs = tuple(_locate_input(path, given, digest) for given, digest in zip(given_inputs, hashes, strict=True))
     constants = None
     if options.constants:
-        constants = next((c for c in (Path(options.constants), path.parent / options.constants) if c.is_file()), None)
+        constants = next((c for c in _candidates(path, options.constants) if c.is_file()), None)
         if constants is None:
             raise ShgenError(f"{path}: its constants file {options.constants} was not found")
     return SnippetRecipe(options, inputs, constants)
 
 
+def _candidates(snippet: Path, given: str) -> list[Path]:
+    """Where a recorded path may be: from the working folder, or from the snippet's folder or
+    any folder above it (a config file's folder, which its regenerate command runs from)."""
+    if Path(given).is_absolute():
+        return [Path(given)]
+    return [Path(given), *(folder / given for folder in (snippet.parent, *snippet.parent.resolve().parents))]
+
+
 def _locate_input(snippet: Path, given: str, digest: str) -> Path:
-    """The recorded input, relative to the working folder or to the snippet's own folder."""
-    candidates = [Path(given), snippet.parent / given]
-    existing = [c for c in candidates if c.is_file()]
+    """The recorded input whose sha256 matches."""
+    existing = [c for c in _candidates(snippet, given) if c.is_file()]
     for candidate in existing:
         if file_sha256(candidate) == digest:
             return candidate
     if existing:
         raise ShgenError(f"{snippet}: its input {given} has changed since the snippet was made (sha256 differs)")
-    raise ShgenError(f"{snippet}: its input {given} was not found (looked in . and in {snippet.parent})")
+    raise ShgenError(f"{snippet}: its input {given} was not found (looked in . and from {snippet.parent} up)")
 
 
 def read_constants(path: Path | None) -> np.ndarray | None:
@@ -182,8 +192,35 @@ def format_table(outcomes: list[Outcome]) -> str:
     return "\n".join([*lines, note]) + "\n"
 
 
-def run_validate(files: list[str], stream: TextIO) -> int:
+def as_dict(outcome: Outcome) -> dict[str, object]:
+    options = outcome.recipe.options if outcome.recipe else None
+    return {
+        "path": str(outcome.path),
+        "lang": options.lang if options else None,
+        "order": options.order if options else None,
+        "form": options.form if options else None,
+        "precision": options.precision if options else None,
+        "quantity": options.quantity if options else None,
+        "ran_on": outcome.backend,
+        "compared_with": outcome.compared_with,
+        "max_deviation": outcome.max_deviation,
+        "rms_deviation": outcome.rms_deviation,
+        "tolerance": outcome.tolerance,
+        "ok": outcome.ok,
+        "problem": outcome.problem,
+    }
+
+
+def validate_paths(files: list[str]) -> list[Outcome]:
     with silenced():
-        outcomes = [check_snippet(Path(file)) for file in files]
-    stream.write(format_table(outcomes))
+        return [check_snippet(Path(file)) for file in files]
+
+
+def run_validate(files: list[str], stream: TextIO, output_format: str = "text") -> int:
+    outcomes = validate_paths(files)
+    if output_format == "json":
+        report = {"snippets": [as_dict(o) for o in outcomes], "ok": all(o.ok for o in outcomes)}
+        stream.write(json.dumps(report, indent=2) + "\n")
+    else:
+        stream.write(format_table(outcomes))
     return 0 if all(outcome.ok for outcome in outcomes) else 1
