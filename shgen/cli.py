@@ -54,10 +54,11 @@ def _bake_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _run_bake(arguments: argparse.Namespace) -> int:
-    from shgen.commands.bake import run_bake
+    from shgen import api
     from shgen.options import BakeOptions
 
-    return run_bake(arguments.inputs, arguments.output, BakeOptions.from_values(vars(arguments)))
+    api.bake(arguments.inputs, output=arguments.output, options=BakeOptions.from_values(vars(arguments)))
+    return 0
 
 
 def _emit_arguments(parser: argparse.ArgumentParser) -> None:
@@ -67,10 +68,11 @@ def _emit_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _run_emit(arguments: argparse.Namespace) -> int:
-    from shgen.commands.emit import run_emit
+    from shgen import api
     from shgen.options import EmitOptions
 
-    return run_emit(arguments.inputs, arguments.output, EmitOptions.from_values(vars(arguments)))
+    api.emit(arguments.inputs, output=arguments.output, options=EmitOptions.from_values(vars(arguments)))
+    return 0
 
 
 def _tradeoff_arguments(parser: argparse.ArgumentParser) -> None:
@@ -80,10 +82,12 @@ def _tradeoff_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _run_tradeoff(arguments: argparse.Namespace) -> int:
-    from shgen.commands.tradeoff import run_tradeoff
+    from shgen import api
     from shgen.options import TradeoffOptions
 
-    return run_tradeoff(arguments.inputs, TradeoffOptions.from_values(vars(arguments)))
+    result = api.tradeoff(arguments.inputs, options=TradeoffOptions.from_values(vars(arguments)))
+    sys.stdout.write(result.table())
+    return 0
 
 
 def _validate_arguments(parser: argparse.ArgumentParser) -> None:
@@ -92,9 +96,12 @@ def _validate_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _run_validate(arguments: argparse.Namespace) -> int:
-    from shgen.commands.validate import run_validate
+    from shgen import api
+    from shgen.commands.validate import report
 
-    return run_validate(arguments.files, sys.stdout, arguments.format)
+    outcomes = api.validate_all(arguments.files)
+    sys.stdout.write(report(outcomes, arguments.format))
+    return 0 if all(outcome.ok for outcome in outcomes) else 1
 
 
 def _build_arguments(parser: argparse.ArgumentParser) -> None:
@@ -106,11 +113,11 @@ def _build_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _run_build(arguments: argparse.Namespace) -> int:
-    from shgen.commands.build import run_build
+    from shgen.api import build
 
     if arguments.jobs < 1:
         raise ShgenError(f"--jobs must be at least 1, got {arguments.jobs}")
-    return run_build(
+    return build(
         arguments.config,
         _overrides(arguments),
         jobs=arguments.jobs,
@@ -122,9 +129,9 @@ def _run_build(arguments: argparse.Namespace) -> int:
 
 
 def _run_check(arguments: argparse.Namespace) -> int:
-    from shgen.commands.build import run_check
+    from shgen.api import check
 
-    return run_check(arguments.config, _overrides(arguments), output_format=arguments.format)
+    return check(arguments.config, _overrides(arguments), output_format=arguments.format)
 
 
 COMMANDS = (

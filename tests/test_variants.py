@@ -15,6 +15,7 @@ from shgen.cost import measure_cost
 from shgen.expr import interpret
 from shgen.forms import FORMS, build_function, prepare
 from shgen.inputs import ImageOptions, load_coefficients
+from shgen.model import Variant, build
 from shgen.polynomial import expand, reduce_on_sphere
 from shgen.projection import evaluate
 from shgen.sphere import check_normals
@@ -92,18 +93,19 @@ def test_recurrence_stays_accurate_at_order_16_where_folded_loses(forest16, tmp_
     normals = check_normals(1024)
     reference = evaluate(forest16, normals, "sky")
     scale = np.abs(reference).max()
-    errors = {}
-    for form in ("recurrence", "folded"):
-        result = _emit_sky(16, form, tmp_path / f"{form}.glsl")
-        gpu = run_snippet("glsl", (tmp_path / f"{form}.glsl").read_text(), "shSky", normals)
-        errors[form] = np.abs(gpu - reference).max() / scale
-        measured = float((tmp_path / f"{form}.glsl").read_text().split("max |error| ")[1].split()[0])
-        if form == "folded":
-            assert measured == pytest.approx(errors[form], rel=0.5)  # the banner reports the loss
-        else:
-            assert measured < 1e-5
-        assert ("loses digits" in result.stderr) == (form == "folded")
-    assert errors["recurrence"] < 1e-5 < errors["folded"]
+    # The folded form's float32 evaluation misses the tolerance: emit refuses it, names the
+    # recurrence form that passes, and writes nothing.
+    folded = build(forest16, Variant("sky", "folded", "high"))
+    assert folded.float32_error > 1e-5
+    refused = _emit_sky(16, "folded", tmp_path / "folded.glsl")
+    assert refused.code == 2 and "loses digits" in refused.stderr and "--form recurrence at order 16" in refused.stderr
+    assert not (tmp_path / "folded.glsl").exists()
+    result = _emit_sky(16, "recurrence", tmp_path / "recurrence.glsl")
+    assert result.code == 0, result.stderr
+    text = (tmp_path / "recurrence.glsl").read_text()
+    gpu = run_snippet("glsl", text, "shSky", normals)
+    assert np.abs(gpu - reference).max() / scale < 1e-5
+    assert float(text.split("max |error| ")[1].split()[0]) < 1e-5
 
 
 def test_medium_precision_text_per_language(tmp_path) -> None:
@@ -121,7 +123,7 @@ def test_medium_precision_text_per_language(tmp_path) -> None:
         text = output.read_text()
         for fragment in fragments:
             assert fragment in text, (lang, fragment)
-    metal_body = (tmp_path / "m.metal").read_text().split("\n{\n", 1)[1].split("float3 result")[0]  # the half part
+    metal_body = (tmp_path / "m-metal.h").read_text().split("\n{\n", 1)[1].split("float3 result")[0]  # the half part
     assert re.search(r"\d\.\d+h\b", metal_body) and not re.search(r"\d\.\d+(e-?\d+)?f\b", metal_body)
 
 
@@ -129,7 +131,7 @@ def test_medium_precision_text_per_language(tmp_path) -> None:
 @pytest.mark.parametrize("precision", ["high", "medium"])
 @pytest.mark.parametrize("form", FORMS)
 def test_every_variant_validates(tmp_path, lang, precision, form) -> None:
-    output = tmp_path / "v.txt"
+    output = tmp_path / "v.h"
     assert (
         run_cli(
             "emit",

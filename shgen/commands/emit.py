@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from shgen import diagnostics, tradeoff
-from shgen.atomic import Output, check_outputs, write_files
+from shgen.atomic import Output
 from shgen.basis import band_of
 from shgen.coefficients import CoefficientSet
 from shgen.diagnostics import warn
@@ -234,10 +234,10 @@ def emit_files(
     chosen_by = ""
     if options.max_error is not None:
         options, chosen_by = choose_variant(sources, options)
-    if coefficients is None or options.order is None or options.order > coefficients.order:
+    if coefficients is None or (options.order is not None and options.order > coefficients.order):
         # Projected again at the chosen order, as the regenerate command will: the same bytes.
         coefficients = load_coefficients(sources, options.order, options.image)
-    elif options.order < coefficients.order:
+    elif options.order is not None and options.order < coefficients.order:
         coefficients = coefficients.truncated(options.order)
     request = EmitRequest(tuple(inputs), output, options.resolved(coefficients.order, output), chosen_by)
     resolved = request.options
@@ -248,10 +248,3 @@ def emit_files(
     check_accuracy(coefficients, built)
     constants = constants_text(request, built) if resolved.form == "packed" else None
     return Emitted(request, snippet_text(request, coefficients, built), constants)
-
-
-def run_emit(inputs: list[str], output: str, options: EmitOptions) -> int:
-    _check_constants(options)
-    check_outputs(planned_outputs(output, options), inputs)
-    write_files(emit_files(inputs, output, options).files())
-    return 0

@@ -4,19 +4,35 @@ a plot."""
 from __future__ import annotations
 
 import json
-import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 from shgen import tradeoff
-from shgen.atomic import Output, check_outputs, write_files
 from shgen.forms import FORMS, PRECISIONS
 from shgen.options import TradeoffOptions
 
 
-def run_tradeoff(inputs: list[str], options: TradeoffOptions) -> int:
-    planned = [Output(Path(options.json), "--json", (".json",))] if options.json else []
-    planned += [Output(Path(options.plot), "--plot", (".png",))] if options.plot else []
-    check_outputs(planned, inputs)
+@dataclass(frozen=True)
+class TradeoffResult:
+    inputs: tuple[str, ...]
+    quantity: str
+    truth: tradeoff.GroundTruth
+    variants: tuple[tradeoff.Measured, ...]  # sorted by cost, the Pareto front marked
+
+    def table(self) -> str:
+        return tradeoff.format_table(list(self.variants), self.truth)
+
+    def as_dict(self) -> dict[str, object]:
+        return {
+            "inputs": list(self.inputs),
+            "quantity": self.quantity,
+            "ground_truth": self.truth.description,
+            "cost_rule": tradeoff.COST_RULE,
+            "variants": [m.as_dict() for m in self.variants],
+        }
+
+
+def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffResult:
     orders = options.orders or tradeoff.DEFAULT_ORDERS
     coefficients, truth = tradeoff.load_for_measuring(inputs, options.image, options.quantity, max(orders))
     measured = tradeoff.measure(
@@ -29,18 +45,15 @@ def run_tradeoff(inputs: list[str], options: TradeoffOptions) -> int:
         options.prune,
         options.window,
     )
-    sys.stdout.write(tradeoff.format_table(measured, truth))
-    outputs: list[tuple[Path, str | bytes]] = []
+    return TradeoffResult(tuple(inputs), options.quantity, truth, tuple(measured))
+
+
+def tradeoff_files(result: TradeoffResult, options: TradeoffOptions) -> list[tuple[Path, str | bytes]]:
+    """The --json and --plot files, in memory."""
+    files: list[tuple[Path, str | bytes]] = []
     if options.json:
-        document = {
-            "inputs": list(inputs),
-            "quantity": options.quantity,
-            "ground_truth": truth.description,
-            "cost_rule": tradeoff.COST_RULE,
-            "variants": [m.as_dict() for m in measured],
-        }
-        outputs.append((Path(options.json), json.dumps(document, indent=2) + "\n"))
+        files.append((Path(options.json), json.dumps(result.as_dict(), indent=2) + "\n"))
     if options.plot:
-        outputs.append((Path(options.plot), tradeoff.plot(measured, " ".join(Path(p).name for p in inputs))))
-    write_files(outputs)
-    return 0
+        title = " ".join(Path(p).name for p in result.inputs)
+        files.append((Path(options.plot), tradeoff.plot(list(result.variants), title)))
+    return files

@@ -7,7 +7,6 @@ import json
 import shlex
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TextIO
 
 import numpy as np
 
@@ -216,11 +215,8 @@ def validate_paths(files: list[str]) -> list[Outcome]:
         return [check_snippet(Path(file)) for file in files]
 
 
-def run_validate(files: list[str], stream: TextIO, output_format: str = "text") -> int:
-    outcomes = validate_paths(files)
+def report(outcomes: list[Outcome], output_format: str = "text") -> str:
     if output_format == "json":
-        report = {"snippets": [as_dict(o) for o in outcomes], "ok": all(o.ok for o in outcomes)}
-        stream.write(json.dumps(report, indent=2) + "\n")
-    else:
-        stream.write(format_table(outcomes))
-    return 0 if all(outcome.ok for outcome in outcomes) else 1
+        document = {"snippets": [as_dict(o) for o in outcomes], "ok": all(o.ok for o in outcomes)}
+        return json.dumps(document, indent=2) + "\n"
+    return format_table(outcomes)

@@ -1,0 +1,152 @@
+"""The Python API, which the command line itself uses: the same commands, the same typed
+options, the same checks. Options are keyword arguments named as on the command line
+(`max_error=0.02` or, through a dict, `"max-error": 0.02`), or a typed options value; every
+failure raises ShgenError carrying the one-line message the CLI prints.
+
+    import shgen
+    coefficients = shgen.bake("forest.exr", order=3)
+    glsl = shgen.emit(coefficients, lang="glsl-es", precision="medium")
+    shgen.emit("forest.exr", lang="hlsl", output="forest.hlsl")   # writes it, with its banner
+    assert shgen.validate("forest.hlsl").ok
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TypeVar
+
+import numpy as np
+
+from shgen.atomic import Output, check_outputs, write_files
+from shgen.coefficients import CoefficientSet, SourceFile, coefficient_file_text
+from shgen.commands.build import run_build as build
+from shgen.commands.build import run_check as check
+from shgen.commands.emit import emit_files, planned_outputs
+from shgen.commands.tradeoff import TradeoffResult, measure_tradeoff, tradeoff_files
+from shgen.commands.validate import Outcome, validate_paths
+from shgen.errors import ShgenError
+from shgen.inputs import load_coefficients
+from shgen.languages import LANGUAGES
+from shgen.options import DEFAULT_NAMES, BakeOptions, EmitOptions, TradeoffOptions
+from shgen.optionset import OptionSet
+
+__all__ = ["Coefficients", "Outcome", "ShgenError", "TradeoffResult", "bake", "build", "check", "emit", "tradeoff"]
+__all__ += ["validate", "validate_all"]
+
+Options = TypeVar("Options", bound=OptionSet)
+PathLike = str | os.PathLike[str]
+
+
+@dataclass(frozen=True)
+class Coefficients:
+    """Radiance coefficients L_lm of docs/conventions.md: `coefficients` is float64, shape
+    (order * order, 3), rows in the order l(l+1)+m; `sources` are the files they came from."""
+
+    order: int
+    coefficients: np.ndarray
+    sources: tuple[SourceFile, ...] = ()
+
+    @classmethod
+    def from_array(cls, values: object) -> Coefficients:
+        array = np.array(values, dtype=np.float64)
+        order = math.isqrt(len(array)) if array.ndim == 2 else 0
+        if array.ndim != 2 or array.shape[1] != 3 or order * order != len(array) or order < 1:
+            raise ShgenError(f"coefficients must be an (N*N, 3) array, got shape {array.shape}")
+        if not np.all(np.isfinite(array)):
+            raise ShgenError("coefficients must be finite")
+        return cls(order, array)
+
+    def as_set(self) -> CoefficientSet:
+        return CoefficientSet(self.order, self.coefficients, self.sources)
+
+
+def _inputs(inputs: PathLike | Sequence[PathLike]) -> list[str]:
+    if isinstance(inputs, str | os.PathLike):
+        return [os.fspath(inputs)]
+    return [os.fspath(item) for item in inputs]
+
+
+def _options(kind: type[Options], given: Options | None, settings: Mapping[str, object], where: str) -> Options:
+    if given is not None:
+        if settings:
+            raise ShgenError(f"{where}: give either options= or keyword options, not both")
+        return given
+    return kind.from_values(kind.read_settings(settings, where))
+
+
+def bake(
+    inputs: PathLike | Sequence[PathLike],
+    *,
+    output: PathLike | None = None,
+    options: BakeOptions | None = None,
+    **settings: object,
+) -> Coefficients:
+    """Project an image (or six faces) onto SH; with `output`, also write the coefficient file."""
+    paths = _inputs(inputs)
+    chosen = _options(BakeOptions, options, settings, "shgen.bake")
+    if output is not None:
+        check_outputs([Output(Path(output), "-o", (".json",))], paths)
+    loaded = load_coefficients(paths, chosen.order, chosen.image)
+    if output is not None:
+        write_files([(Path(output), coefficient_file_text(loaded))])
+    return Coefficients(loaded.order, np.array(loaded.values), loaded.sources)
+
+
+def emit(
+    inputs: PathLike | Sequence[PathLike] | Coefficients,
+    *,
+    output: PathLike | None = None,
+    options: EmitOptions | None = None,
+    **settings: object,
+) -> str:
+    """The snippet text for `lang`; with `output`, also write it (and the packed constants).
+
+    From image or coefficient files, the banner's regenerate command reproduces the snippet.
+    From a Coefficients value, the banner names the files it was baked from, if any."""
+    chosen = _options(EmitOptions, options, settings, "shgen.emit")
+    if chosen.lang is None:
+        raise ShgenError(f"shgen.emit: lang is required (one of {', '.join(LANGUAGES)})")
+    given = None
+    if isinstance(inputs, Coefficients):
+        given = inputs.as_set()
+        paths = [source.path for source in inputs.sources]
+    else:
+        paths = _inputs(inputs)
+    name = chosen.name or DEFAULT_NAMES[chosen.quantity]
+    target = os.fspath(output) if output is not None else name + LANGUAGES[chosen.lang].extensions[0]
+    if output is not None:
+        check_outputs(planned_outputs(target, chosen), paths)
+    if given is not None and chosen.max_error is not None and not paths:
+        raise ShgenError("shgen.emit: max_error measures against the texels, which a bare array has none of")
+    emitted = emit_files(paths, target, chosen, given)
+    if output is not None:
+        write_files(emitted.files())
+    return emitted.snippet
+
+
+def validate(path: PathLike) -> Outcome:
+    """Compile, run and compare one snippet: `.ok`, `.max_deviation`, `.backend`, `.problem`."""
+    return validate_paths([os.fspath(path)])[0]
+
+
+def validate_all(paths: Sequence[PathLike]) -> list[Outcome]:
+    return validate_paths([os.fspath(path) for path in paths])
+
+
+def tradeoff(
+    inputs: PathLike | Sequence[PathLike], *, options: TradeoffOptions | None = None, **settings: object
+) -> TradeoffResult:
+    """Every variant's cost and error on the map (`.variants`, sorted by cost); the options'
+    `json` and `plot` paths, when set, are written too."""
+    paths = _inputs(inputs)
+    chosen = _options(TradeoffOptions, options, settings, "shgen.tradeoff")
+    planned = [Output(Path(chosen.json), "--json", (".json",))] if chosen.json else []
+    planned += [Output(Path(chosen.plot), "--plot", (".png",))] if chosen.plot else []
+    check_outputs(planned, paths)
+    result = measure_tradeoff(paths, chosen)
+    write_files(tradeoff_files(result, chosen))
+    return result
