@@ -6,7 +6,8 @@ first use, so that the command line starts without it."""
 from shgen.errors import ShgenError
 from shgen.version import __version__
 
-_API = ("Coefficients", "TradeoffResult", "Outcome", "bake", "build", "check", "emit", "tradeoff", "validate")
+_API = ("Coefficients", "TradeoffResult", "Outcome", "BakeOptions", "EmitOptions", "TradeoffOptions")
+_API += ("bake", "build", "check", "emit", "tradeoff", "validate")
 __all__ = ["ShgenError", "__version__", *_API, "validate_all"]
 
 

@@ -17,24 +17,27 @@ import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TypeVar
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 
 from shgen.atomic import Output, check_outputs, write_files
 from shgen.coefficients import CoefficientSet, SourceFile, coefficient_file_text
-from shgen.commands.build import run_build as build
-from shgen.commands.build import run_check as check
-from shgen.commands.emit import emit_files, planned_outputs
-from shgen.commands.tradeoff import TradeoffResult, measure_tradeoff, tradeoff_files
-from shgen.commands.validate import Outcome, validate_paths
 from shgen.errors import ShgenError
 from shgen.inputs import load_coefficients
-from shgen.languages import LANGUAGES
-from shgen.options import DEFAULT_NAMES, BakeOptions, EmitOptions, TradeoffOptions
+from shgen.options import DEFAULT_NAMES, BakeOptions
 from shgen.optionset import OptionSet
 
-__all__ = ["Coefficients", "Outcome", "ShgenError", "TradeoffResult", "bake", "build", "check", "emit", "tradeoff"]
+if TYPE_CHECKING:
+    from shgen.commands.emit import EmitOptions
+    from shgen.commands.tradeoff import TradeoffOptions, TradeoffResult
+    from shgen.commands.validate import Outcome
+
+# Each command's modules are imported when it is first used: a bake never loads the printers,
+# the toolchain or matplotlib.
+
+__all__ = ["BakeOptions", "Coefficients", "EmitOptions", "Outcome", "ShgenError", "TradeoffOptions", "TradeoffResult"]
+__all__ += ["bake", "build", "check", "emit", "tradeoff"]
 __all__ += ["validate", "validate_all"]
 
 Options = TypeVar("Options", bound=OptionSet)
@@ -107,6 +110,9 @@ def emit(
 
     From image or coefficient files, the banner's regenerate command reproduces the snippet.
     From a Coefficients value, the banner names the files it was baked from, if any."""
+    from shgen.commands.emit import EmitOptions, emit_files, planned_outputs
+    from shgen.languages import LANGUAGES
+
     chosen = _options(EmitOptions, options, settings, "shgen.emit")
     if chosen.lang is None:
         raise ShgenError(f"shgen.emit: lang is required (one of {', '.join(LANGUAGES)})")
@@ -130,10 +136,12 @@ def emit(
 
 def validate(path: PathLike) -> Outcome:
     """Compile, run and compare one snippet: `.ok`, `.max_deviation`, `.backend`, `.problem`."""
-    return validate_paths([os.fspath(path)])[0]
+    return validate_all([path])[0]
 
 
 def validate_all(paths: Sequence[PathLike]) -> list[Outcome]:
+    from shgen.commands.validate import validate_paths
+
     return validate_paths([os.fspath(path) for path in paths])
 
 
@@ -142,6 +150,8 @@ def tradeoff(
 ) -> TradeoffResult:
     """Every variant's cost and error on the map (`.variants`, sorted by cost); the options'
     `json` and `plot` paths, when set, are written too."""
+    from shgen.commands.tradeoff import TradeoffOptions, measure_tradeoff, tradeoff_files
+
     paths = _inputs(inputs)
     chosen = _options(TradeoffOptions, options, settings, "shgen.tradeoff")
     planned = [Output(Path(chosen.json), "--json", (".json",))] if chosen.json else []
@@ -150,3 +160,29 @@ def tradeoff(
     result = measure_tradeoff(paths, chosen)
     write_files(tradeoff_files(result, chosen))
     return result
+
+
+def build(config: PathLike | None = None, overrides: Mapping[str, object] | None = None, **settings: object) -> int:
+    """`shgen build`: every output of a project config; 0, or 2 when a probe failed. Keyword
+    settings: jobs, scheduler, use_cache, output_format, quiet."""
+    from shgen.commands.build import run_build
+
+    return run_build(None if config is None else os.fspath(config), dict(overrides or {}), **settings)  # type: ignore[arg-type]
+
+
+def check(config: PathLike | None = None, overrides: Mapping[str, object] | None = None, **settings: object) -> int:
+    """`shgen check`: 0 when every file matches its config, 1 when one drifted, 2 on errors."""
+    from shgen.commands.build import run_check
+
+    return run_check(None if config is None else os.fspath(config), dict(overrides or {}), **settings)  # type: ignore[arg-type]
+
+
+def __getattr__(name: str) -> object:
+    """The result and option types, loaded with their commands."""
+    if name in ("EmitOptions", "Outcome", "TradeoffOptions", "TradeoffResult"):
+        from shgen.commands import emit, tradeoff, validate
+
+        for module in (emit, tradeoff, validate):
+            if hasattr(module, name):
+                return getattr(module, name)
+    raise AttributeError(f"module 'shgen.api' has no attribute {name!r}")

@@ -56,6 +56,15 @@ class Output:
         return f"{self.option} {shown(str(self.path))}"
 
 
+def identity(path: Path) -> tuple[object, ...]:
+    """What makes two paths one file: the device and inode where it exists, else the resolved path."""
+    try:
+        status = os.stat(path)
+        return (status.st_dev, status.st_ino)
+    except (OSError, ValueError):
+        return (os.path.realpath(path),)
+
+
 def _same_file(a: Path, b: Path) -> bool:
     """The same file: the same resolved path (./sub/.., symlinks) or the same inode (hard links)."""
     try:

@@ -33,7 +33,7 @@ def _formats(parser: argparse.ArgumentParser) -> None:
 
 
 def _config_arguments(parser: argparse.ArgumentParser) -> None:
-    from shgen.options import EmitOptions
+    from shgen.commands.emit import EmitOptions
 
     parser.add_argument("--config", metavar="FILE", help="the project config (default: shgen.toml or pyproject.toml)")
     _formats(parser)
@@ -42,7 +42,7 @@ def _config_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _overrides(arguments: argparse.Namespace) -> dict[str, object]:
-    from shgen.options import EmitOptions
+    from shgen.commands.emit import EmitOptions
 
     return {o.dest: getattr(arguments, o.dest) for o in EmitOptions.declared() if hasattr(arguments, o.dest)}
 
@@ -62,28 +62,30 @@ def _run_bake(arguments: argparse.Namespace) -> int:
 
 
 def _emit_arguments(parser: argparse.ArgumentParser) -> None:
-    from shgen.options import EmitOptions, add_command_arguments
+    from shgen.commands.emit import EmitOptions
+    from shgen.options import add_command_arguments
 
     add_command_arguments(parser, EmitOptions, output=True)
 
 
 def _run_emit(arguments: argparse.Namespace) -> int:
     from shgen import api
-    from shgen.options import EmitOptions
+    from shgen.commands.emit import EmitOptions
 
     api.emit(arguments.inputs, output=arguments.output, options=EmitOptions.from_values(vars(arguments)))
     return 0
 
 
 def _tradeoff_arguments(parser: argparse.ArgumentParser) -> None:
-    from shgen.options import TradeoffOptions, add_command_arguments
+    from shgen.commands.tradeoff import TradeoffOptions
+    from shgen.options import add_command_arguments
 
     add_command_arguments(parser, TradeoffOptions, output=False)
 
 
 def _run_tradeoff(arguments: argparse.Namespace) -> int:
     from shgen import api
-    from shgen.options import TradeoffOptions
+    from shgen.commands.tradeoff import TradeoffOptions
 
     result = api.tradeoff(arguments.inputs, options=TradeoffOptions.from_values(vars(arguments)))
     sys.stdout.write(result.table())

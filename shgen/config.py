@@ -22,10 +22,10 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from shgen.atomic import Output, check_outputs, shown
+from shgen.atomic import Output, check_outputs, identity, shown
+from shgen.commands.emit import EmitOptions
 from shgen.errors import ShgenError
 from shgen.languages import LANGUAGES
-from shgen.options import EmitOptions
 from shgen.optionset import nearest
 
 CONFIG_FILE = "shgen.toml"
@@ -162,10 +162,14 @@ def planned(project: Project, output: ProbeOutput) -> list[Output]:
 
 def check_writable(project: Project) -> None:
     """Before a build: every output's folder exists and is writable, and no output is an input."""
-    inputs = [project.at(given) for probe in project.probes for given in probe.inputs]
+    inputs = {identity(project.at(given)): given for probe in project.probes for given in probe.inputs}
     for probe in project.probes:
         for output in probe.outputs:
-            check_outputs(planned(project, output), inputs)
+            files = planned(project, output)
+            check_outputs(files)
+            for file in files:
+                if identity(file.path) in inputs:
+                    raise ShgenError(f"{file.describe()} is the input {shown(inputs[identity(file.path)])}")
 
 
 def _check_paths(project: Project) -> None:

@@ -25,7 +25,10 @@ COLORSPACES = ("auto", "linear", "srgb")
 NONFINITE_POLICIES = ("error", "zero", "clamp")
 NEGATIVE_POLICIES = ("keep", "clamp")
 MAX_PIXELS = 16384 * 8192  # the largest common equirect map; --max-pixels raises it
-STRIP_BYTES = 1 << 22  # decoded float32 RGB per strip: bounds the memory of a read
+STRIP_BYTES = 1 << 25  # decoded float32 RGB per strip: bounds the memory of a read
+# Strips start on multiples of this many rows where they can: the row blocks that EXR
+# compressors decode together (16, 32 or 256 rows) are then each decoded once.
+STRIP_ALIGNMENT = 256
 
 # Colour-space names OpenImageIO reports for linear data ("lin_rec709_scene", "linear", ...).
 _LINEAR_NAMES = {"raw", "acescg", "aces2065-1", "scene_linear"}
@@ -217,7 +220,10 @@ class ImageReader:
         pixels = np.asarray(pixels, dtype=np.float32).reshape(stop - start, -1, last - first)
         columns = slice(x - dx, x - dx + self.width)
         picked = [index - first for index in self.picked.channels]
-        rgb = pixels[:, columns, picked]
+        if picked == list(range(picked[0], picked[0] + len(picked))):
+            rgb = pixels[:, columns, picked[0] : picked[0] + len(picked)]  # a view: no copy
+        else:
+            rgb = pixels[:, columns, picked]
         if self.picked.grey:
             rgb = np.repeat(rgb, 3, axis=2)
         if self.encoding == "srgb":
@@ -227,6 +233,8 @@ class ImageReader:
     def strips(self) -> Iterator[tuple[int, np.ndarray]]:
         """(first row, rows) over the whole display window, a few MiB at a time."""
         step = max(1, STRIP_BYTES // (12 * self.width))
+        if step >= STRIP_ALIGNMENT:
+            step -= step % STRIP_ALIGNMENT
         for start in range(0, self.height, step):
             yield start, self.rows(start, min(start + step, self.height))
 
@@ -274,33 +282,45 @@ class TexelCheck:
         self.first_bad: tuple[int, int] | None = None
         self.negatives = 0
         self.lowest: tuple[float, int, int] | None = None
-        self.saw_positive_infinity = False
 
     def apply(self, top: int, pixels: np.ndarray) -> np.ndarray:
-        bad = ~np.isfinite(pixels)
-        if bad.any():
-            rows = bad.any(axis=-1)
-            self.bad += int(np.count_nonzero(rows))
-            if self.first_bad is None:
-                row, column = (int(i) for i in np.argwhere(rows)[0])
-                self.first_bad = (top + row, column)
-            self.saw_positive_infinity |= bool(np.isposinf(pixels).any())
-            if self.nonfinite != "error":
-                pixels = pixels.copy()
-                pixels[np.isnan(pixels) | np.isneginf(pixels)] = 0.0
-                pixels[np.isposinf(pixels)] = 0.0 if self.nonfinite == "zero" else (self.ceiling or 0.0)
+        if not pixels.size:
+            return pixels
+        lowest, highest = float(pixels.min()), float(pixels.max())
+        finite = bool(np.isfinite(lowest) and np.isfinite(highest))
+        if finite and lowest >= 0.0:
+            return pixels  # the common case, in two passes: no NaN, no infinity, nothing negative
+        if not finite:
+            pixels = self._nonfinite(top, pixels)
+        flat = pixels.reshape(-1, 3)
+        per_texel = np.minimum(np.minimum(flat[:, 0], flat[:, 1]), flat[:, 2])
         with np.errstate(invalid="ignore"):
-            negative = pixels < 0.0
-        if negative.any():
-            self.negatives += int(np.count_nonzero(negative.any(axis=-1)))
-            safe = np.where(np.isfinite(pixels), pixels, np.inf)
-            row, column, _ = np.unravel_index(int(np.argmin(safe)), pixels.shape)
-            value = float(safe[row, column].min())
+            negative = int(np.count_nonzero(per_texel < 0.0))
+        if negative:
+            self.negatives += negative
+            if not np.isfinite(per_texel).all():
+                per_texel = np.where(np.isfinite(per_texel), per_texel, np.inf)
+            index = int(np.argmin(per_texel))
+            value = float(per_texel[index])
             if self.lowest is None or value < self.lowest[0]:
-                self.lowest = (value, top + int(row), int(column))
+                self.lowest = (value, top + index // pixels.shape[1], index % pixels.shape[1])
             if self.negative == "clamp":
                 pixels = np.maximum(pixels, 0.0)
         return pixels
+
+    def _nonfinite(self, top: int, pixels: np.ndarray) -> np.ndarray:
+        bad = ~np.isfinite(pixels)
+        rows = bad.any(axis=-1)
+        self.bad += int(np.count_nonzero(rows))
+        if self.first_bad is None:
+            row, column = (int(i) for i in np.argwhere(rows)[0])
+            self.first_bad = (top + row, column)
+        if self.nonfinite == "error":
+            return pixels
+        fixed = pixels.copy()
+        fixed[np.isnan(pixels) | np.isneginf(pixels)] = 0.0
+        fixed[np.isposinf(pixels)] = 0.0 if self.nonfinite == "zero" else (self.ceiling or 0.0)
+        return fixed
 
     def finish(self) -> None:
         if self.bad and self.nonfinite == "error":

@@ -128,7 +128,7 @@ def make_function(prepared: Prepared, form: str, precision: str, normalize: bool
         values[0] = 0.0
         body = replace(prepared, values=values)
     function = build_function(body, form)
-    exponent = ranges.scale_exponent(function, precision)
+    exponent = ranges.scale_exponent(function, precision, body.values)
     if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
         function = build_function(replace(body, values=body.values * 2.0**-exponent), form)
         ranges.check_range(function, precision)

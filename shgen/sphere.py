@@ -161,17 +161,24 @@ def texel_blocks(environment: EnvironmentMap) -> Iterator[tuple[np.ndarray, np.n
         yield directions, weights, block.reshape(-1, 3)
 
 
+@lru_cache(maxsize=16)
 def fibonacci_directions(count: int) -> np.ndarray:
-    """Nearly uniform unit directions on the sphere (the golden-angle spiral)."""
+    """Nearly uniform unit directions on the sphere (the golden-angle spiral); read-only."""
     k = np.arange(count) + 0.5
     z = 1.0 - 2.0 * k / count
     azimuth = np.pi * (1.0 + np.sqrt(5.0)) * k
     s = np.sqrt((1.0 - z) * (1.0 + z))
-    return np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)
+    directions = np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)
+    directions.setflags(write=False)
+    return directions
 
 
+@lru_cache(maxsize=4)
 def check_normals(count: int = 4096) -> np.ndarray:
-    """The normals every check runs on: the axes, the cube diagonals and a Fibonacci sphere."""
+    """The normals every check runs on: the axes, the cube diagonals and a Fibonacci sphere;
+    read-only."""
     axes = np.concatenate([np.eye(3), -np.eye(3)])
     diagonals = np.array(list(itertools.product((-1.0, 1.0), repeat=3))) / np.sqrt(3.0)
-    return np.concatenate([axes, diagonals, fibonacci_directions(count)])
+    normals = np.concatenate([axes, diagonals, fibonacci_directions(count)])
+    normals.setflags(write=False)
+    return normals

@@ -9,6 +9,7 @@ the ringing (P.-P. Sloan, "Deringing Spherical Harmonics", SIGGRAPH Asia 2017, d
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -19,7 +20,46 @@ from shgen.sphere import fibonacci_directions
 WINDOWS = ("none", "hann", "lanczos", "sinc4", "auto")
 NEGATIVE = 1e-9  # of the peak: below this a function counts as going negative
 AUTO_TARGET = 1e-7  # of the peak: how far below zero auto may leave it (rounding)
-_DENSE = fibonacci_directions(20000)
+
+
+DENSE_COUNT = 20000
+# The largest angle from any direction to the nearest of the dense directions, with margin:
+# the golden spiral's covering radius is about 0.6 of its mean spacing sqrt(4 pi / N).
+DENSE_COVERING = 1.5 * float(np.sqrt(4.0 * np.pi / DENSE_COUNT))
+
+
+@lru_cache(maxsize=1)
+def _dense() -> np.ndarray:
+    return fibonacci_directions(DENSE_COUNT)
+
+
+@lru_cache(maxsize=8)
+def _field(data: bytes, shape: tuple[int, int]) -> np.ndarray:
+    field = evaluate(np.frombuffer(data, dtype=np.float64).reshape(shape), _dense(), "sky")
+    field.setflags(write=False)
+    return field
+
+
+def dense_field(values: np.ndarray) -> np.ndarray:
+    """sum_i values[i, c] Y_i at the dense directions (remembered: prepare asks twice)."""
+    values = np.ascontiguousarray(values, dtype=np.float64)
+    return _field(values.tobytes(), values.shape)
+
+
+def certainly_positive(values: np.ndarray) -> bool:
+    """Whether every channel is positive over the whole sphere, proven from the dense samples.
+
+    Along any great circle a band-limited function of degree n is a trigonometric polynomial
+    of degree n, so Bernstein's inequality bounds its slope by n max|f|: no point is further
+    than DENSE_COVERING from a sample, so f >= (sampled minimum) - n h max|f|, with
+    max|f| <= (sampled max) / (1 - n h)."""
+    degree = order_of(len(values)) - 1
+    reach = degree * DENSE_COVERING
+    if reach >= 1.0:
+        return False
+    field = dense_field(values)
+    bound = np.abs(field).max(axis=0) / (1.0 - reach)
+    return bool(np.all(field.min(axis=0) - reach * bound > 0.0))
 
 
 def _profile(name: str, x: np.ndarray) -> np.ndarray:
@@ -56,10 +96,13 @@ def minimum(values: np.ndarray) -> Extreme:
     """min over the sphere of sum_i values[i, c] Y_i: dense sampling, then local refinement of
     the lowest samples of each channel by a shrinking pattern search on the sphere, all
     candidates at once."""
-    field = evaluate(values, _DENSE, "sky")
+    field = dense_field(values)
+    if certainly_positive(values):  # no refinement needed: the sampled minimum stands for it
+        k, channel = np.unravel_index(int(np.argmin(field)), field.shape)
+        return Extreme(float(field[k, channel]), tuple(float(v) for v in _dense()[k]), int(channel))  # type: ignore[arg-type]
     starts = [(int(k), c) for c in range(values.shape[1]) for k in np.argsort(field[:, c])[:4]]
     index = np.arange(len(starts))
-    points = _DENSE[[k for k, _ in starts]]
+    points = _dense()[[k for k, _ in starts]]
     channels = np.array([c for _, c in starts])
     lows = field[[k for k, _ in starts], channels]
     steps = np.full(len(starts), 0.02)
@@ -86,7 +129,7 @@ def minimum(values: np.ndarray) -> Extreme:
 
 
 def peak(values: np.ndarray) -> float:
-    return float(np.abs(evaluate(values, _DENSE, "sky")).max())
+    return float(np.abs(dense_field(values)).max())
 
 
 @dataclass(frozen=True)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import tomllib
+
 from conftest import ROOT
 
 

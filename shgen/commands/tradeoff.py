@@ -3,39 +3,87 @@ a plot."""
 
 from __future__ import annotations
 
+import argparse
 import json
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
-from shgen import tradeoff
+from shgen import measure
 from shgen.forms import FORMS, PRECISIONS
-from shgen.options import TradeoffOptions
+from shgen.inputs import ImageOptions
+from shgen.options import PRUNE, QUANTITY, WINDOW
+from shgen.optionset import Option, OptionSet, nested, option
+
+
+def _order_list(text: str) -> tuple[int, ...]:
+    """'1-9', '3,5,7' or '1-3,9'."""
+    orders: list[int] = []
+    try:
+        for part in text.split(","):
+            low, _, high = part.partition("-")
+            orders += range(int(low), int(high or low) + 1)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected orders like 1-9 or 3,5,7, got {text!r}") from None
+    if not orders or min(orders) < 1:
+        raise argparse.ArgumentTypeError(f"orders must be at least 1, got {text!r}")
+    return tuple(sorted(set(orders)))
+
+
+def _choice_list(choices: tuple[str, ...]) -> Callable[[str], tuple[str, ...]]:
+    def parse(text: str) -> tuple[str, ...]:
+        picked = tuple(dict.fromkeys(word.strip() for word in text.split(",") if word.strip()))
+        unknown = [word for word in picked if word not in choices]
+        if unknown or not picked:
+            raise argparse.ArgumentTypeError(f"expected some of {', '.join(choices)}, got {text!r}")
+        return picked
+
+    return parse
+
+
+@dataclass(frozen=True)
+class TradeoffOptions(OptionSet):
+    orders: tuple[int, ...] | None = option(
+        Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
+    )
+    forms: tuple[str, ...] | None = option(
+        Option("--forms", "forms to measure (default all)", parse=_choice_list(FORMS), metavar="LIST")
+    )
+    precisions: tuple[str, ...] | None = option(
+        Option("--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST")
+    )
+    quantity: str = option(QUANTITY)
+    window: str = option(WINDOW)
+    prune: float = option(PRUNE)
+    json: str | None = option(Option("--json", "also write the measurements as JSON", metavar="FILE"))
+    plot: str | None = option(Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png"))
+    image: ImageOptions = nested(ImageOptions)
 
 
 @dataclass(frozen=True)
 class TradeoffResult:
     inputs: tuple[str, ...]
     quantity: str
-    truth: tradeoff.GroundTruth
-    variants: tuple[tradeoff.Measured, ...]  # sorted by cost, the Pareto front marked
+    truth: measure.GroundTruth
+    variants: tuple[measure.Measured, ...]  # sorted by cost, the Pareto front marked
 
     def table(self) -> str:
-        return tradeoff.format_table(list(self.variants), self.truth)
+        return measure.format_table(list(self.variants), self.truth)
 
     def as_dict(self) -> dict[str, object]:
         return {
             "inputs": list(self.inputs),
             "quantity": self.quantity,
             "ground_truth": self.truth.description,
-            "cost_rule": tradeoff.COST_RULE,
+            "cost_rule": measure.COST_RULE,
             "variants": [m.as_dict() for m in self.variants],
         }
 
 
 def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffResult:
-    orders = options.orders or tradeoff.DEFAULT_ORDERS
-    coefficients, truth = tradeoff.load_for_measuring(inputs, options.image, options.quantity, max(orders))
-    measured = tradeoff.measure(
+    orders = options.orders or measure.DEFAULT_ORDERS
+    coefficients, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(orders))
+    measured = measure.measure(
         coefficients,
         truth,
         options.quantity,
@@ -55,5 +103,5 @@ def tradeoff_files(result: TradeoffResult, options: TradeoffOptions) -> list[tup
         files.append((Path(options.json), json.dumps(result.as_dict(), indent=2) + "\n"))
     if options.plot:
         title = " ".join(Path(p).name for p in result.inputs)
-        files.append((Path(options.plot), tradeoff.plot(list(result.variants), title)))
+        files.append((Path(options.plot), measure.plot(list(result.variants), title)))
     return files

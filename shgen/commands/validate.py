@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from shgen.commands.emit import REGENERATE_PREFIX
+from shgen.commands.emit import REGENERATE_PREFIX, EmitOptions, parse_emit_words
 from shgen.diagnostics import silenced
 from shgen.errors import ShgenError
 from shgen.expr import interpret
@@ -18,7 +18,6 @@ from shgen.images import file_sha256
 from shgen.inputs import load_coefficients
 from shgen.languages import LANGUAGES, Language
 from shgen.model import HIGH_PRECISION_TOLERANCE, build
-from shgen.options import EmitOptions, parse_emit_words
 from shgen.projection import evaluate
 from shgen.sphere import check_normals
 from shgen.table import format_table as table_lines
