@@ -55,7 +55,10 @@ def test_a_relative_import_cycle_in_a_subpackage_is_found(tmp_path) -> None:
 
 def test_an_upward_import_is_found(tmp_path) -> None:
     package = _package(tmp_path, {"low.py": "def f():\n    import pkg.high\n", "high.py": "import pkg.low\n"})
-    table = "## Layers\n\n| layer | what | modules |\n|---|---|---|\n| 1. low | x | `low` |\n| 2. high | y | `high`, `__init__` |\n"
+    table = "\n".join(
+        ["## Layers", "", "| layer | what | modules |", "|---|---|---|", "| 1. low | x | `low` |"]
+        + ["| 2. high | y | `high`, `__init__` |", ""]
+    )
     graph = import_graph(package)
     assert cycles(graph) == [["pkg.high", "pkg.low"]]
     assert layering_violations(graph, layers_from_design(table)) == ["pkg.low (layer 1) imports pkg.high (layer 2)"]
