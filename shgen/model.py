@@ -70,13 +70,17 @@ EXPANDED_ORDER_LIMIT = 20
 FLOAT32_LIMIT = float(np.finfo(np.float32).max) / 4.0
 
 
-def build(coefficients: np.ndarray, variant: Variant) -> Built:
-    order = order_of(len(coefficients))
+def check_variant(order: int, variant: Variant) -> None:
+    """Refuse at once what cannot pass (before any projection)."""
     if variant.form != "recurrence" and order > EXPANDED_ORDER_LIMIT:
         raise ShgenError(
             f"the {variant.form} form expands the SH sum into monomials, which cancel beyond float32 above"
             f" order {EXPANDED_ORDER_LIMIT}: use --form recurrence at order {order}"
         )
+
+
+def build(coefficients: np.ndarray, variant: Variant) -> Built:
+    check_variant(order_of(len(coefficients)), variant)
     prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window)
     if not np.isfinite(prepared.peak) or prepared.peak > FLOAT32_LIMIT:
         raise ShgenError(

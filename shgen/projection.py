@@ -175,11 +175,21 @@ def orthogonal_transform_matrix(order: int, transform: tuple[tuple[float, ...], 
     """
     p = np.array(transform)
     matrix = np.zeros((order * order, order * order))
+    # Low bands are fitted each on its own small set; the high ones share one evaluation of the
+    # basis on a set large enough for the highest band (evaluating all lower bands again for
+    # every band would cost order^4).
+    shared = sphere.fibonacci_directions(4 * (2 * order - 1) + 8)
+    plain_all = moved_all = None
+    if order > _OWN_SET_BANDS:
+        plain_all, moved_all = basis_matrix(order, shared), basis_matrix(order, shared @ p.T)
     for l in range(order):
-        e = sphere.fibonacci_directions(4 * (2 * l + 1) + 8)
         band = slice(l * l, (l + 1) * (l + 1))
-        plain = basis_matrix(l + 1, e)[:, band]
-        moved = basis_matrix(l + 1, e @ p.T)[:, band]
+        if l < _OWN_SET_BANDS:
+            e = sphere.fibonacci_directions(4 * (2 * l + 1) + 8)
+            plain, moved = basis_matrix(l + 1, e)[:, band], basis_matrix(l + 1, e @ p.T)[:, band]
+        else:
+            assert plain_all is not None and moved_all is not None
+            plain, moved = plain_all[:, band], moved_all[:, band]
         solution, *_ = np.linalg.lstsq(plain, moved, rcond=None)
         matrix[band, band] = solution.T
     matrix[np.abs(matrix) < 1e-13] = 0.0
@@ -187,4 +197,5 @@ def orthogonal_transform_matrix(order: int, transform: tuple[tuple[float, ...], 
     return matrix
 
 
+_OWN_SET_BANDS = 24
 _SWAP_Y_Z = ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, 1.0, 0.0))

@@ -55,7 +55,12 @@ def test_a_relative_import_cycle_in_a_subpackage_is_found(tmp_path) -> None:
 
 def test_an_upward_import_is_found(tmp_path) -> None:
     package = _package(tmp_path, {"low.py": "def f():\n    import pkg.high\n", "high.py": "import pkg.low\n"})
-    rows = ["| layer | what | modules |", "|---|---|---|", "| 1. low | x | `low` |", "| 2. high | y | `high`, `__init__` |"]
+    rows = [
+        "| layer | what | modules |",
+        "|---|---|---|",
+        "| 1. low | x | `low` |",
+        "| 2. high | y | `high`, `__init__` |",
+    ]
     table = "## Layers\n\n" + "\n".join(rows) + "\n"
     graph = import_graph(package)
     assert cycles(graph) == [["pkg.high", "pkg.low"]]

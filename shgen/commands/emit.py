@@ -21,7 +21,15 @@ from shgen.forms import FORMS, PRECISIONS
 from shgen.inputs import ImageOptions, load_coefficients
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
 from shgen.literals import float_literal
-from shgen.model import HIGH_PRECISION_TOLERANCE, Built, Variant, build, build_cached, negativity_warning
+from shgen.model import (
+    HIGH_PRECISION_TOLERANCE,
+    Built,
+    Variant,
+    build,
+    build_cached,
+    check_variant,
+    negativity_warning,
+)
 from shgen.options import DEFAULT_NAMES, ORDER, PRUNE, QUANTITY, WINDOW, ArgumentParser, add_command_arguments, fraction
 from shgen.optionset import Option, OptionSet, nested, option
 from shgen.sphere import check_normals
@@ -307,6 +315,8 @@ def emit_files(
     chosen_by = ""
     if options.max_error is not None:
         options, chosen_by = choose_variant(sources, options)
+    if options.order is not None:
+        check_variant(options.order, options.variant)
     if coefficients is None or (options.order is not None and options.order > coefficients.order):
         # Projected again at the chosen order, as the regenerate command will: the same bytes.
         coefficients = load_coefficients(sources, options.order, options.image)
