@@ -107,7 +107,7 @@ def _check_target(output: Output) -> None:
     except OSError as error:
         raise ShgenError(f"{output.describe()}: {error.strerror or error}") from None
     if len(os.fsencode(name)) + len(_TEMPORARY_PREFIX) + 16 > limit:
-        raise ShgenError(f"{output.describe()}: the file name is too long for this file system (its limit is {limit} bytes)")
+        raise ShgenError(f"{output.describe()}: the file name is too long here (the limit is {limit} bytes)")
     if not os.access(directory, os.W_OK | os.X_OK):
         raise ShgenError(f"{output.describe()}: the folder {shown(str(directory))} is not writable")
 
