@@ -16,7 +16,7 @@ import os
 import shlex
 import sys
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TextIO
@@ -208,13 +208,13 @@ def run_build(
     use_cache: bool = True,
     output_format: str = "text",
     quiet: bool = False,
-    stdout: TextIO = sys.stdout,
-    stderr: TextIO = sys.stderr,
-    find: Callable[[str | None], Path] | None = None,
+    stdout: TextIO | None = None,
+    stderr: TextIO | None = None,
 ) -> int:
     from shgen.config import find_config
 
-    project = load_project((find or find_config)(config), overrides)
+    stdout, stderr = stdout or sys.stdout, stderr or sys.stderr
+    project = load_project(find_config(config), overrides)
     check_writable(project)
     started = time.perf_counter()
     progress = Progress(len(project.probes), quiet or output_format == "json", stderr)
@@ -273,12 +273,13 @@ def run_check(
     overrides: dict[str, object],
     *,
     output_format: str = "text",
-    stdout: TextIO = sys.stdout,
-    stderr: TextIO = sys.stderr,
+    stdout: TextIO | None = None,
+    stderr: TextIO | None = None,
 ) -> int:
     """Regenerate every file in memory and compare bytes: 0 all match, 1 drift, 2 errors."""
     from shgen.config import find_config
 
+    stdout, stderr = stdout or sys.stdout, stderr or sys.stderr
     project = load_project(find_config(config), overrides)
     results = list(probe_results(project, 1, True, None))
     failures = [r for r in results if not r.ok]
