@@ -9,7 +9,6 @@ that leaves every existing output byte for byte as it was.
 
 from __future__ import annotations
 
-import ctypes
 import errno
 import os
 import unicodedata
@@ -118,6 +117,8 @@ _AT_FDCWD, _AT_SYMLINK_FOLLOW = -100, 0x400
 def _link_anonymous(descriptor: int, path: Path) -> None:
     """Give an O_TMPFILE file a name: linkat through /proc with AT_SYMLINK_FOLLOW (os.link
     would link the /proc symlink itself)."""
+    import ctypes  # here: only a write needs it, not the checks before one
+
     libc = ctypes.CDLL(None, use_errno=True)
     source = os.fsencode(f"/proc/self/fd/{descriptor}")
     if libc.linkat(_AT_FDCWD, source, _AT_FDCWD, os.fsencode(path), _AT_SYMLINK_FOLLOW) != 0:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import argparse
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,20 +34,10 @@ from shgen.layouts import (
     plan_single_image,
     split_single_image,
 )
-from shgen.optionset import Option, OptionSet, option
+from shgen.optionset import Option, OptionSet, option, positive_integer
 from shgen.sphere import Grid
 
 DEFAULT_ORDER = 3
-
-
-def _pixel_count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number of pixels, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected at least 1 pixel, got {value}")
-    return value
 
 
 @dataclass(frozen=True)
@@ -75,7 +64,7 @@ class ImageOptions(OptionSet):
             "--max-pixels",
             "refuse images with more pixels than this, before decoding them",
             default=MAX_PIXELS,
-            parse=_pixel_count,
+            parse=positive_integer("the pixel count"),
             metavar="N",
             quiet_default=True,
         )

@@ -10,20 +10,10 @@ from dataclasses import dataclass
 from shgen.errors import ShgenError
 from shgen.inputs import ImageOptions
 from shgen.kernels import QUANTITIES
-from shgen.optionset import Option, OptionSet, nested, option
+from shgen.optionset import Option, OptionSet, nested, option, positive_integer
 from shgen.windows import WINDOWS
 
 DEFAULT_NAMES = {"radiance": "shRadiance", "irradiance": "shIrradiance", "sky": "shSky"}
-
-
-def _positive_order(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"order must be an integer, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"order must be at least 1, got {value}")
-    return value
 
 
 def fraction(text: str) -> float:
@@ -39,7 +29,7 @@ def fraction(text: str) -> float:
 ORDER = Option(
     "--order",
     "SH order N: bands 0..N-1, N*N coefficients (default 3, or a coefficient file's order)",
-    parse=_positive_order,
+    parse=positive_integer("order"),
     metavar="N",
 )
 QUANTITY = Option("--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance")

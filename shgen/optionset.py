@@ -83,6 +83,21 @@ class Option:
         return [self.flag, str(value)]
 
 
+def positive_integer(noun: str) -> Callable[[str], int]:
+    """A parser for a whole number of at least 1, its messages naming what it counts."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{noun} must be an integer, got {text!r}") from None
+        if value < 1:
+            raise argparse.ArgumentTypeError(f"{noun} must be at least 1, got {value}")
+        return value
+
+    return parse
+
+
 def nearest(key: str, valid: list[str]) -> str:
     """'; did you mean ...?' for the closest valid key, or nothing."""
     close = difflib.get_close_matches(key, sorted(set(valid)), n=1, cutoff=0.5)
