@@ -7,6 +7,7 @@
 3. `shgen build --jobs 2` of 1000 probes (128x64 EXR each, order 3, GLSL ES and HLSL outputs).
 
 Run: .venv/bin/python benchmarks/pipeline.py [--quick]   (--quick: 200 probes, no 8K images)
+Each shgen process runs with its bytecode compiled, as an installed package does.
 """
 
 from __future__ import annotations
@@ -104,6 +105,9 @@ def build_rate(folder: Path, probes: int) -> dict[str, float]:
 
 def main() -> None:
     quick = "--quick" in sys.argv
+    # As an installed package is: with its bytecode compiled (this machine's environment sets
+    # PYTHONDONTWRITEBYTECODE, which would otherwise recompile shgen in every process).
+    subprocess.run([PYTHON, "-m", "compileall", "-q", str(ROOT / "shgen")], check=True)
     with tempfile.TemporaryDirectory(prefix="shgen-bench-") as temporary:
         folder = Path(temporary)
         report: dict[str, object] = {"bake": bake_ratio(folder)}

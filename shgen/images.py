@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import threading
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,6 +36,31 @@ _LINEAR_NAMES = {"raw", "acescg", "aces2065-1", "scene_linear"}
 
 def _is_linear_name(name: str) -> bool:
     return name.startswith("lin") or "linear" in name or name in _LINEAR_NAMES
+
+
+class BackgroundHash:
+    """file_sha256 in a second thread (hashlib releases the GIL) while the file is decoded and
+    projected; `.result()` waits for it and raises what it raised."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self._digest: str | None = None
+        self._error: ShgenError | None = None
+        self._thread = threading.Thread(target=self._run, daemon=True)
+        self._thread.start()
+
+    def _run(self) -> None:
+        try:
+            self._digest = file_sha256(self.path)
+        except ShgenError as error:
+            self._error = error
+
+    def result(self) -> str:
+        self._thread.join()
+        if self._error is not None:
+            raise self._error
+        assert self._digest is not None
+        return self._digest
 
 
 def file_sha256(path: Path) -> str:
@@ -226,8 +252,12 @@ class ImageReader:
             rgb = pixels[:, columns, picked]
         if self.picked.grey:
             rgb = np.repeat(rgb, 3, axis=2)
-        if self.encoding == "srgb":
-            rgb = srgb_to_linear(rgb)
+        if self.encoding == "srgb":  # a few rows at a time: the curve works in float64
+            decoded = np.empty(rgb.shape, dtype=np.float32)
+            step = max(1, (1 << 18) // max(1, rgb.shape[1]))
+            for top in range(0, len(rgb), step):
+                decoded[top : top + step] = srgb_to_linear(rgb[top : top + step])
+            return decoded
         return np.ascontiguousarray(rgb, dtype=np.float32)
 
     def strips(self) -> Iterator[tuple[int, np.ndarray]]:

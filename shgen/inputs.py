@@ -16,6 +16,7 @@ from shgen.images import (
     MAX_PIXELS,
     NEGATIVE_POLICIES,
     NONFINITE_POLICIES,
+    BackgroundHash,
     Image,
     ImageReader,
     TexelCheck,
@@ -143,10 +144,13 @@ def _project_single(path: str, order: int, options: ImageOptions) -> _Projected:
         cube = projection.CubeProjection(plan.size, order)
         for top, rows in reader.strips():
             rows = check.apply(top, rows)
-            for cell in plan.cells:
+            bands: dict[tuple[int, int], list[tuple[int, np.ndarray]]] = {}
+            for cell in plan.cells:  # faces side by side share their rows' basis
                 placed = face_rows(cell, plan.size, top, rows)
                 if placed is not None:
-                    cube.add_face_rows(cell.face, *placed)
+                    bands.setdefault((placed[0], len(placed[1])), []).append((cell.face, placed[1]))
+            for (first, _), faces in bands.items():
+                cube.add_band(first, faces)
         check.finish()
         return _Projected(cube.result(), Grid(size=plan.size), plan.layout, {reader.encoding})
 
@@ -165,10 +169,14 @@ def _project_faces(paths: list[str], order: int, options: ImageOptions) -> _Proj
             raise ShgenError(f"the six cube faces differ in size ({listing})")
         size = sizes.pop()
         cube = projection.CubeProjection(size, order)
-        for face, (reader, where) in enumerate(zip(readers, _face_names(paths), strict=True)):
-            check = options.check(where, reader)
-            for top, rows in reader.strips():
-                cube.add_face_rows(face, top, check.apply(top, rows))
+        checks = [options.check(where, reader) for reader, where in zip(readers, _face_names(paths), strict=True)]
+        # The six faces a strip at a time, in step: each strip's basis serves all six.
+        for strips in zip(*(reader.strips() for reader in readers), strict=True):
+            top = strips[0][0]
+            cube.add_band(
+                top, [(face, check.apply(top, rows)) for face, (check, (_, rows)) in enumerate(zip(checks, strips))]
+            )
+        for check in checks:
             check.finish()
         return _Projected(cube.result(), Grid(size=size), "faces", {reader.encoding for reader in readers})
     finally:
@@ -197,6 +205,7 @@ def load_coefficients(paths: list[str], order: int | None, options: ImageOptions
         return stored if order is None else stored.truncated(order)
     _check_count(paths, options)
     order = DEFAULT_ORDER if order is None else order
+    digests = [BackgroundHash(Path(p)) for p in paths]
     try:
         projected = (
             _project_single(paths[0], order, options) if len(paths) == 1 else _project_faces(paths, order, options)
@@ -209,5 +218,5 @@ def load_coefficients(paths: list[str], order: int | None, options: ImageOptions
         details["face_size"] = projected.grid.size
     else:
         details["size"] = [projected.grid.width, projected.grid.height]
-    sources = tuple(SourceFile(p, file_sha256(Path(p))) for p in paths)
+    sources = tuple(SourceFile(p, digest.result()) for p, digest in zip(paths, digests, strict=True))
     return CoefficientSet(order, projected.values, sources, details)

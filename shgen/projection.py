@@ -55,8 +55,7 @@ def project(environment: EnvironmentMap, order: int) -> np.ndarray:
         equirect.add_rows(0, environment.pixels)
         return equirect.result()
     cube = CubeProjection(environment.size, order)
-    for face, pixels in enumerate(environment.faces):
-        cube.add_face_rows(face, 0, pixels)
+    cube.add_band(0, list(enumerate(environment.faces)))
     return cube.result()
 
 
@@ -74,14 +73,20 @@ class CubeProjection:
         self.per_face = np.zeros((6, order * order, 3))
 
     def add_face_rows(self, face: int, top: int, pixels: np.ndarray) -> None:
-        chunk_rows = max(1, basis_chunk(self.order) // self.size)
-        for start in range(0, len(pixels), chunk_rows):
-            block = pixels[start : start + chunk_rows]
-            first, stop = top + start, top + start + len(block)
-            directions = sphere.cube_face_row_directions(self.size, CANONICAL_FACE, first, stop).reshape(-1, 3)
-            weights = sphere.cube_row_solid_angles(self.size, first, stop).reshape(-1)
-            texels = block.reshape(-1, 3).astype(np.float64) * weights[:, None]
-            self.per_face[face] += basis_matrix(self.order, directions).T @ texels
+        self.add_band(top, [(face, pixels)])
+
+    def add_band(self, top: int, faces: list[tuple[int, np.ndarray]]) -> None:
+        """The same face rows (from `top`) of several faces: the basis is evaluated once."""
+        rows = len(faces[0][1])
+        directions = sphere.cube_face_row_directions(self.size, CANONICAL_FACE, top, top + rows).reshape(-1, 3)
+        weights = sphere.cube_row_solid_angles(self.size, top, top + rows).reshape(-1)
+        texels = [(face, pixels.reshape(-1, 3)) for face, pixels in faces]
+        chunk = basis_chunk(self.order)
+        for start in range(0, len(directions), chunk):
+            block = slice(start, start + chunk)
+            basis = basis_matrix(self.order, directions[block]).T
+            for face, values in texels:
+                self.per_face[face] += basis @ (values[block] * weights[block, None])
 
     def result(self) -> np.ndarray:
         total = np.zeros((self.order * self.order, 3))

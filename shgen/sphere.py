@@ -84,8 +84,15 @@ def cube_face_row_directions(size: int, face: int, top: int, stop: int) -> np.nd
     return vector / np.linalg.norm(vector, axis=-1, keepdims=True)
 
 
+# Faces up to this size keep their whole solid-angle table (32 MiB at 2048); larger ones
+# compute the rows asked for, so that memory stays bounded.
+CACHED_FACE_SIZE = 2048
+
+
 def cube_row_solid_angles(size: int, top: int, stop: int) -> np.ndarray:
     """(rows, N) exact solid angles of the texels of face rows top..stop (the same on every face)."""
+    if size <= CACHED_FACE_SIZE:
+        return cube_texel_solid_angles(size)[top:stop]
     edges = 2.0 * np.arange(size + 1) / size - 1.0
     return face_rectangle_solid_angles(edges, edges[top : stop + 1])
 
