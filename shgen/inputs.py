@@ -174,7 +174,11 @@ def _project_faces(paths: list[str], order: int, options: ImageOptions) -> _Proj
         for strips in zip(*(reader.strips() for reader in readers), strict=True):
             top = strips[0][0]
             cube.add_band(
-                top, [(face, check.apply(top, rows)) for face, (check, (_, rows)) in enumerate(zip(checks, strips))]
+                top,
+                [
+                    (face, check.apply(top, rows))
+                    for face, (check, (_, rows)) in enumerate(zip(checks, strips, strict=True))
+                ],
             )
         for check in checks:
             check.finish()
