@@ -1,6 +1,6 @@
-"""The options several commands share, declared once (see optionset.py), `bake`'s options,
-and the parser that reads options from a command line. Each other command declares its own
-options next to it (commands/emit.py, commands/tradeoff.py)."""
+"""`bake`'s options, what every command's options share, and the parser that reads options
+from a command line. The other commands declare theirs next to them (commands/emit.py, whose
+declarations commands/tradeoff.py shares), so a bake imports none of the model."""
 
 from __future__ import annotations
 
@@ -9,9 +9,7 @@ from dataclasses import dataclass
 
 from shgen.errors import ShgenError
 from shgen.inputs import ImageOptions
-from shgen.kernels import QUANTITIES
 from shgen.optionset import Option, OptionSet, nested, option, positive_integer
-from shgen.windows import WINDOWS
 
 DEFAULT_NAMES = {"radiance": "shRadiance", "irradiance": "shIrradiance", "sky": "shSky"}
 
@@ -31,17 +29,6 @@ ORDER = Option(
     "SH order N: bands 0..N-1, N*N coefficients (default 3, or a coefficient file's order)",
     parse=positive_integer("order"),
     metavar="N",
-)
-QUANTITY = Option("--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance")
-WINDOW = Option(
-    "--window", "band window against ringing; auto: the mildest that keeps the result non-negative", WINDOWS, "none"
-)
-PRUNE = Option(
-    "--prune",
-    "drop SH terms whose largest contribution is below this fraction of the maximum",
-    parse=fraction,
-    default=0.0,
-    metavar="TOL",
 )
 
 

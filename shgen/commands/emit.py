@@ -19,6 +19,7 @@ from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 from shgen.forms import FORMS, PRECISIONS
 from shgen.inputs import ImageOptions, load_coefficients
+from shgen.kernels import QUANTITIES
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
 from shgen.literals import float_literal
 from shgen.model import (
@@ -30,10 +31,24 @@ from shgen.model import (
     check_variant,
     negativity_warning,
 )
-from shgen.options import DEFAULT_NAMES, ORDER, PRUNE, QUANTITY, WINDOW, ArgumentParser, add_command_arguments, fraction
+from shgen.options import DEFAULT_NAMES, ORDER, ArgumentParser, add_command_arguments, fraction
 from shgen.optionset import Option, OptionSet, nested, option
 from shgen.sphere import check_normals
 from shgen.version import __version__
+from shgen.windows import WINDOWS
+
+QUANTITY = Option("--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance")
+WINDOW = Option(
+    "--window", "band window against ringing; auto: the mildest that keeps the result non-negative", WINDOWS, "none"
+)
+PRUNE = Option(
+    "--prune",
+    "drop SH terms whose largest contribution is below this fraction of the maximum",
+    parse=fraction,
+    default=0.0,
+    metavar="TOL",
+)
+
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 

@@ -10,9 +10,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from shgen import measure
+from shgen.commands.emit import PRUNE, QUANTITY, WINDOW
 from shgen.forms import FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
-from shgen.options import PRUNE, QUANTITY, WINDOW
 from shgen.optionset import Option, OptionSet, nested, option
 
 
