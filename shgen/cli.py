@@ -178,7 +178,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError:  # not the main thread (an embedding host): leave signals alone
         previous = None
     try:
-        arguments = build_parser(named).parse_args(words)
+        # --debug may stand anywhere (before or after the command), like the tool's own flag.
+        arguments = build_parser(named).parse_args([word for word in words if word != "--debug"])
         code = next(c for c in COMMANDS if c.name == arguments.command).run(arguments)
         diagnostics.flush()
         return code

@@ -289,3 +289,9 @@ def test_a_warning_is_said_once_per_command(folder) -> None:
     result = shgen("tradeoff", "neg.exr", "--orders", "1-2", "--forms", "folded", cwd=folder)
     assert result.returncode == 0, result.stderr
     assert result.stderr.count("negative values") == 1, result.stderr
+
+
+def test_debug_may_stand_before_or_after_the_command(folder) -> None:
+    for words in (("--debug", "bake", "c.json", "-o", "a.json"), ("bake", "c.json", "-o", "b.json", "--debug")):
+        assert shgen(*words, cwd=folder).returncode == 0
+    refused(shgen("bake", "missing.exr", "-o", "x.json", "--debug", cwd=folder), "no such file")
