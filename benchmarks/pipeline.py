@@ -1,7 +1,7 @@
 """Pipeline speed and memory, as ratios and per-second rates (docs/benchmarks.md):
 
 1. a whole-process `shgen bake` of a 2048x1024 float EXR at order 3, against a process that only
-   reads the file with OpenImageIO (median of 7 runs each);
+   reads the file with OpenImageIO (medians of 21 runs each, interleaved);
 2. the peak resident size of `shgen bake` on an 8192x4096 float EXR and an 8-bit PNG of the same
    size, against their float32 decoded size (384 MiB);
 3. `shgen build --jobs 2` of 1000 probes (128x64 EXR each, order 3, GLSL ES and HLSL outputs).
@@ -38,13 +38,16 @@ def write(path: Path, pixels: np.ndarray, kind=oiio.FLOAT) -> Path:
     return path
 
 
-def seconds(command: list[str], repeats: int = 7) -> float:
-    times = []
+def seconds(commands: list[list[str]], repeats: int = 21) -> list[float]:
+    """Median wall time of each command, the commands run in turn (interleaved), so that the
+    machine's drift touches them alike."""
+    times: list[list[float]] = [[] for _ in commands]
     for _ in range(repeats):
-        start = time.perf_counter()
-        subprocess.run(command, check=True, capture_output=True)
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        for command, measured in zip(commands, times, strict=True):
+            start = time.perf_counter()
+            subprocess.run(command, check=True, capture_output=True)
+            measured.append(time.perf_counter() - start)
+    return [statistics.median(measured) for measured in times]
 
 
 def peak_mib(command: list[str]) -> float:
@@ -64,7 +67,7 @@ def bake_ratio(folder: Path) -> dict[str, float]:
     resized.write(str(path))
     read = [PYTHON, "-c", f"import OpenImageIO as o; i = o.ImageInput.open({str(path)!r}); i.read_image(); i.close()"]
     bake = [*SHGEN, "bake", str(path), "--order", "3", "-o", str(folder / "b.json")]
-    read_s, bake_s = seconds(read), seconds(bake)
+    read_s, bake_s = seconds([read, bake])
     return {"read_only_s": read_s, "bake_s": bake_s, "ratio": bake_s / read_s}
 
 

@@ -1,3 +1,3 @@
-from shgen.cli import main
+from shgen.cli import run
 
-raise SystemExit(main())
+run()

@@ -13,8 +13,8 @@ import errno
 import os
 import unicodedata
 from collections.abc import Sequence
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 from shgen.errors import ShgenError
 
@@ -43,8 +43,7 @@ def check_safe_text(text: str, what: str) -> None:
         )
 
 
-@dataclass(frozen=True)
-class Output:
+class Output(NamedTuple):
     """A file a command will write, checked before any work."""
 
     path: Path

@@ -6,10 +6,11 @@ for the printers, the toolchain or matplotlib."""
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from shgen import diagnostics
 from shgen.errors import ShgenError
@@ -20,8 +21,7 @@ class Interrupted(Exception):
     """SIGTERM: stop as Ctrl-C would, so that nothing half-written is left."""
 
 
-@dataclass(frozen=True)
-class Command:
+class Command(NamedTuple):
     name: str
     summary: str
     add_arguments: Callable[[argparse.ArgumentParser], None]
@@ -208,3 +208,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
+
+
+def run() -> None:
+    """The `shgen` program: main(), then exit at once. Every file is closed and stdout and
+    stderr are flushed by then, so the interpreter's teardown of its modules (tens of ms that
+    a pipeline pays per call) is skipped; the exit code is main()'s."""
+    code = main()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except (OSError, ValueError):  # a closed pipe: the code still stands
+        code = code or 2
+    os._exit(code)

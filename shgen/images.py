@@ -15,6 +15,7 @@ import threading
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -110,8 +111,7 @@ def _first_line(message: str) -> str:
     return lines[0] if lines else "unknown error"
 
 
-@dataclass(frozen=True)
-class Picked:
+class Picked(NamedTuple):
     """Where the colour is: a subimage, a layer name, and R, G, B (or Y) channel indices."""
 
     subimage: int
@@ -322,18 +322,20 @@ class TexelCheck:
             return pixels  # the common case, in two passes: no NaN, no infinity, nothing negative
         if not finite:
             pixels = self._nonfinite(top, pixels)
-        flat = pixels.reshape(-1, 3)
-        per_texel = np.minimum(np.minimum(flat[:, 0], flat[:, 1]), flat[:, 2])
         with np.errstate(invalid="ignore"):
-            negative = int(np.count_nonzero(per_texel < 0.0))
-        if negative:
-            self.negatives += negative
+            rows = np.flatnonzero((pixels < 0.0).any(axis=(1, 2)))  # only these rows need a closer look
+        if rows.size:
+            flat = pixels[rows].reshape(-1, 3)
+            per_texel = np.minimum(np.minimum(flat[:, 0], flat[:, 1]), flat[:, 2])
+            with np.errstate(invalid="ignore"):
+                self.negatives += int(np.count_nonzero(per_texel < 0.0))
             if not np.isfinite(per_texel).all():
                 per_texel = np.where(np.isfinite(per_texel), per_texel, np.inf)
             index = int(np.argmin(per_texel))
             value = float(per_texel[index])
+            width = pixels.shape[1]
             if self.lowest is None or value < self.lowest[0]:
-                self.lowest = (value, top + index // pixels.shape[1], index % pixels.shape[1])
+                self.lowest = (value, top + int(rows[index // width]), index % width)
             if self.negative == "clamp":
                 pixels = np.maximum(pixels, 0.0)
         return pixels

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
@@ -123,8 +124,7 @@ def check_resolution(grid: Grid, order: int, where: str) -> None:
     warn(f"{where}: {reason}: expect coefficient errors of about {defect:.2g} of a unit basis function")
 
 
-@dataclass
-class _Projected:
+class _Projected(NamedTuple):
     values: np.ndarray
     grid: Grid
     layout: str

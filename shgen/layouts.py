@@ -7,6 +7,7 @@ OpenGL cube-map face table, and the faces come in the order +X, -X, +Y, -Y, +Z, 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -63,8 +64,7 @@ def _check_shape(height: int, width: int, layout: str) -> int:
     return width // columns
 
 
-@dataclass(frozen=True)
-class FaceCell:
+class FaceCell(NamedTuple):
     """Where one cube face sits in a single image, in texels."""
 
     face: int
@@ -73,8 +73,7 @@ class FaceCell:
     turned: bool = False  # stored turned 180 degrees (the -Z of a vertical cross)
 
 
-@dataclass(frozen=True)
-class Plan:
+class Plan(NamedTuple):
     """How one image maps to the sphere: an equirect map, or six face cells of one size."""
 
     layout: str

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterator
-from dataclasses import dataclass
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -128,8 +128,7 @@ def face_rectangle_solid_angles(a_edges: np.ndarray, b_edges: np.ndarray) -> np.
     return _triangle_solid_angle(p00, p01, p11) + _triangle_solid_angle(p00, p11, p10)
 
 
-@dataclass(frozen=True)
-class Grid:
+class Grid(NamedTuple):
     """The texel grid of a map: an equirect map (height, width) or six faces of `size`."""
 
     height: int = 0
