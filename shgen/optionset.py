@@ -119,6 +119,9 @@ def nested(options: type[OptionSet]) -> Any:
     return field(default_factory=options, metadata={"nested": options})
 
 
+_KEYS: dict[type, dict[str, Option]] = {}
+
+
 class OptionSet:
     """Base of the frozen dataclasses whose fields are options (or nested sets of them)."""
 
@@ -138,10 +141,14 @@ class OptionSet:
 
     @classmethod
     def keys(cls) -> dict[str, Option]:
-        """Every option by the name a config file or a caller uses: 'max-error' or 'max_error'."""
-        found: dict[str, Option] = {}
-        for declared in cls.declared():
-            found[declared.key] = found[declared.dest] = declared
+        """Every option by the name a config file or a caller uses: 'max-error' or 'max_error'
+        (worked out once per class: a config of a thousand probes asks for it every time)."""
+        found = _KEYS.get(cls)
+        if found is None:
+            found = {}
+            for declared in cls.declared():
+                found[declared.key] = found[declared.dest] = declared
+            _KEYS[cls] = found
         return found
 
     @classmethod

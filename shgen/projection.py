@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from functools import lru_cache
 
 import numpy as np
@@ -37,9 +38,31 @@ def evaluate(coefficients: np.ndarray, directions: np.ndarray, quantity: str = "
     out = np.empty((int(np.prod(shape, dtype=np.int64)), scaled.shape[1]))
     flat = np.asarray(directions, dtype=np.float64).reshape(-1, 3)
     chunk = basis_chunk(order)
-    for start in range(0, len(flat), chunk):
-        out[start : start + chunk] = basis_matrix(order, flat[start : start + chunk]) @ scaled
+    for start, basis in _basis_blocks(order, flat, chunk):
+        out[start : start + chunk] = basis @ scaled
     return out.reshape(*shape, scaled.shape[1])
+
+
+# Basis tables of the fixed direction sets (the check normals, the dense set), by order: every
+# probe of a build evaluates on the same directions. Only read-only sets are remembered, each
+# entry holding its directions so that identity can be checked, and only small tables.
+_REMEMBERED: dict[tuple[int, int], tuple[np.ndarray, list[tuple[int, np.ndarray]]]] = {}
+_REMEMBER_LIMIT = 1 << 22  # values per table (32 MiB)
+
+
+def _basis_blocks(order: int, flat: np.ndarray, chunk: int) -> Iterator[tuple[int, np.ndarray]]:
+    """(start, basis of the directions from start) per chunk, remembered for fixed sets."""
+    fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order * order <= _REMEMBER_LIMIT
+    key = (order, id(flat.base) if fixed else 0)
+    if fixed and key in _REMEMBERED and _REMEMBERED[key][0] is flat.base:
+        yield from _REMEMBERED[key][1]
+        return
+    blocks = [(start, basis_matrix(order, flat[start : start + chunk])) for start in range(0, len(flat), chunk)]
+    if fixed:
+        for _, block in blocks:
+            block.setflags(write=False)
+        _REMEMBERED[key] = (flat.base, blocks)
+    yield from blocks
 
 
 def band_factors(order: int, quantity: str) -> np.ndarray:

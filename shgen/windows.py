@@ -58,8 +58,12 @@ def certainly_positive(values: np.ndarray) -> bool:
     if reach >= 1.0:
         return False
     field = dense_field(values)
-    bound = np.abs(field).max(axis=0) / (1.0 - reach)
-    return bool(np.all(field.min(axis=0) - reach * bound > 0.0))
+    for channel in range(field.shape[1]):  # a column at a time: numpy's axis-0 reductions are slow
+        column = field[:, channel]
+        bound = float(np.abs(column).max()) / (1.0 - reach)
+        if float(column.min()) - reach * bound <= 0.0:
+            return False
+    return True
 
 
 def _profile(name: str, x: np.ndarray) -> np.ndarray:

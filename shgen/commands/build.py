@@ -39,6 +39,18 @@ class ProbeResult:
     files: list[tuple[str, str]] = field(default_factory=list)  # (path from here, text)
     error: str | None = None
     warnings: list[str] = field(default_factory=list)
+    written: bool = False  # the files are on disk already (written where the probe ran)
+
+    def write(self) -> None:
+        """All of the probe's files, or none (a failure to write fails the probe)."""
+        if not self.ok or self.written:
+            return
+        try:
+            write_files([(Path(path), text) for path, text in self.files])
+            self.written = True
+        except ShgenError as error:
+            self.error, self.files = str(error), []
+        self.files = [(path, "") for path, _ in self.files]  # the text need not travel back
 
     @property
     def ok(self) -> bool:
@@ -114,8 +126,12 @@ def _start_worker(project: Project) -> None:
 
 
 def _probe_in_worker(task: tuple[int, bool]) -> ProbeResult:
+    """A probe built and written by a local worker process: the writes (and their fsyncs)
+    happen in parallel, and only the outcome travels back."""
     assert _WORKER_PROJECT is not None
-    return run_probe(_WORKER_PROJECT, _WORKER_PROJECT.probes[task[0]], task[1])
+    result = run_probe(_WORKER_PROJECT, _WORKER_PROJECT.probes[task[0]], task[1])
+    result.write()
+    return result
 
 
 def _run_on_dask(project: Project, use_cache: bool, scheduler: str) -> Iterator[ProbeResult]:
@@ -222,12 +238,8 @@ def run_build(
     written = 0
     try:
         for result in probe_results(project, jobs, use_cache, scheduler):
-            if result.ok:
-                try:
-                    write_files([(Path(path), text) for path, text in result.files])
-                    written += len(result.files)
-                except ShgenError as error:
-                    result.error, result.files = str(error), []
+            result.write()  # here, unless a local worker wrote them (dask workers never do)
+            written += len(result.files) if result.ok else 0
             results.append(result)
             progress.step(f"{result.label}: {'wrote ' + str(len(result.files)) + ' files' if result.ok else 'FAILED'}")
     finally:
