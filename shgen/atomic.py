@@ -55,22 +55,13 @@ class Output(NamedTuple):
 
 
 def identity(path: Path) -> tuple[object, ...]:
-    """What makes two paths one file: the device and inode where it exists, else the resolved path."""
+    """What makes two paths one file: the device and inode where it exists (symlinks and hard
+    links included), else the resolved path (./sub/..)."""
     try:
         status = os.stat(path)
         return (status.st_dev, status.st_ino)
     except (OSError, ValueError):
         return (os.path.realpath(path),)
-
-
-def _same_file(a: Path, b: Path) -> bool:
-    """The same file: the same resolved path (./sub/.., symlinks) or the same inode (hard links)."""
-    try:
-        if os.path.realpath(a) == os.path.realpath(b):
-            return True
-        return a.exists() and b.exists() and os.path.samefile(a, b)
-    except (OSError, ValueError):
-        return False
 
 
 def check_outputs(outputs: Sequence[Output], inputs: Sequence[str | Path] = ()) -> None:
@@ -79,15 +70,18 @@ def check_outputs(outputs: Sequence[Output], inputs: Sequence[str | Path] = ()) 
     missing or not writable."""
     for given in inputs:
         check_safe_text(str(given), "input path")
-    for index, output in enumerate(outputs):
+    inputs_by_identity = {identity(Path(given)): given for given in inputs}
+    earlier: dict[tuple[object, ...], Output] = {}
+    for output in outputs:
         check_safe_text(str(output.path), f"{output.option} path")
         _check_target(output)
-        for given in inputs:
-            if _same_file(output.path, Path(given)):
-                raise ShgenError(f"{output.describe()} is the input {shown(str(given))}: it would be overwritten")
-        for other in outputs[:index]:
-            if _same_file(output.path, other.path):
-                raise ShgenError(f"{output.describe()} and {other.describe()} are the same file")
+        key = identity(output.path)
+        if key in inputs_by_identity:
+            given = inputs_by_identity[key]
+            raise ShgenError(f"{output.describe()} is the input {shown(str(given))}: it would be overwritten")
+        if key in earlier:
+            raise ShgenError(f"{output.describe()} and {earlier[key].describe()} are the same file")
+        earlier[key] = output
 
 
 def _check_target(output: Output) -> None:

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from shgen.atomic import Output, check_outputs, identity, shown
-from shgen.commands.emit import EmitOptions
+from shgen.commands.emit import EmitOptions, planned_outputs
 from shgen.errors import ShgenError
 from shgen.languages import LANGUAGES
 from shgen.optionset import nearest
@@ -151,34 +151,28 @@ def _probe(path: Path, number: int, raw: object, defaults: dict[str, object], ov
 
 
 def planned(project: Project, output: ProbeOutput) -> list[Output]:
-    """The files one output writes, as the checks before any work see them."""
-    language = LANGUAGES[str(output.options.lang)]
-    files = [Output(project.at(output.path), f"{output.path}", language.extensions)]
-    if output.options.form == "packed" or output.options.max_error is not None:
-        constants = output.options.constants or f"{output.path}.json"
-        files.append(Output(project.at(constants), f"{output.path}'s constants", (".json",)))
-    return files
+    """The files one output writes (emit's own plan), at their paths from here."""
+    return [
+        file._replace(path=project.at(str(file.path)), option="output" if file.option == "-o" else "constants")
+        for file in planned_outputs(output.path, output.options)
+    ]
 
 
 def check_writable(project: Project) -> None:
-    """Before a build: every output's folder exists and is writable, and no output is an input."""
-    inputs = {identity(project.at(given)): given for probe in project.probes for given in probe.inputs}
-    for probe in project.probes:
-        for output in probe.outputs:
-            files = planned(project, output)
-            check_outputs(files)
-            for file in files:
-                if identity(file.path) in inputs:
-                    raise ShgenError(f"{file.describe()} is the input {shown(inputs[identity(file.path)])}")
+    """Before a build: every input path is safe, every output's folder exists and is writable,
+    and no output is an input or another output."""
+    inputs = [project.at(given) for probe in project.probes for given in probe.inputs]
+    files = [file for probe in project.probes for output in probe.outputs for file in planned(project, output)]
+    check_outputs(files, inputs)
 
 
 def _check_paths(project: Project) -> None:
-    """No two outputs write one file."""
-    owners: dict[str, str] = {}
+    """No two outputs write one file (said with the probes that do)."""
+    owners: dict[tuple[object, ...], str] = {}
     for probe in project.probes:
         for output in probe.outputs:
             for file in planned(project, output):
-                key = str(file.path.resolve())
+                key = identity(file.path)
                 if key in owners:
                     raise ShgenError(
                         f"{project.path}: {probe.label} and {owners[key]} both write {shown(str(file.path))}"

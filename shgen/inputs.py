@@ -33,6 +33,7 @@ from shgen.layouts import (
     Plan,
     assemble_faces,
     face_rows,
+    face_size,
     plan_single_image,
     split_single_image,
 )
@@ -160,14 +161,7 @@ def _project_faces(paths: list[str], order: int, options: ImageOptions) -> _Proj
     try:
         for path in paths:
             readers.append(options.reader(path))
-        for reader, path in zip(readers, paths, strict=True):
-            if reader.width != reader.height:
-                raise ShgenError(f"{path}: a cube face must be square, this one is {reader.width}x{reader.height}")
-        sizes = {reader.width for reader in readers}
-        if len(sizes) != 1:
-            listing = ", ".join(f"{FACE_NAMES[k]} {r.width}" for k, r in enumerate(readers))
-            raise ShgenError(f"the six cube faces differ in size ({listing})")
-        size = sizes.pop()
+        size = face_size([(reader.height, reader.width) for reader in readers], paths)
         cube = projection.CubeProjection(size, order)
         checks = [options.check(where, reader) for reader, where in zip(readers, _face_names(paths), strict=True)]
         # The six faces a strip at a time, in step: each strip's basis serves all six.
@@ -188,9 +182,12 @@ def _project_faces(paths: list[str], order: int, options: ImageOptions) -> _Proj
             reader.close()
 
 
-def load_coefficients(paths: list[str], order: int | None, options: ImageOptions) -> CoefficientSet:
+def load_coefficients(
+    paths: list[str], order: int | None, options: ImageOptions, digests: list[str] | None = None
+) -> CoefficientSet:
     """Coefficients of the given order (default 3, or a coefficient file's own order). Images
-    are read and projected a strip at a time: memory stays bounded whatever their size."""
+    are read and projected a strip at a time: memory stays bounded whatever their size.
+    `digests`, when the caller has hashed the images already, are their sha256."""
     if not paths:
         raise ShgenError("no input given: name an image, six face images or a coefficient file")
     if order is not None and order < 1:
@@ -209,7 +206,7 @@ def load_coefficients(paths: list[str], order: int | None, options: ImageOptions
         return stored if order is None else stored.truncated(order)
     _check_count(paths, options)
     order = DEFAULT_ORDER if order is None else order
-    digests = [BackgroundHash(Path(p)) for p in paths]
+    hashes = [BackgroundHash(Path(p)) for p in paths] if digests is None else []
     try:
         projected = (
             _project_single(paths[0], order, options) if len(paths) == 1 else _project_faces(paths, order, options)
@@ -222,5 +219,6 @@ def load_coefficients(paths: list[str], order: int | None, options: ImageOptions
         details["face_size"] = projected.grid.size
     else:
         details["size"] = [projected.grid.width, projected.grid.height]
-    sources = tuple(SourceFile(p, digest.result()) for p, digest in zip(paths, digests, strict=True))
+    found = digests if digests is not None else [digest.result() for digest in hashes]
+    sources = tuple(SourceFile(p, digest) for p, digest in zip(paths, found, strict=True))
     return CoefficientSet(order, projected.values, sources, details)

@@ -127,17 +127,23 @@ def split_single_image(pixels: np.ndarray, layout: str) -> EnvironmentMap:
     return CubeMap(tuple(faces))
 
 
+def face_size(shapes: list[tuple[int, int]], names: list[str]) -> int:
+    """The size of six face images given as (height, width), or why they are no cube map."""
+    if len(shapes) != 6:
+        raise ShgenError(f"a cube map needs six face images (+X -X +Y -Y +Z -Z), got {len(shapes)}")
+    for (height, width), name in zip(shapes, names, strict=True):
+        if height != width:
+            raise ShgenError(f"{name}: a cube face must be square, this one is {width}x{height}")
+    if any(height == 0 for height, _ in shapes):
+        raise ShgenError("a cube face has no texels (0x0)")
+    sizes = {height for height, _ in shapes}
+    if len(sizes) != 1:
+        listing = ", ".join(f"{FACE_NAMES[k]} {height}" for k, (height, _) in enumerate(shapes))
+        raise ShgenError(f"the six cube faces differ in size ({listing})")
+    return sizes.pop()
+
+
 def assemble_faces(faces: list[np.ndarray], names: list[str]) -> CubeMap:
     """Six separate face images, given in face order."""
-    if len(faces) != 6:
-        raise ShgenError(f"a cube map needs six face images (+X -X +Y -Y +Z -Z), got {len(faces)}")
-    for face, name in zip(faces, names, strict=True):
-        if face.shape[0] != face.shape[1]:
-            raise ShgenError(f"{name}: a cube face must be square, this one is {face.shape[1]}x{face.shape[0]}")
-    if any(face.size == 0 for face in faces):
-        raise ShgenError("a cube face has no texels (0x0)")
-    sizes = {face.shape[0] for face in faces}
-    if len(sizes) != 1:
-        listing = ", ".join(f"{FACE_NAMES[k]} {f.shape[0]}" for k, f in enumerate(faces))
-        raise ShgenError(f"the six cube faces differ in size ({listing})")
+    face_size([(face.shape[0], face.shape[1]) for face in faces], names)
     return CubeMap(tuple(np.ascontiguousarray(face) for face in faces))

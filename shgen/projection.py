@@ -95,9 +95,6 @@ class CubeProjection:
         self.size, self.order = size, order
         self.per_face = np.zeros((6, order * order, 3))
 
-    def add_face_rows(self, face: int, top: int, pixels: np.ndarray) -> None:
-        self.add_band(top, [(face, pixels)])
-
     def add_band(self, top: int, faces: list[tuple[int, np.ndarray]]) -> None:
         """The same face rows (from `top`) of several faces: the basis is evaluated once."""
         rows = len(faces[0][1])

@@ -28,7 +28,7 @@ from shgen.commands.emit import emit_files
 from shgen.config import Probe, Project, check_writable, load_project
 from shgen.errors import ShgenError
 from shgen.images import file_sha256
-from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
+from shgen.inputs import DEFAULT_ORDER, ImageOptions, is_coefficient_file, load_coefficients
 from shgen.version import __version__
 
 
@@ -76,7 +76,7 @@ def _cached_coefficients(paths: list[str], order: int, image: ImageOptions, cach
                 return stored.renamed(paths, digests)
         except ShgenError:
             pass  # a damaged entry is rebuilt below
-    coefficients = load_coefficients(paths, order, image)
+    coefficients = load_coefficients(paths, order, image, digests)
     try:
         entry.parent.mkdir(parents=True, exist_ok=True)
         write_files([(entry, coefficient_file_text(coefficients))])
@@ -97,7 +97,7 @@ def run_probe(project: Project, probe: Probe, use_cache: bool) -> ProbeResult:
             options = output.options
             coefficients = None
             if options.max_error is None:
-                order = options.order or 3
+                order = options.order or DEFAULT_ORDER
                 key = (options.image, order)
                 if key not in loaded:
                     loaded[key] = _cached_coefficients(sources, order, options.image, cache)
