@@ -1,36 +1,215 @@
-"""Independent references for the tests: brute-force integration over texels, analytic caps."""
+"""The independent reference every ground-truth test uses. It imports nothing from shgen: texel
+directions, exact solid angles, layouts, the SH basis and the Lambert factors are written here
+from docs/conventions.md (and tests/test_reference.py checks them against mpmath), so a
+convention shgen gets wrong cannot be wrong here in the same way."""
 
 from __future__ import annotations
 
+import math
+from collections.abc import Sequence
+from pathlib import Path
+
 import numpy as np
 
-from shgen import sphere
-from shgen.layouts import CubeMap, Equirect
+FACES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
 
 
-def texels(environment: Equirect | CubeMap) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(directions, solid angles, radiance) of every texel, flattened."""
-    if isinstance(environment, Equirect):
-        h, w = environment.pixels.shape[:2]
-        directions = sphere.equirect_directions(h, w).reshape(-1, 3)
-        weights = np.repeat(sphere.equirect_row_solid_angles(h, w), w)
-        return directions, weights, environment.pixels.reshape(-1, 3).astype(np.float64)
-    size = environment.size
-    directions = np.concatenate([sphere.cube_face_directions(size, f).reshape(-1, 3) for f in range(6)])
-    weights = np.tile(sphere.cube_texel_solid_angles(size).ravel(), 6)
-    radiance = np.concatenate([face.reshape(-1, 3) for face in environment.faces]).astype(np.float64)
+# Texel directions and solid angles --------------------------------------------------------
+
+
+def equirect_directions(height: int, width: int) -> np.ndarray:
+    """(H, W, 3): u = (c + 0.5) / W, b = pi (0.5 - (r + 0.5) / H), phi = 2 pi (u - 0.5)."""
+    b = np.pi * (0.5 - (np.arange(height)[:, None] + 0.5) / height) + np.zeros((1, width))
+    phi = 2 * np.pi * ((np.arange(width)[None, :] + 0.5) / width - 0.5) + np.zeros((height, 1))
+    return np.stack([np.cos(b) * np.cos(phi), np.sin(b), np.cos(b) * np.sin(phi)], axis=-1)
+
+
+def equirect_solid_angles(height: int, width: int) -> np.ndarray:
+    """(H, W): (2 pi / W) (sin b_top - sin b_bottom), exact."""
+    edges = np.sin(np.pi * (0.5 - np.arange(height + 1) / height))
+    return np.repeat((2 * np.pi / width) * (edges[:-1] - edges[1:])[:, None], width, axis=1)
+
+
+def face_vectors(face: int, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The OpenGL cube-map face table of the conventions (not normalised)."""
+    one = np.ones_like(a)
+    x, y, z = {
+        0: (one, -b, -a),
+        1: (-one, -b, a),
+        2: (a, one, b),
+        3: (a, -one, -b),
+        4: (a, -b, one),
+        5: (-a, -b, -one),
+    }[face]
+    return np.stack([x, y, z], axis=-1)
+
+
+def face_directions(size: int, face: int) -> np.ndarray:
+    """(N, N, 3) unit directions of face texels, row i (from the top) and column j."""
+    i, j = np.mgrid[0:size, 0:size]
+    v = face_vectors(face, 2 * (j + 0.5) / size - 1, 2 * (i + 0.5) / size - 1)
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
+
+
+def face_solid_angles(size: int) -> np.ndarray:
+    """(N, N) exact texel solid angles, from the area of [0, x] x [0, y] on the plane z = 1:
+    atan(x y / sqrt(x^2 + y^2 + 1)), differenced over each texel's corners."""
+    edges = 2 * np.arange(size + 1) / size - 1
+    x, y = np.meshgrid(edges, edges, indexing="xy")
+    area = np.arctan2(x * y, np.sqrt(x * x + y * y + 1))
+    return area[1:, 1:] - area[1:, :-1] - area[:-1, 1:] + area[:-1, :-1]
+
+
+def texels(pixels: np.ndarray | Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(directions, solid angles, radiance) of every texel of an equirect array (H, 2H, C) or of
+    six face arrays in face order, flattened; radiance keeps the first three channels."""
+    if isinstance(pixels, np.ndarray):
+        h, w = pixels.shape[:2]
+        return (
+            equirect_directions(h, w).reshape(-1, 3),
+            equirect_solid_angles(h, w).ravel(),
+            pixels[..., :3].reshape(-1, 3).astype(np.float64),
+        )
+    size = pixels[0].shape[0]
+    directions = np.concatenate([face_directions(size, f).reshape(-1, 3) for f in range(6)])
+    weights = np.tile(face_solid_angles(size).ravel(), 6)
+    radiance = np.concatenate([np.asarray(face)[..., :3].reshape(-1, 3) for face in pixels]).astype(np.float64)
     return directions, weights, radiance
 
 
-def brute_force_irradiance(environment: Equirect | CubeMap, normals: np.ndarray) -> np.ndarray:
-    """E(n) = sum over texels of L * max(0, n.w) * dOmega, straight from the texels."""
-    directions, weights, radiance = texels(environment)
+# Layouts ----------------------------------------------------------------------------------
+
+# (row, column) of each face in face order, in face sizes.
+HCROSS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3))
+VCROSS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (3, 1))
+
+
+def compose(faces: Sequence[np.ndarray], layout: str) -> np.ndarray:
+    """One image holding six faces: hcross (4x3), vcross (3x4, -Z rotated 180 degrees), hstrip
+    (6x1) or vstrip (1x6), as the conventions draw them."""
+    n, channels = faces[0].shape[0], faces[0].shape[2]
+    if layout == "hstrip":
+        return np.concatenate(list(faces), axis=1)
+    if layout == "vstrip":
+        return np.concatenate(list(faces), axis=0)
+    cells, shape = (HCROSS, (3, 4)) if layout == "hcross" else (VCROSS, (4, 3))
+    image = np.zeros((shape[0] * n, shape[1] * n, channels), faces[0].dtype)
+    for face, (row, column) in enumerate(cells):
+        block = faces[face][::-1, ::-1] if layout == "vcross" and face == 5 else faces[face]
+        image[row * n : (row + 1) * n, column * n : (column + 1) * n] = block
+    return image
+
+
+# Spherical harmonics ----------------------------------------------------------------------
+
+
+def flat(l: int, m: int) -> int:
+    return l * (l + 1) + m
+
+
+def real_sh(order: int, directions: np.ndarray) -> np.ndarray:
+    """(K, order^2) real orthonormal SH without the Condon-Shortley phase, polar axis z:
+    Y_lm = sqrt(2) K_lm P_l^m(z) cos(m phi) (m > 0), sin(|m| phi) (m < 0), K_l0 P_l(z) (m = 0).
+
+    P_l^m(z) = (1 - z^2)^(m/2) Q_l^m(z); the factor (1 - z^2)^(m/2) cos(m phi) is Re (x + iy)^m,
+    so the poles need no special case."""
+    d = np.asarray(directions, dtype=np.float64).reshape(-1, 3)
+    x, y, z = d[:, 0], d[:, 1], d[:, 2]
+    out = np.zeros((len(d), order * order))
+    power = np.ones(len(d), dtype=complex)
+    diagonal = np.ones(len(d))  # Q_m^m = (2m - 1)!!
+    for m in range(order):
+        if m:
+            power = power * (x + 1j * y)
+            diagonal = diagonal * (2 * m - 1)
+        previous, current = np.zeros(len(d)), diagonal.copy()
+        for l in range(m, order):
+            if l > m:
+                previous, current = current, ((2 * l - 1) * z * current - (l + m - 1) * previous) / (l - m)
+            k = math.sqrt((2 * l + 1) / (4 * math.pi) * math.exp(math.lgamma(l - m + 1) - math.lgamma(l + m + 1)))
+            if m == 0:
+                out[:, flat(l, 0)] = k * current
+            else:
+                out[:, flat(l, m)] = math.sqrt(2) * k * current * power.real
+                out[:, flat(l, -m)] = math.sqrt(2) * k * current * power.imag
+    return out
+
+
+def lambert(l: int) -> float:
+    """A_l of the conventions: pi, 2 pi / 3, 0 for odd l > 1, the closed form for even l."""
+    if l == 0:
+        return math.pi
+    if l == 1:
+        return 2 * math.pi / 3
+    if l % 2:
+        return 0.0
+    sign = -1 if (l // 2 - 1) % 2 else 1
+    return 2 * math.pi * sign / ((l + 2) * (l - 1)) * math.factorial(l) / (2**l * math.factorial(l // 2) ** 2)
+
+
+def band_factors(order: int, quantity: str) -> np.ndarray:
+    """Per-coefficient factor turning radiance coefficients into `quantity`."""
+    per_band = {
+        "sky": [1.0] * order,
+        "irradiance": [lambert(l) for l in range(order)],
+        "radiance": [lambert(l) / math.pi for l in range(order)],
+    }[quantity]
+    return np.repeat(per_band, [2 * l + 1 for l in range(order)])
+
+
+def project(pixels: np.ndarray | Sequence[np.ndarray], order: int) -> np.ndarray:
+    """(order^2, 3) radiance coefficients: the sum over texels of L Y_lm dOmega."""
+    directions, weights, radiance = texels(pixels)
+    total = np.zeros((order * order, 3))
+    for start in range(0, len(directions), 1 << 15):
+        part = slice(start, start + (1 << 15))
+        total += real_sh(order, directions[part]).T @ (radiance[part] * weights[part, None])
+    return total
+
+
+def evaluate(coefficients: np.ndarray, normals: np.ndarray, quantity: str) -> np.ndarray:
+    """(K, 3) value of `quantity` from radiance coefficients (order^2, 3)."""
+    order = math.isqrt(len(coefficients))
+    return real_sh(order, normals) @ (coefficients * band_factors(order, quantity)[:, None])
+
+
+def brute_force_irradiance(pixels: np.ndarray | Sequence[np.ndarray], normals: np.ndarray) -> np.ndarray:
+    """E(n) = sum over texels of L max(0, n.w) dOmega, straight from the texels."""
+    directions, weights, radiance = texels(pixels)
     weighted = radiance * weights[:, None]
     total = np.zeros((len(normals), 3))
     for start in range(0, len(directions), 1 << 16):
         block = slice(start, start + (1 << 16))
         total += np.maximum(normals @ directions[block].T, 0.0) @ weighted[block]
     return total
+
+
+def single_basis_function(l: int, m: int, directions: np.ndarray) -> np.ndarray:
+    """Y_lm alone at directions of any shape (..., 3)."""
+    shape = directions.shape[:-1]
+    return real_sh(l + 1, directions.reshape(-1, 3))[:, flat(l, m)].reshape(shape)
+
+
+# Normals ----------------------------------------------------------------------------------
+
+
+def fibonacci(count: int) -> np.ndarray:
+    """The golden-angle spiral: z = 1 - 2 (k + 0.5) / count, azimuth pi (1 + sqrt 5) (k + 0.5)."""
+    k = np.arange(count) + 0.5
+    z = 1 - 2 * k / count
+    azimuth = np.pi * (1 + math.sqrt(5)) * k
+    s = np.sqrt(1 - z * z)
+    return np.stack([s * np.cos(azimuth), s * np.sin(azimuth), z], axis=-1)
+
+
+def check_normals(count: int) -> np.ndarray:
+    """The normal set docs/design.md names for checks: the six axes, the eight cube diagonals,
+    then a Fibonacci sphere of `count`."""
+    diagonals = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) / math.sqrt(3)
+    return np.concatenate([np.eye(3), -np.eye(3), diagonals, fibonacci(count)])
+
+
+# Caps (discs) -----------------------------------------------------------------------------
 
 
 def legendre_values(order: int, t: float) -> list[float]:
@@ -48,37 +227,88 @@ def cap_zonal_integrals(order: int, cos_radius: float) -> np.ndarray:
     return np.array(out)
 
 
-def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float, supersample: int = 4) -> np.ndarray:
-    """An equirect map of a uniform disc, each texel weighted by its covered fraction."""
-    width = 2 * height
-    offsets = (np.arange(supersample) + 0.5) / supersample - 0.5
-    coverage = np.zeros((height, width))
-    for dr in offsets:
-        for dc in offsets:
-            rows = (np.arange(height) + 0.5 + dr) / height
-            columns = (np.arange(width) + 0.5 + dc) / width
-            b = np.pi * (0.5 - rows)[:, None]
-            phi = 2 * np.pi * (columns - 0.5)[None, :]
-            d = np.stack([np.cos(b) * np.cos(phi), np.sin(b) + 0 * phi, np.cos(b) * np.sin(phi)], axis=-1)
-            coverage += d @ centre >= cos_radius
-    coverage /= supersample**2
+def cap_coefficients(order: int, centre: np.ndarray, cos_radius: float, radiance: float) -> np.ndarray:
+    """(order^2,) radiance coefficients of a uniform cap, closed form (Funk-Hecke)."""
+    zonal = np.repeat(cap_zonal_integrals(order, cos_radius), [2 * l + 1 for l in range(order)])
+    return radiance * zonal * real_sh(order, np.asarray(centre)[None, :])[0]
+
+
+def _equirect_point(height: int, width: int):
+    """Direction and solid-angle density at fractional pixel coordinates (row, column)."""
+
+    def point(row: np.ndarray, column: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        b = np.pi * (0.5 - row / height)
+        phi = 2 * np.pi * (column / width - 0.5)
+        d = np.stack([np.cos(b) * np.cos(phi), np.sin(b), np.cos(b) * np.sin(phi)], axis=-1)
+        return d, np.cos(b)
+
+    return point
+
+
+def _face_point(size: int, face: int):
+    def point(row: np.ndarray, column: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        a, b = 2 * column / size - 1, 2 * row / size - 1
+        v = face_vectors(face, a, b)
+        return v / np.linalg.norm(v, axis=-1, keepdims=True), (1 + a * a + b * b) ** -1.5
+
+    return point
+
+
+def cap_coverage(point, shape: tuple[int, int], centre: np.ndarray, cos_radius: float, samples: int) -> np.ndarray:
+    """Fraction of each texel's solid angle inside the cap. Texels whose every point is clearly
+    inside (or outside) count 1 (or 0); the others are integrated with samples^2 points weighted
+    by the solid-angle density, which leaves an error far below 1e-5 of the cap's flux."""
+    rows, columns = np.mgrid[0 : shape[0], 0 : shape[1]].astype(np.float64)
+    middle, _ = point(rows + 0.5, columns + 0.5)
+    reach = np.zeros(shape)
+    for dr in (0.0, 1.0):
+        for dc in (0.0, 1.0):
+            corner, _ = point(rows + dr, columns + dc)
+            reach = np.maximum(reach, np.arccos(np.clip(np.sum(corner * middle, axis=-1), -1, 1)))
+    distance = np.arccos(np.clip(middle @ centre, -1, 1))
+    radius = math.acos(cos_radius)
+    coverage = (distance + 1.5 * reach < radius).astype(np.float64)
+    edge = np.abs(distance - radius) <= 1.5 * reach
+    offsets = (np.arange(samples) + 0.5) / samples
+    edge_rows, edge_columns = rows[edge], columns[edge]
+    fractions = np.empty(len(edge_rows))
+    step = max(1, (1 << 21) // (samples * samples))
+    for start in range(0, len(edge_rows), step):
+        part = slice(start, start + step)
+        sub_rows = edge_rows[part, None, None] + offsets[None, :, None] + 0 * offsets[None, None, :]
+        sub_columns = edge_columns[part, None, None] + offsets[None, None, :] + 0 * offsets[None, :, None]
+        d, density = point(sub_rows, sub_columns)
+        fractions[part] = ((d @ centre >= cos_radius) * density).sum(axis=(1, 2)) / density.sum(axis=(1, 2))
+    coverage[edge] = fractions
+    return coverage
+
+
+def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float, samples: int = 256) -> np.ndarray:
+    """An equirect map (H, 2H, 3) of a uniform cap: each texel its radiance times the fraction
+    of its solid angle the cap covers."""
+    point = _equirect_point(height, 2 * height)
+    coverage = cap_coverage(point, (height, 2 * height), np.asarray(centre, float), cos_radius, samples)
     return np.repeat((radiance * coverage)[:, :, None], 3, axis=2).astype(np.float32)
 
 
-def single_basis_function(l: int, m: int, directions: np.ndarray) -> np.ndarray:
-    """Y_lm alone, by the recurrence for this m only: O(l) work per direction."""
-    from shgen.basis import SQRT2, recurrence_constants, sectoral_constant
+def cap_faces(size: int, centre: np.ndarray, cos_radius: float, radiance: float, samples: int = 256) -> list:
+    """Six (N, N, 3) faces of a uniform cap, in face order."""
+    faces = []
+    for face in range(6):
+        coverage = cap_coverage(_face_point(size, face), (size, size), np.asarray(centre, float), cos_radius, samples)
+        faces.append(np.repeat((radiance * coverage)[:, :, None], 3, axis=2).astype(np.float32))
+    return faces
 
-    x, y, z = directions[..., 0], directions[..., 1], directions[..., 2]
-    k = abs(m)
-    previous, current = np.zeros_like(z), np.full_like(z, sectoral_constant(k))
-    for degree in range(k + 1, l + 1):
-        if degree == k + 1:
-            previous, current = current, np.sqrt(2 * k + 3) * z * current
-        else:
-            a, b = recurrence_constants(degree, k)
-            previous, current = current, a * (z * current - b * previous)
-    power = (x + 1j * y) ** k
-    if m == 0:
-        return current
-    return SQRT2 * current * (power.real if m > 0 else power.imag)
+
+# Files ------------------------------------------------------------------------------------
+
+
+def read_image(path: Path) -> np.ndarray:
+    """The pixels of an image file as float32 (H, W, C), read by OpenImageIO directly."""
+    import OpenImageIO as oiio
+
+    source = oiio.ImageInput.open(str(path))
+    assert source is not None, oiio.geterror()
+    pixels = source.read_image(0, 0, 0, source.spec().nchannels, oiio.FLOAT)
+    source.close()
+    return np.asarray(pixels, dtype=np.float32)

@@ -49,7 +49,7 @@ def _sun_map(sun: float, height: int = 512) -> np.ndarray:
     centre = np.array([0.3, 0.8, 0.52])
     centre /= np.linalg.norm(centre)
     cos_radius = 1.0 - 1e-3 / (2.0 * math.pi)
-    return 1.0 + cap_map(height, centre, cos_radius, sun, supersample=6)
+    return 1.0 + cap_map(height, centre, cos_radius, sun)
 
 
 # High orders ---------------------------------------------------------------------------------

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 from conftest import SAMPLE_MAPS, SAMPLES
-from reference import brute_force_irradiance, cap_map, cap_zonal_integrals
+from reference import brute_force_irradiance, cap_map, cap_zonal_integrals, read_image
 
 from shgen import sphere
 from shgen.inputs import ImageOptions, load_environment
@@ -66,7 +66,7 @@ def test_small_bright_disc_matches_funk_hecke() -> None:
 def test_sample_irradiance_error_is_the_truncation_error(name: str) -> None:
     environment, _ = load_environment([str(SAMPLES / f"{name}.exr")], ImageOptions())
     normals = fibonacci_directions(300)
-    truth = brute_force_irradiance(environment, normals)
+    truth = brute_force_irradiance(read_image(SAMPLES / f"{name}.exr"), normals)
     peak = truth.max()
     high = project(environment, 64)
     order3 = evaluate(high[:9], normals, "irradiance")
@@ -83,7 +83,7 @@ def test_cube_irradiance_matches_brute_force() -> None:
     faces = tuple(rng.uniform(0.0, 2.0, (size, size, 3)).astype(np.float32) for _ in range(6))
     cube = CubeMap(faces)
     normals = fibonacci_directions(100)
-    truth = brute_force_irradiance(cube, normals)
+    truth = brute_force_irradiance(faces, normals)
     high = evaluate(project(cube, 40), normals, "irradiance")
     assert np.abs(high - truth).max() < 1e-3 * truth.max()
 
@@ -97,6 +97,9 @@ def test_tradeoff_ground_truth_is_the_independent_brute_force() -> None:
         Equirect(rng.uniform(0, 4, (32, 64, 3)).astype(np.float32)),
         CubeMap(tuple(rng.uniform(0, 4, (12, 12, 3)).astype(np.float32) for _ in range(6))),
     ):
+        pixels = environment.pixels if isinstance(environment, Equirect) else environment.faces
         np.testing.assert_allclose(
-            product_brute_force(environment, normals), brute_force_irradiance(environment, normals), rtol=1e-12
+            product_brute_force(environment, normals),
+            brute_force_irradiance(pixels, normals),
+            rtol=1e-12,
         )

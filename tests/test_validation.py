@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import SAMPLE_MAPS, SAMPLES, run_cli, run_snippet, write_exr
-from reference import brute_force_irradiance, cap_map
+from reference import brute_force_irradiance, cap_map, read_image
 
 from shgen import sphere
 from shgen.inputs import ImageOptions, load_coefficients, load_environment
@@ -94,7 +94,7 @@ def test_glsl_against_brute_force_irradiance(inputs, snippets, name: str) -> Non
     """The GPU's error against the texels is the order-3 truncation error and nothing else."""
     environment, _ = load_environment([str(inputs[name])], ImageOptions())
     normals = fibonacci_directions(256)
-    truth = brute_force_irradiance(environment, normals) / math.pi
+    truth = brute_force_irradiance(read_image(inputs[name]), normals) / math.pi
     high = project(environment, 64)
     truncation = evaluate(high, normals, "radiance") - evaluate(high[:9], normals, "radiance")
     result = run_snippet("glsl", snippets[name, "glsl"].read_text(), "shRadiance", normals)
