@@ -207,6 +207,27 @@ def width(node: Node) -> int:
     return max(width(child) for child in children(node))
 
 
+def referenced(node: Node) -> Iterator[str]:
+    """The names of the temporaries a node reads."""
+    if isinstance(node, Ref):
+        yield node.name
+    for child in children(node):
+        yield from referenced(child)
+
+
+def live_lets(lets: list[Let], result: Node) -> tuple[Let, ...]:
+    """The temporaries the result needs, directly or through others, in their order: a form may
+    bind a value that pruning later left unread (an unused variable is a warning, or an error
+    under -Werror, in every target's compiler)."""
+    needed = set(referenced(result))
+    kept: list[Let] = []
+    for let in reversed(lets):
+        if let.name in needed:
+            kept.append(let)
+            needed.update(referenced(let.value))
+    return tuple(reversed(kept))
+
+
 def constant(values: object) -> Const:
     """A literal from a number or an array of them."""
     return Const(tuple(float(v) for v in np.atleast_1d(np.asarray(values, dtype=np.float64))))

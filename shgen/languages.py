@@ -106,15 +106,28 @@ class Language:
             code=self.printer(function_name).print_function(function),
         )
 
-    def harness(self, snippet: str, function_name: str) -> Harness:
+    def harness(self, snippet: str, function_name: str | list[str], normals: int = 1) -> Harness:
+        """The program around a snippet (or a batch of snippets, one function each) that runs it
+        over `normals` normals."""
+        names = [function_name] if isinstance(function_name, str) else function_name
+
         def source(version: str) -> str:
-            return render(self.harness_template, snippet=snippet, name=function_name, version=version)
+            rows = gl.grid_rows(normals)
+            return render(self.harness_template, snippet=snippet, names=names, rows=rows, version=version)
 
         return source
 
     def run(self, snippet: str, function_name: str, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
         """Compile and run the snippet once per normal; `constants` feed the packed form."""
-        return self.runner(self.harness(snippet, function_name), normals, constants)
+        return self.run_batch([(snippet, function_name, constants)], normals)[0]
+
+    def run_batch(self, batch: list[tuple[str, str, np.ndarray | None]], normals: np.ndarray) -> list[np.ndarray]:
+        """Several snippets (distinct function names) compiled into one program and run over the
+        same normals: (snippet, function name, packed constants) in, RGB per normal out, each."""
+        snippets = "\n".join(snippet for snippet, _, _ in batch)
+        names = [name for _, name, _ in batch]
+        uploads = [(name, constants) for _, name, constants in batch]
+        return self.runner(self.harness(snippets, names, len(normals)), normals, uploads)
 
     def standalone_harness(self, function: Function, function_name: str = "shgen_function") -> Harness:
         """A function printed without a banner inside the harness: what cost counting and GPU

@@ -107,31 +107,36 @@ def flat(l: int, m: int) -> int:
     return l * (l + 1) + m
 
 
+def _legendre_column(m: int, top: int, z: np.ndarray):
+    """(l, K_lm Q_l^m(z)) for l = m .. top, where P_l^m(z) = (1 - z^2)^(m/2) Q_l^m(z) has no
+    Condon-Shortley phase: Q_m^m = (2m - 1)!!, then the three-term recurrence in l."""
+    previous, current = np.zeros_like(z), np.full_like(z, float(math.prod(range(1, 2 * m, 2))))
+    for l in range(m, top + 1):
+        if l > m:
+            previous, current = current, ((2 * l - 1) * z * current - (l + m - 1) * previous) / (l - m)
+        k = math.sqrt((2 * l + 1) / (4 * math.pi) * math.exp(math.lgamma(l - m + 1) - math.lgamma(l + m + 1)))
+        yield l, k * current
+
+
 def real_sh(order: int, directions: np.ndarray) -> np.ndarray:
     """(K, order^2) real orthonormal SH without the Condon-Shortley phase, polar axis z:
     Y_lm = sqrt(2) K_lm P_l^m(z) cos(m phi) (m > 0), sin(|m| phi) (m < 0), K_l0 P_l(z) (m = 0).
 
-    P_l^m(z) = (1 - z^2)^(m/2) Q_l^m(z); the factor (1 - z^2)^(m/2) cos(m phi) is Re (x + iy)^m,
-    so the poles need no special case."""
+    The factor (1 - z^2)^(m/2) cos(m phi) is Re (x + iy)^m (the sine, Im), so the poles need no
+    special case."""
     d = np.asarray(directions, dtype=np.float64).reshape(-1, 3)
     x, y, z = d[:, 0], d[:, 1], d[:, 2]
     out = np.zeros((len(d), order * order))
     power = np.ones(len(d), dtype=complex)
-    diagonal = np.ones(len(d))  # Q_m^m = (2m - 1)!!
     for m in range(order):
         if m:
             power = power * (x + 1j * y)
-            diagonal = diagonal * (2 * m - 1)
-        previous, current = np.zeros(len(d)), diagonal.copy()
-        for l in range(m, order):
-            if l > m:
-                previous, current = current, ((2 * l - 1) * z * current - (l + m - 1) * previous) / (l - m)
-            k = math.sqrt((2 * l + 1) / (4 * math.pi) * math.exp(math.lgamma(l - m + 1) - math.lgamma(l + m + 1)))
+        for l, value in _legendre_column(m, order - 1, z):
             if m == 0:
-                out[:, flat(l, 0)] = k * current
+                out[:, flat(l, 0)] = value
             else:
-                out[:, flat(l, m)] = math.sqrt(2) * k * current * power.real
-                out[:, flat(l, -m)] = math.sqrt(2) * k * current * power.imag
+                out[:, flat(l, m)] = math.sqrt(2) * value * power.real
+                out[:, flat(l, -m)] = math.sqrt(2) * value * power.imag
     return out
 
 
@@ -185,9 +190,13 @@ def brute_force_irradiance(pixels: np.ndarray | Sequence[np.ndarray], normals: n
 
 
 def single_basis_function(l: int, m: int, directions: np.ndarray) -> np.ndarray:
-    """Y_lm alone at directions of any shape (..., 3)."""
-    shape = directions.shape[:-1]
-    return real_sh(l + 1, directions.reshape(-1, 3))[:, flat(l, m)].reshape(shape)
+    """Y_lm alone at directions of any shape (..., 3), by the recurrence for |m| only."""
+    x, y, z = (np.asarray(directions[..., k], dtype=np.float64) for k in range(3))
+    *_, (_, value) = _legendre_column(abs(m), l, z)
+    power = (x + 1j * y) ** abs(m)
+    if m == 0:
+        return value
+    return math.sqrt(2) * value * (power.real if m > 0 else power.imag)
 
 
 # Normals ----------------------------------------------------------------------------------
@@ -203,8 +212,8 @@ def fibonacci(count: int) -> np.ndarray:
 
 
 def check_normals(count: int) -> np.ndarray:
-    """The normal set docs/design.md names for checks: the six axes, the eight cube diagonals,
-    then a Fibonacci sphere of `count`."""
+    """The check normals (docs/testing.md): the six axes, the eight cube diagonals, then a
+    Fibonacci sphere of `count`."""
     diagonals = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) / math.sqrt(3)
     return np.concatenate([np.eye(3), -np.eye(3), diagonals, fibonacci(count)])
 
@@ -256,10 +265,11 @@ def _face_point(size: int, face: int):
 
 def cap_coverage(point, shape: tuple[int, int], centre: np.ndarray, cos_radius: float, samples: int) -> np.ndarray:
     """Fraction of each texel's solid angle inside the cap. Texels whose every point is clearly
-    inside (or outside) count 1 (or 0); the others are integrated with samples^2 points weighted
-    by the solid-angle density, which leaves an error far below 1e-5 of the cap's flux."""
+    inside (or outside) count 1 (or 0); the others are integrated with up to samples^2 points
+    weighted by the solid-angle density (fewer for texels of small solid angle, whose error
+    weighs less), which leaves an error far below 1e-5 of the cap's flux."""
     rows, columns = np.mgrid[0 : shape[0], 0 : shape[1]].astype(np.float64)
-    middle, _ = point(rows + 0.5, columns + 0.5)
+    middle, density = point(rows + 0.5, columns + 0.5)
     reach = np.zeros(shape)
     for dr in (0.0, 1.0):
         for dc in (0.0, 1.0):
@@ -269,16 +279,24 @@ def cap_coverage(point, shape: tuple[int, int], centre: np.ndarray, cos_radius: 
     radius = math.acos(cos_radius)
     coverage = (distance + 1.5 * reach < radius).astype(np.float64)
     edge = np.abs(distance - radius) <= 1.5 * reach
-    offsets = (np.arange(samples) + 0.5) / samples
+    share = np.sqrt(density[edge] / density.max())
+    counts = np.clip(2 ** np.ceil(np.log2(np.maximum(samples * share, 1))), 64, samples).astype(int)
+    fractions = np.empty(int(edge.sum()))
     edge_rows, edge_columns = rows[edge], columns[edge]
-    fractions = np.empty(len(edge_rows))
-    step = max(1, (1 << 21) // (samples * samples))
-    for start in range(0, len(edge_rows), step):
-        part = slice(start, start + step)
-        sub_rows = edge_rows[part, None, None] + offsets[None, :, None] + 0 * offsets[None, None, :]
-        sub_columns = edge_columns[part, None, None] + offsets[None, None, :] + 0 * offsets[None, :, None]
-        d, density = point(sub_rows, sub_columns)
-        fractions[part] = ((d @ centre >= cos_radius) * density).sum(axis=(1, 2)) / density.sum(axis=(1, 2))
+    # Jittered (stratified) samples: a regular grid would err the same way in every texel a
+    # straight boundary (a latitude circle, say) crosses at the same place, and that adds up.
+    jitter = np.random.default_rng(1)
+    for count in np.unique(counts):
+        cells = np.arange(count)
+        chosen = np.flatnonzero(counts == count)
+        step = max(1, (1 << 21) // (count * count))
+        for start in range(0, len(chosen), step):
+            part = chosen[start : start + step]
+            shape3 = (len(part), count, count)
+            sub_rows = edge_rows[part, None, None] + (cells[None, :, None] + jitter.random(shape3)) / count
+            sub_columns = edge_columns[part, None, None] + (cells[None, None, :] + jitter.random(shape3)) / count
+            d, weight = point(sub_rows, sub_columns)
+            fractions[part] = ((d @ centre >= cos_radius) * weight).sum(axis=(1, 2)) / weight.sum(axis=(1, 2))
     coverage[edge] = fractions
     return coverage
 

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import reference
 from conftest import SAMPLES, run_cli, run_snippet
 
 from shgen.cost import measure_cost
@@ -42,15 +43,39 @@ def _grey_file(path: Path, colour: tuple[float, float, float]) -> Path:
     return path
 
 
-def test_order_three_costs(forest16) -> None:
+# Scalar operations of forest.exr's functions (RGB, every coefficient non-zero), as SPIR-V counts
+# them after spirv-opt -O: (quantity, order) -> (folded, packed, recurrence). The folded form is
+# Horner's scheme over the monomials left once z^2 = 1 - x^2 - y^2: one multiply-add per
+# monomial after the first, per channel, so 3 (T - 1) for T monomials: T = 1, 4, 9 at orders
+# 1-3, 16 and 25 for the sky at orders 4 and 5 (radiance at order 4 is order 3: A_3 = 0). At
+# order 1 the map is grey, one constant times its colour: no operation folded, 3 multiplies
+# packed. Packed order 2 is three dot4s; order 3 the engines' seven-vec4 layout: six dot4s (24),
+# three adds, the six quadratic monomials (five multiplies, one multiply-add, x^2 - y^2).
+EXACT_COSTS = {
+    ("radiance", 1): (0, 3, 0),
+    ("radiance", 2): (9, 12, 10),
+    ("radiance", 3): (24, 37, 33),
+    ("radiance", 4): (24, 35, 33),
+    ("radiance", 5): (63, 77, 91),
+    ("sky", 4): (45, 69, 65),
+    ("sky", 5): (72, 111, 106),
+}
+
+
+@pytest.mark.parametrize(("quantity", "order"), EXACT_COSTS)
+def test_exact_costs(forest16, quantity: str, order: int) -> None:
+    prepared = prepare(forest16[: order * order], quantity)
+    costs = tuple(measure_cost(build_function(prepared, form)).scalar_ops for form in FORMS)
+    assert costs == EXACT_COSTS[quantity, order]
+
+
+def test_order_three_layouts(forest16) -> None:
     prepared = prepare(forest16[:9], "radiance")
     folded = measure_cost(build_function(prepared, "folded"))
     packed_function = build_function(prepared, "packed")
-    packed = measure_cost(packed_function)
-    assert folded.scalar_ops <= 33
-    assert folded.fmas == folded.scalar_ops  # Horner: every operation is a multiply-add
+    assert folded.fmas == folded.scalar_ops == 24  # Horner: every operation is a multiply-add
     assert len(packed_function.uniforms) == 7  # the engines' layout: 3 + 3 per-channel vec4s, 1 RGB
-    assert packed.scalar_ops == 37 and packed.dots == 24
+    assert measure_cost(packed_function).dots == 24
 
 
 @pytest.mark.parametrize("colour", [(1.0, 1.0, 1.0), (0.9, 0.6, 0.3)])
@@ -208,8 +233,16 @@ def test_tradeoff_table_json_and_plot(tmp_path) -> None:
         assert v["pareto"] == (not dominated)
     assert all(v["gpu_ms_per_million_normals"] is None for v in variants)  # llvmpipe: no invented figure
     assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    order3 = next(v for v in variants if v["order"] == 3 and v["form"] == "folded" and v["precision"] == "high")
-    assert 0.01 < order3["max_error"] < 0.1  # the order-3 truncation error of this map
+    # Each order's reported error against the reference's own projection and brute-force
+    # integration, at the normals the measurement names (axes, diagonals, 1024 Fibonacci): 2%.
+    pixels = reference.read_image(FOREST)
+    normals = reference.check_normals(1024)
+    truth = reference.brute_force_irradiance(pixels, normals) / math.pi
+    coefficients = reference.project(pixels, 3)
+    for v in (v for v in variants if v["form"] == "folded" and v["precision"] == "high"):
+        approximation = reference.evaluate(coefficients[: v["order"] ** 2], normals, "radiance")
+        expected = np.abs(approximation - truth).max() / np.abs(truth).max()
+        assert v["max_error"] == pytest.approx(expected, rel=0.02), v["order"]
 
 
 def test_max_error_picks_the_cheapest_good_enough_variant(tmp_path) -> None:

@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import replace
 
-from shgen.expr import Function
+from shgen.expr import Function, live_lets
 from shgen.forms.folded import folded_function
 from shgen.forms.packed import packed_function
 from shgen.forms.prepare import Prepared, prepare
@@ -20,7 +21,9 @@ PRECISIONS = ("high", "medium")
 
 
 def build_function(prepared: Prepared, form: str) -> Function:
-    return BUILDERS[form](prepared)
+    """The form's function, keeping only the temporaries its result reads."""
+    function = BUILDERS[form](prepared)
+    return replace(function, lets=live_lets(list(function.lets), function.result))
 
 
 __all__ = ["FORMS", "PRECISIONS", "Prepared", "build_function", "prepare"]

@@ -89,7 +89,7 @@ def packed_function(prepared: Prepared) -> Function:
         uniforms.append((rgb[0], rgb[1], rgb[2], 0.0))
         labels.append(f"{'rgb' if channels == 3 else 'grey'}: {_label(monomial)}")
         column: Node = Swizzle(Uniform(len(uniforms) - 1), "xyz" if channels == 3 else "x")
-        terms.append(Mul(column, monomial_node(monomial)))
+        terms.append(column if monomial == (0, 0, 0) else Mul(column, monomial_node(monomial)))  # no x * 1
     result = sum_of(terms) if terms else Const((0.0,) * 3)
     result = apply_colour(prepared, builder.lets, result)
     return Function(tuple(builder.lets), result, tuple(uniforms), tuple(labels), notes)

@@ -38,28 +38,41 @@ def renderer() -> str:
     return str(context().info["GL_RENDERER"])
 
 
+# The packed form's run-time constants of one function: (function name, vec4 values or None).
+Upload = tuple[str, np.ndarray | None]
+
+
+def grid_rows(count: int, width: int = GRID_WIDTH) -> int:
+    """Rows of the normals texture for `count` normals; a batch gives each function this many."""
+    return -(-count // width)
+
+
 class FragmentPass:
     """One full-screen draw: a fragment per normal, the normals in a float texture, the result
-    in a float32 framebuffer. Every GL object is released on exit."""
+    in a float32 framebuffer. A batch of functions draws one block of rows per function, each
+    over the same normals. Every GL object is released on exit."""
 
-    def __init__(self, source: str, normals: np.ndarray, width: int, constants: np.ndarray | None) -> None:
+    def __init__(self, source: str, normals: np.ndarray, width: int, uploads: list[Upload]) -> None:
         self.ctx = context()
         self.count = len(normals)
-        self.size = (width, -(-self.count // width))
-        texels = np.zeros((self.size[0] * self.size[1], 4), dtype=np.float32)
+        self.functions = max(len(uploads), 1)
+        self.rows = grid_rows(self.count, width)
+        self.size = (width, self.rows * self.functions)
+        texels = np.zeros((width * self.rows, 4), dtype=np.float32)
         texels[: self.count, :3] = normals
         try:
             self.program = self.ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=source)
         except Exception as error:  # moderngl raises plain Exceptions with the driver's log
             raise ToolFailure(f"the GL driver rejected the shader: {' '.join(str(error).split())}") from None
         self.resources: list = [self.program]  # type: ignore[type-arg]
-        self.texture = self._keep(self.ctx.texture(self.size, 4, texels.tobytes(), dtype="f4"))
+        self.texture = self._keep(self.ctx.texture((width, self.rows), 4, texels.tobytes(), dtype="f4"))
         target = self._keep(self.ctx.texture(self.size, 4, dtype="f4"))
         self.framebuffer = self._keep(self.ctx.framebuffer(color_attachments=[target]))
         corners = self._keep(self.ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], dtype=np.float32).tobytes()))
         self.vertex_array = self._keep(self.ctx.vertex_array(self.program, [(corners, "2f", "corner")]))
-        if constants is not None:
-            self._upload(np.ascontiguousarray(constants, dtype=np.float32).tobytes())
+        for binding, (name, constants) in enumerate(uploads):
+            if constants is not None:
+                self._upload(name, np.ascontiguousarray(constants, dtype=np.float32).tobytes(), binding, len(uploads))
         for name in self.program:  # the one sampler, whatever a cross-compiler renamed it to
             member = self.program[name]
             if type(member).__name__ == "Uniform" and member.gl_type == _GL_SAMPLER_2D:
@@ -69,15 +82,20 @@ class FragmentPass:
         self.resources.append(resource)
         return resource
 
-    def _upload(self, data: bytes) -> None:
-        """The packed form's vec4s: to the one vec4-array uniform, or to the one uniform block a
-        cross-compiler made of an HLSL cbuffer (std140: a vec4 each)."""
-        members = [self.program[name] for name in self.program]
-        blocks = [m for m in members if type(m).__name__ == "UniformBlock"]
-        arrays = [m for m in members if type(m).__name__ == "Uniform" and m.gl_type == _GL_FLOAT_VEC4]
+    def _upload(self, function: str, data: bytes, binding: int, functions: int) -> None:
+        """One function's packed vec4s: to its vec4-array uniform (NAME_packed), or to the
+        uniform block a cross-compiler made of its HLSL cbuffer (NAME_constants; std140: a
+        vec4 each). A lone function takes the one there is, whatever it was renamed to."""
+        members = [(name, self.program[name]) for name in self.program]
+        blocks = [m for name, m in members if type(m).__name__ == "UniformBlock" and _names(name, function, functions)]
+        arrays = [
+            m
+            for name, m in members
+            if type(m).__name__ == "Uniform" and m.gl_type == _GL_FLOAT_VEC4 and _names(name, function, functions)
+        ]
         if blocks:
-            self._keep(self.ctx.buffer(data)).bind_to_uniform_block(0)
-            blocks[0].binding = 0
+            self._keep(self.ctx.buffer(data)).bind_to_uniform_block(binding)
+            blocks[0].binding = binding
         elif arrays:
             arrays[0].write(data)
 
@@ -94,14 +112,24 @@ class FragmentPass:
         self.ctx.viewport = (0, 0, *self.size)
         self.vertex_array.render()
 
-    def read(self) -> np.ndarray:
+    def read(self) -> list[np.ndarray]:
+        """RGB per normal, one array per function."""
         pixels = np.frombuffer(self.framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
-        return pixels.reshape(-1, 4)[: self.count, :3].astype(np.float64)
+        blocks = pixels.reshape(self.functions, -1, 4)
+        return [block[: self.count, :3].astype(np.float64) for block in blocks]
 
 
-def run_fragment_shader(source: str, normals: np.ndarray, constants: np.ndarray | None = None) -> np.ndarray:
-    """Run a harness fragment shader once per normal and read its RGB back from float32."""
-    with FragmentPass(source, normals, GRID_WIDTH, constants) as draw:
+def _names(member: str, function: str, functions: int) -> bool:
+    if functions == 1:
+        return True
+    stem = member.split("[")[0]
+    return stem == f"{function}_packed" or stem.endswith(f"{function}_constants")
+
+
+def run_fragment_shader(source: str, normals: np.ndarray, uploads: list[Upload]) -> list[np.ndarray]:
+    """Run a harness fragment shader once per normal (per function of a batch) and read its RGB
+    back from float32."""
+    with FragmentPass(source, normals, GRID_WIDTH, uploads) as draw:
         draw.draw()
         return draw.read()
 
@@ -115,7 +143,7 @@ def has_hardware_gpu() -> bool:
 
 def median_draw_time(source: str, normals: np.ndarray, constants: np.ndarray | None, repeats: int) -> float:
     """Nanoseconds of one draw over the normals (GL time queries), the median of `repeats`."""
-    with FragmentPass(source, normals, 1024, constants) as draw:
+    with FragmentPass(source, normals, 1024, [("", constants)]) as draw:
         draw.draw()  # warm-up: the first draw compiles and uploads
         times = []
         for _ in range(repeats):

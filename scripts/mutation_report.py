@@ -1,0 +1,87 @@
+"""docs/mutation.md from mutmut's results: per module, how many mutants were killed, survived or
+reached no test, and every survivor with its diff and the reason it is equivalent (or open).
+
+    .venv/bin/python scripts/mutation_report.py > docs/mutation.md
+
+Equivalent mutants are listed in EQUIVALENT below, by mutant name, with the reason; a survivor
+not in it is reported as open."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from collections import Counter, defaultdict
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+MUTMUT = str(ROOT / ".venv" / "bin" / "mutmut")
+
+# Survivors that behave exactly like the original, with why.
+EQUIVALENT: dict[str, str] = {}
+
+KILLED = ("killed", "timeout", "caught by type check", "segfault")
+
+
+def _results() -> list[tuple[str, str]]:
+    listed = subprocess.run([MUTMUT, "results", "--all", "true"], cwd=ROOT, capture_output=True, text=True, check=True)
+    rows = []
+    for line in listed.stdout.splitlines():
+        name, _, status = line.strip().rpartition(": ")
+        if name:
+            rows.append((name, status))
+    return rows
+
+
+def _diff(name: str) -> str:
+    shown = subprocess.run([MUTMUT, "show", name], cwd=ROOT, capture_output=True, text=True, check=False)
+    return "\n".join(line for line in shown.stdout.splitlines() if line.startswith(("+", "-")) and line[1:2] != "-")
+
+
+def main() -> int:
+    rows = _results()
+    counts: dict[str, Counter[str]] = defaultdict(Counter)
+    survivors: list[str] = []
+    for name, status in rows:
+        module = name.split(".x_")[0] if ".x_" in name else name.rsplit(".", 1)[0]
+        counts[module]["killed" if status in KILLED else status] += 1
+        if status == "survived":
+            survivors.append(name)
+    out = ["# Mutation testing", ""]
+    out += [
+        "Made by `scripts/mutation.sh` (mutmut 3.10.0, the modules and tests in `[tool.mutmut]` of",
+        "pyproject.toml); regenerate with it. A mutant is killed when a test fails (mutmut files a",
+        "worker that ends in an error exit under timeout; those count as killed, as mutmut scores",
+        "them). Score = killed / (killed + survivors that are not equivalent).",
+        "",
+        "| module | mutants | killed | survived | equivalent | no test reaches it | score |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    total: Counter[str] = Counter()
+    for module in sorted(counts):
+        c = counts[module]
+        equivalent = sum(1 for s in survivors if s.startswith(module + ".") and s in EQUIVALENT)
+        open_survivors = c["survived"] - equivalent
+        scored = c["killed"] + open_survivors
+        score = f"{100 * c['killed'] / scored:.1f}%" if scored else "-"
+        cells = [module, sum(c.values()), c["killed"], c["survived"], equivalent, c["no tests"], score]
+        out.append("| " + " | ".join(str(cell) for cell in cells) + " |")
+        total.update(c)
+        total["equivalent"] += equivalent
+    scored = total["killed"] + total["survived"] - total["equivalent"]
+    out += [
+        "",
+        f"All: {sum(v for k, v in total.items() if k != 'equivalent')} mutants, {total['killed']} killed, "
+        f"{total['survived']} survived ({total['equivalent']} equivalent), {total['no tests']} reached by no test; "
+        f"score {100 * total['killed'] / max(scored, 1):.1f}%.",
+        "",
+    ]
+    out += ["## Survivors", ""]
+    for name in survivors:
+        reason = EQUIVALENT.get(name, "open: no test tells it from the original yet")
+        out += [f"### {name}", "", reason, "", "```diff", _diff(name), "```", ""]
+    sys.stdout.write("\n".join(out))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,246 @@
+"""Every language x form x precision x --normalize x --prune x --window x quantity, from an
+equirect and from a cube map: 1152 snippets emitted from image files, compiled and executed
+(one program per language and batch), each compared with tests/reference.py, which projects
+the same texels with its own basis, applies its own Lambert factors, its own Lanczos factors
+and the pruning rule as the help text states it.
+
+The map is built from known coefficients so that pruning has a clear answer: two terms sit
+far below the --prune threshold and every other term far above it, in every quantity."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import multiprocessing
+import re
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import pytest
+import reference
+from conftest import write_exr
+
+import shgen
+from shgen.languages import LANGUAGES
+
+ORDER = 4
+PRUNE = 0.01
+FORMS = ("folded", "packed", "recurrence")
+PRECISIONS = ("high", "medium")
+QUANTITIES = ("radiance", "irradiance", "sky")
+WINDOWS = ("none", "lanczos")
+INPUTS = ("equirect", "cube")
+SMALL = (reference.flat(2, -2), reference.flat(3, 1))  # the terms --prune must drop
+TOLERANCE = 1e-5  # of the peak, float32 evaluation
+HALF_UNIT = 2.0**-11  # unit roundoff of IEEE binary16
+BATCH = 48  # functions per program
+# llvmpipe's shader compiler slows down more than linearly with each packed function's uniform
+# array in one program, so on GL each packed snippet runs in a program of its own.
+PACKED_BATCH = {"glsl": 1, "glsl-es": 1, "hlsl": 1, "metal": BATCH}
+
+UNIT_NORMALS = reference.check_normals(256)
+ODD_LENGTHS = (1e-6, 1e15)  # very short and very long normals, still normalizable in float32
+
+
+def _design() -> np.ndarray:
+    rng = np.random.default_rng(2024)
+    coefficients = np.zeros((ORDER * ORDER, 3))
+    coefficients[0] = [3.0, 2.6, 2.2]
+    size = {1: 0.5, 2: 1.2, 3: 0.8}  # band 2 is weighted down by A_2 / A_0 = 1/4, band 3 by Lanczos
+    for index in range(1, ORDER * ORDER):
+        band = math.isqrt(index)
+        coefficients[index] = rng.choice([-1, 1]) * rng.uniform(0.8, 1.0) * size[band] * rng.uniform(0.8, 1.0, 3)
+    coefficients[list(SMALL)] *= 1e-3
+    return coefficients
+
+
+def _maps() -> dict[str, np.ndarray | list[np.ndarray]]:
+    coefficients = _design()
+    equirect = reference.real_sh(ORDER, reference.equirect_directions(48, 96).reshape(-1, 3)) @ coefficients
+    faces = [reference.real_sh(ORDER, reference.face_directions(24, f).reshape(-1, 3)) @ coefficients for f in range(6)]
+    return {
+        "equirect": equirect.reshape(48, 96, 3).astype(np.float32),
+        "cube": [face.reshape(24, 24, 3).astype(np.float32) for face in faces],
+    }
+
+
+def _lanczos(order: int) -> np.ndarray:
+    l = np.arange(order)
+    return np.where(l == 0, 1.0, np.sin(np.pi * l / order) / np.where(l == 0, 1.0, np.pi * l / order))
+
+
+def _scaled(coefficients: np.ndarray, quantity: str, window: str) -> np.ndarray:
+    scaled = coefficients * reference.band_factors(ORDER, quantity)[:, None]
+    if window == "lanczos":
+        scaled = scaled * np.repeat(_lanczos(ORDER), [2 * l + 1 for l in range(ORDER)])[:, None]
+    return scaled
+
+
+def _pruned(scaled: np.ndarray) -> tuple[np.ndarray, list[int]]:
+    """Drop the terms whose largest contribution over the sphere (any channel) is below PRUNE
+    of the function's maximum, checking first that the map leaves no borderline case."""
+    dense = reference.fibonacci(20000)
+    largest_basis = np.abs(reference.real_sh(ORDER, dense)).max(axis=0)
+    peak = np.abs(reference.real_sh(ORDER, dense) @ scaled).max()
+    contribution = np.abs(scaled).max(axis=1) * largest_basis
+    present = contribution > 0
+    small = present & (contribution < PRUNE * peak)
+    assert np.all(contribution[small] < 0.3 * PRUNE * peak) and np.all(
+        contribution[present & ~small] > 3 * PRUNE * peak
+    )
+    kept = scaled.copy()
+    kept[small] = 0.0
+    return kept, [int(i) for i in np.flatnonzero(small)]
+
+
+Case = tuple[str, str, str, bool, bool, str, str, str]  # lang form precision normalize prune window quantity input
+CASES: list[Case] = list(
+    itertools.product(LANGUAGES, FORMS, PRECISIONS, (False, True), (False, True), WINDOWS, QUANTITIES, INPUTS)
+)
+
+
+def _case_id(case: Case) -> str:
+    lang, form, precision, normalize, prune, window, quantity, source = case
+    return "-".join(
+        [
+            lang,
+            form,
+            precision,
+            "normalize" if normalize else "raw",
+            "prune" if prune else "all",
+            window,
+            quantity,
+            source,
+        ]
+    )
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory) -> dict[str, list[Path]]:
+    folder = tmp_path_factory.mktemp("matrix")
+    maps = _maps()
+    return {
+        "equirect": [write_exr(folder / "map.exr", maps["equirect"])],
+        "cube": [write_exr(folder / f"face{k}.exr", face) for k, face in enumerate(maps["cube"])],
+    }
+
+
+@pytest.fixture(scope="module")
+def expected_coefficients(files) -> dict[str, np.ndarray]:
+    """What the reference projects from the very files shgen reads."""
+    return {
+        source: reference.project(
+            reference.read_image(paths[0]) if source == "equirect" else [reference.read_image(p) for p in paths], ORDER
+        )
+        for source, paths in files.items()
+    }
+
+
+def _normals() -> np.ndarray:
+    unit = UNIT_NORMALS
+    odd = [unit[6:20] * length for length in ODD_LENGTHS]
+    return np.concatenate([unit, *odd, np.zeros((1, 3)), np.full((1, 3), np.nan)])
+
+
+def _expected(coefficients: np.ndarray, case: Case) -> tuple[np.ndarray, list[int]]:
+    _, _, _, normalize, prune, window, quantity, _ = case
+    scaled = _scaled(coefficients, quantity, window)
+    dropped: list[int] = []
+    if prune:
+        scaled, dropped = _pruned(scaled)
+    unit = reference.real_sh(ORDER, UNIT_NORMALS) @ scaled
+    if not normalize:
+        return unit, dropped
+    odd = [reference.real_sh(ORDER, UNIT_NORMALS[6:20]) @ scaled for _ in ODD_LENGTHS]
+    band_zero = scaled[0] * reference.real_sh(1, np.array([[0.0, 0.0, 1.0]]))[0, 0]
+    return np.concatenate([unit, *odd, band_zero[None, :], band_zero[None, :]]), dropped
+
+
+def _half_bound(coefficients: np.ndarray, case: Case, rows: int) -> np.ndarray:
+    """A priori bound for an evaluation in binary16: each of the terms rounds a handful of
+    times (the monomial, the product, the sum) at unit roundoff 2^-11, so the error stays below
+    a small multiple of u times the sum of the terms' magnitudes, per normal."""
+    _, _, _, _, prune, window, quantity, _ = case
+    scaled = _scaled(coefficients, quantity, window)
+    if prune:
+        scaled, _ = _pruned(scaled)
+    directions = np.concatenate([UNIT_NORMALS, *(UNIT_NORMALS[6:20] for _ in ODD_LENGTHS), np.eye(3)[:2]])[:rows]
+    magnitude = np.abs(reference.real_sh(ORDER, directions)) @ np.abs(scaled)
+    return 6 * ORDER * HALF_UNIT * magnitude
+
+
+def _run_language(lang: str, files: dict[str, list[Path]], folder: Path) -> dict[Case, tuple[np.ndarray, str]]:
+    """Emit every case of one language from the files, then run them in batches."""
+    normals = _normals()
+    batch = []
+    for number, case in enumerate(case for case in CASES if case[0] == lang):
+        _, form, precision, normalize, prune, window, quantity, source = case
+        name = f"f{number}"
+        output = folder / f"{lang}-{name}{LANGUAGES[lang].extensions[0]}"
+        shgen.emit(
+            files[source],
+            output=output,
+            lang=lang,
+            order=ORDER,
+            form=form,
+            precision=precision,
+            window=window,
+            quantity=quantity,
+            name=name,
+            normalize=normalize,
+            prune=PRUNE if prune else 0.0,
+        )
+        constants = None
+        if form == "packed":
+            document = json.loads(output.with_name(output.name + ".json").read_text())
+            constants = np.array([vector["value"] for vector in document["vectors"]])
+        batch.append((case, output.read_text(), name, constants))
+    packed = [item for item in batch if item[0][1] == "packed"]
+    others = [item for item in batch if item[0][1] != "packed"]
+    parts = [packed[k : k + PACKED_BATCH[lang]] for k in range(0, len(packed), PACKED_BATCH[lang])]
+    parts += [others[k : k + BATCH] for k in range(0, len(others), BATCH)]
+    results = {}
+    for part in parts:
+        outputs = LANGUAGES[lang].run_batch([(text, name, constants) for _, text, name, constants in part], normals)
+        for (case, text, _, _), output in zip(part, outputs, strict=True):
+            results[case] = (output, text)
+    return results
+
+
+@pytest.fixture(scope="module")
+def executed(files, tmp_path_factory) -> dict[Case, tuple[np.ndarray, str]]:
+    # Two fresh interpreters (the machine's two cores), two languages each: a forked child
+    # would inherit this process's GL context.
+    folder = tmp_path_factory.mktemp("snippets")
+    with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
+        parts = pool.map(_run_language, LANGUAGES, [files] * len(LANGUAGES), [folder] * len(LANGUAGES))
+        return {case: value for part in parts for case, value in part.items()}
+
+
+@pytest.mark.parametrize("source", INPUTS)
+@pytest.mark.parametrize("lang", LANGUAGES)
+def test_every_variant_matches_the_reference(executed, expected_coefficients, lang: str, source: str) -> None:
+    failures = []
+    for case in (c for c in CASES if c[0] == lang and c[-1] == source):
+        output, text = executed[case]
+        expected, dropped = _expected(expected_coefficients[source], case)
+        got = output[: len(expected)]
+        peak = np.abs(expected[: len(UNIT_NORMALS)]).max()
+        if case[2] == "medium" and LANGUAGES[lang].evaluates_medium_in_half:
+            bound = _half_bound(expected_coefficients[source], case, len(expected))
+            bound = np.maximum(bound, TOLERANCE * peak)
+            deviation = float(np.max(np.abs(got - expected) / bound))
+        else:
+            deviation = float(np.abs(got - expected).max() / (TOLERANCE * peak))
+        if not deviation <= 1.0:  # NaN fails too
+            failures.append(f"{_case_id(case)}: {deviation:.3g} times the tolerance")
+        found = re.search(r"Pruned (\d+) of", text)
+        if (int(found.group(1)) if found else 0) != len(dropped):
+            failures.append(f"{_case_id(case)}: pruned {found.group(1) if found else 0}, expected {len(dropped)}")
+    assert not failures, "\n".join(failures)
+
+
+def test_the_matrix_is_complete() -> None:
+    assert len(CASES) == 4 * 3 * 2 * 2 * 2 * 2 * 3 * 2 == 1152
