@@ -171,11 +171,14 @@ def _half_bound(coefficients: np.ndarray, case: Case, rows: int) -> np.ndarray:
     return 6 * ORDER * HALF_UNIT * magnitude
 
 
-def _run_language(lang: str, files: dict[str, list[Path]], folder: Path) -> dict[Case, tuple[np.ndarray, str]]:
-    """Emit every case of one language from the files, then run them in batches."""
+def _run_language(
+    lang: str, files: dict[str, list[Path]], folder: Path, cases: list[Case] | None = None
+) -> dict[Case, tuple[np.ndarray, str]]:
+    """Emit every case of one language (or the cases given) from the files, then run them in
+    batches."""
     normals = _normals()
     batch = []
-    for number, case in enumerate(case for case in CASES if case[0] == lang):
+    for number, case in enumerate(case for case in cases or CASES if case[0] == lang):
         _, form, precision, normalize, prune, window, quantity, source = case
         name = f"f{number}"
         output = folder / f"{lang}-{name}{LANGUAGES[lang].extensions[0]}"
@@ -244,3 +247,23 @@ def test_every_variant_matches_the_reference(executed, expected_coefficients, la
 
 def test_the_matrix_is_complete() -> None:
     assert len(CASES) == 4 * 3 * 2 * 2 * 2 * 2 * 3 * 2 == 1152
+
+
+def test_each_language_form_and_precision_quickly(files, expected_coefficients, tmp_path) -> None:
+    """A slice of the matrix in one process (radiance, no window, no pruning, from the equirect),
+    with and without --normalize: the quick check mutation testing runs."""
+    for lang in LANGUAGES:
+        chosen = [c for c in CASES if c[0] == lang and c[4:] == (False, "none", "radiance", "equirect")]
+        results = _run_language(lang, files, tmp_path, chosen)
+        for case in chosen:
+            output, _ = results[case]
+            expected, _ = _expected(expected_coefficients["equirect"], case)
+            peak = np.abs(expected[: len(UNIT_NORMALS)]).max()
+            error = np.abs(output[: len(expected)] - expected)
+            if case[2] == "medium" and LANGUAGES[lang].evaluates_medium_in_half:
+                bound = np.maximum(
+                    _half_bound(expected_coefficients["equirect"], case, len(expected)), TOLERANCE * peak
+                )
+                assert np.all(error <= bound), _case_id(case)
+            else:
+                assert error.max() <= TOLERANCE * peak, _case_id(case)

@@ -9,15 +9,17 @@ cross cell in the wrong place moves the peak and fails here."""
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 import reference
-from conftest import run_cli, run_snippet, write_exr
+from conftest import run_cli, write_exr
 
-LANGUAGES = {"glsl": ".glsl", "glsl-es": ".glsl", "hlsl": ".hlsl", "metal": ".metal"}
+from shgen.languages import LANGUAGES
+
 ORDER = 3
 RADIUS = math.radians(4.0)
 RADIANCE = 1000.0
@@ -58,42 +60,96 @@ def _check(outputs: dict[str, np.ndarray], centre: np.ndarray, normals: np.ndarr
         assert deviation <= TOLERANCE, f"{lang}: {deviation:.3g} of the maximum from the closed form"
 
 
-def _emit_and_run(inputs: list[Path], folder: Path, layout: str, normals: np.ndarray) -> dict[str, np.ndarray]:
-    outputs = {}
-    for lang, suffix in LANGUAGES.items():
-        snippet = folder / f"disc-{layout}-{lang}{suffix}"
-        result = run_cli("emit", *inputs, "--layout", layout, "--lang", lang, "--order", ORDER, "-o", snippet)
-        assert result.code == 0, result.stderr
-        outputs[lang] = run_snippet(lang, snippet.read_text(), "shRadiance", normals)
-    return outputs
+def _inputs(folder: Path) -> dict[tuple[str, str], tuple[np.ndarray, list[Path]]]:
+    """(layout, position) -> (the disc's direction, the files holding it)."""
+    made: dict[tuple[str, str], tuple[np.ndarray, list[Path]]] = {}
+    for position, (row, column) in EQUIRECT_PIXELS.items():
+        centre = reference.equirect_directions(EQUIRECT_HEIGHT, 2 * EQUIRECT_HEIGHT)[row, column]
+        image = reference.cap_map(EQUIRECT_HEIGHT, centre, math.cos(RADIUS), RADIANCE)
+        assert image[row, column, 0] == RADIANCE  # the hot texel is the one named
+        made["equirect", position] = (centre, [write_exr(folder / f"equirect-{position}.exr", image)])
+    for position, (face, row, column) in FACE_TEXELS.items():
+        centre = reference.face_directions(FACE_SIZE, face)[row, column]
+        faces = reference.cap_faces(FACE_SIZE, centre, math.cos(RADIUS), RADIANCE)
+        assert faces[face][row, column, 0] == RADIANCE
+        for layout in CUBE_LAYOUTS:
+            if layout == "faces":
+                files = [write_exr(folder / f"{position}-face{k}.exr", faces[k]) for k in range(6)]
+            else:
+                files = [write_exr(folder / f"{layout}-{position}.exr", reference.compose(faces, layout))]
+            made[layout, position] = (centre, files)
+    return made
+
+
+@pytest.fixture(scope="module")
+def executed(tmp_path_factory) -> dict[tuple[str, str], tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]]:
+    """Every disc file emitted in every language; each language's snippets run as one batch
+    (the normals differ per disc, so each batch runs over all of them)."""
+    folder = tmp_path_factory.mktemp("discs")
+    inputs = _inputs(folder)
+    normals = {key: _normals(centre) for key, (centre, _) in inputs.items()}
+    everything = np.concatenate(list(normals.values()))
+    results: dict[tuple[str, str], dict[str, np.ndarray]] = {key: {} for key in inputs}
+    for lang, language in LANGUAGES.items():
+        batch = []
+        for number, (key, (_, files)) in enumerate(inputs.items()):
+            snippet = folder / f"disc{number}-{lang}{language.extensions[0]}"
+            name = f"disc{number}"
+            result = run_cli(
+                "emit", *files, "--layout", key[0], "--lang", lang, "--order", ORDER, "--name", name, "-o", snippet
+            )
+            assert result.code == 0, result.stderr
+            batch.append((snippet.read_text(), name, None))
+        outputs = language.run_batch(batch, everything)
+        for offset, key in enumerate(inputs):  # each function at its own disc's normals
+            begin = sum(len(normals[k]) for k in list(inputs)[:offset])
+            results[key][lang] = outputs[offset][begin : begin + len(normals[key])]
+    return {key: (inputs[key][0], normals[key], results[key]) for key in inputs}
 
 
 @pytest.mark.parametrize("position", EQUIRECT_PIXELS)
-def test_equirect_disc(tmp_path, position: str) -> None:
-    row, column = EQUIRECT_PIXELS[position]
-    centre = reference.equirect_directions(EQUIRECT_HEIGHT, 2 * EQUIRECT_HEIGHT)[row, column]
-    image = reference.cap_map(EQUIRECT_HEIGHT, centre, math.cos(RADIUS), RADIANCE)
-    assert image[row, column, 0] == RADIANCE  # the hot texel is the one named
-    path = write_exr(tmp_path / "disc.exr", image)
-    normals = _normals(centre)
-    _check(_emit_and_run([path], tmp_path, "equirect", normals), centre, normals)
+def test_equirect_disc(executed, position: str) -> None:
+    centre, normals, outputs = executed["equirect", position]
+    _check(outputs, centre, normals)
 
 
-@pytest.fixture(scope="module", params=list(FACE_TEXELS))
-def cube_disc(request) -> tuple[np.ndarray, list[np.ndarray], tuple[int, int, int]]:
-    face, row, column = FACE_TEXELS[request.param]
-    centre = reference.face_directions(FACE_SIZE, face)[row, column]
-    faces = reference.cap_faces(FACE_SIZE, centre, math.cos(RADIUS), RADIANCE)
-    return centre, faces, (face, row, column)
-
-
+@pytest.mark.parametrize("position", FACE_TEXELS)
 @pytest.mark.parametrize("layout", CUBE_LAYOUTS)
-def test_cube_disc(tmp_path, cube_disc, layout: str) -> None:
-    centre, faces, (face, row, column) = cube_disc
-    assert faces[face][row, column, 0] == RADIANCE
-    if layout == "faces":
-        inputs = [write_exr(tmp_path / f"face{k}.exr", faces[k]) for k in range(6)]
-    else:
-        inputs = [write_exr(tmp_path / f"{layout}.exr", reference.compose(faces, layout))]
-    normals = _normals(centre)
-    _check(_emit_and_run(inputs, tmp_path, layout, normals), centre, normals)
+def test_cube_disc(executed, layout: str, position: str) -> None:
+    centre, normals, outputs = executed[layout, position]
+    _check(outputs, centre, normals)
+
+
+# The same discs, small and baked only (no shader): the quick check mutation testing runs.
+SMALL_HEIGHT, SMALL_FACE, SMALL_RADIUS = 64, 32, math.radians(12.0)
+
+
+def _small_inputs(folder: Path) -> list[tuple[str, np.ndarray, list[Path]]]:
+    cos_radius = math.cos(SMALL_RADIUS)
+    made = []
+    for position, (row, column) in EQUIRECT_PIXELS.items():
+        r, c = row * SMALL_HEIGHT // EQUIRECT_HEIGHT, column * SMALL_HEIGHT // EQUIRECT_HEIGHT
+        centre = reference.equirect_directions(SMALL_HEIGHT, 2 * SMALL_HEIGHT)[r, c]
+        image = reference.cap_map(SMALL_HEIGHT, centre, cos_radius, RADIANCE, samples=32)
+        made.append(("equirect", centre, [write_exr(folder / f"small-{position}.exr", image)]))
+    for position, (face, row, column) in FACE_TEXELS.items():
+        centre = reference.face_directions(SMALL_FACE, face)[
+            row * SMALL_FACE // FACE_SIZE, column * SMALL_FACE // FACE_SIZE
+        ]
+        faces = reference.cap_faces(SMALL_FACE, centre, cos_radius, RADIANCE, samples=32)
+        made.append(("faces", centre, [write_exr(folder / f"small-{position}-{k}.exr", faces[k]) for k in range(6)]))
+        for layout in CUBE_LAYOUTS[1:]:
+            image = reference.compose(faces, layout)
+            made.append((layout, centre, [write_exr(folder / f"small-{layout}-{position}.exr", image)]))
+    return made
+
+
+def test_baked_discs_are_where_the_conventions_put_them(tmp_path) -> None:
+    """Every layout's baked coefficients are the closed-form cap's, to 1% of the band-0 value."""
+    for layout, centre, files in _small_inputs(tmp_path):
+        output = tmp_path / "c.json"
+        result = run_cli("bake", *files, "--layout", layout, "--order", 4, "-o", output)
+        assert result.code == 0, result.stderr
+        baked = np.array(json.loads(output.read_text())["coefficients"])[:, 0]
+        closed_form = reference.cap_coefficients(4, centre, math.cos(SMALL_RADIUS), RADIANCE)
+        assert np.abs(baked - closed_form).max() < 1e-2 * closed_form[0], (layout, files[0].name)
