@@ -51,7 +51,8 @@ def main() -> int:
         "Made by `scripts/mutation.sh` (mutmut 3.10.0, the modules and tests in `[tool.mutmut]` of",
         "pyproject.toml); regenerate with it. A mutant is killed when a test fails (mutmut files a",
         "worker that ends in an error exit under timeout; those count as killed, as mutmut scores",
-        "them). Score = killed / (killed + survivors that are not equivalent).",
+        "them). Score = killed / (killed + survivors that are not equivalent + mutants no selected",
+        "test reaches).",
         "",
         "| module | mutants | killed | survived | equivalent | no test reaches it | score |",
         "|---|---|---|---|---|---|---|",
@@ -61,13 +62,13 @@ def main() -> int:
         c = counts[module]
         equivalent = sum(1 for s in survivors if s.startswith(module + ".") and s in EQUIVALENT)
         open_survivors = c["survived"] - equivalent
-        scored = c["killed"] + open_survivors
+        scored = c["killed"] + open_survivors + c["no tests"]
         score = f"{100 * c['killed'] / scored:.1f}%" if scored else "-"
         cells = [module, sum(c.values()), c["killed"], c["survived"], equivalent, c["no tests"], score]
         out.append("| " + " | ".join(str(cell) for cell in cells) + " |")
         total.update(c)
         total["equivalent"] += equivalent
-    scored = total["killed"] + total["survived"] - total["equivalent"]
+    scored = total["killed"] + total["survived"] - total["equivalent"] + total["no tests"]
     out += [
         "",
         f"All: {sum(v for k, v in total.items() if k != 'equivalent')} mutants, {total['killed']} killed, "
@@ -76,7 +77,7 @@ def main() -> int:
         "",
     ]
     out += ["## Survivors", ""]
-    for name in survivors:
+    for name in survivors:  # the ones no test reaches are listed by count only
         reason = EQUIVALENT.get(name, "open: no test tells it from the original yet")
         out += [f"### {name}", "", reason, "", "```diff", _diff(name), "```", ""]
     sys.stdout.write("\n".join(out))

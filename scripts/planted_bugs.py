@@ -111,8 +111,8 @@ def _copy(destination: Path) -> None:
             shutil.copy2(ROOT / name, target)
 
 
-def plant(bug: Bug) -> bool:
-    """Whether the tests catch the bug."""
+def plant(bug: Bug) -> tuple[bool, str]:
+    """Whether the tests catch the bug, and the first test that failed."""
     with tempfile.TemporaryDirectory(prefix="shgen-planted-") as temporary:
         copy = Path(temporary)
         _copy(copy)
@@ -124,16 +124,18 @@ def plant(bug: Bug) -> bool:
         environment = dict(os.environ, PYTHONPATH=str(copy))  # the copy's shgen, not the checkout's
         command = [sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider", *bug.tests]
         completed = subprocess.run(command, cwd=copy, env=environment, capture_output=True, text=True, check=False)
-        return completed.returncode == 1  # test failures, not a usage error (rc 2 or more)
+        failed = [line.split()[1] for line in completed.stdout.splitlines() if line.startswith(("FAILED", "ERROR"))]
+        # Test failures, not a usage error (rc 2 or more).
+        return completed.returncode == 1, failed[0] if failed else ""
 
 
 def main(names: list[str]) -> int:
     chosen = [bug for bug in BUGS if not names or any(name in bug.name for name in names)]
     survivors = 0
     for bug in chosen:
-        caught = plant(bug)
+        caught, first = plant(bug)
         survivors += not caught
-        print(f"{'caught  ' if caught else 'SURVIVED'}  {bug.name}  ({' '.join(bug.tests)})", flush=True)
+        print(f"{'caught  ' if caught else 'SURVIVED'}  {bug.name}: {first or ' '.join(bug.tests)}", flush=True)
     return 1 if survivors else 0
 
 

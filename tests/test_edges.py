@@ -1,0 +1,98 @@
+"""Edges the mutation run found untested: narrowed windows, layout shape refusals word for word,
+images read in many strips, colour-space names. Expected values come from the formulas, the
+conventions' layouts (tests/reference.py) and the texts the tool promises."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+import reference
+from conftest import run_cli, write_exr
+
+from shgen import images
+from shgen.windows import band_window
+
+
+@pytest.mark.parametrize("name", ["hann", "lanczos", "sinc4"])
+def test_a_narrowed_window_is_zero_beyond_its_width(name: str) -> None:
+    # w(l / h) with h = 2.5 at order 6: bands 3, 4 and 5 lie at or beyond x = 1 and get 0.
+    profile = {
+        "hann": lambda x: 0.5 * (1 + math.cos(math.pi * x)),
+        "lanczos": lambda x: 1.0 if x == 0 else math.sin(math.pi * x) / (math.pi * x),
+        "sinc4": lambda x: 1.0 if x == 0 else (math.sin(math.pi * x) / (math.pi * x)) ** 4,
+    }[name]
+    expected = [profile(l / 2.5) if l / 2.5 < 1 else 0.0 for l in range(6)]
+    np.testing.assert_allclose(band_window(name, 6, 2.5), expected, rtol=1e-14, atol=1e-15)
+    assert list(band_window(name, 6, 2.5)[3:]) == [0.0, 0.0, 0.0]
+
+
+@pytest.mark.parametrize(
+    ("layout", "width", "height"),
+    [
+        ("hcross", 64, 47),
+        ("hcross", 63, 48),
+        ("hcross", 64, 44),
+        ("vcross", 48, 60),
+        ("hstrip", 96, 15),
+        ("vstrip", 16, 95),
+    ],
+)
+def test_an_image_that_does_not_fit_its_layout_is_refused(tmp_path, layout: str, width: int, height: int) -> None:
+    path = write_exr(tmp_path / "odd.exr", np.ones((height, width, 3), np.float32))
+    result = run_cli("bake", path, "--layout", layout, "-o", tmp_path / "c.json")
+    faces = {"hcross": "4x3", "vcross": "3x4", "hstrip": "6x1", "vstrip": "1x6"}[layout]
+    assert result.code == 2
+    assert result.stderr.strip().endswith(f"a {width}x{height} image does not fit the {layout} layout ({faces} faces)")
+
+
+def test_face_files_that_are_no_cube_are_refused_word_for_word(tmp_path) -> None:
+    def faces(shapes):
+        return [write_exr(tmp_path / f"f{k}.exr", np.ones((*shape, 3), np.float32)) for k, shape in enumerate(shapes)]
+
+    def refusal(paths) -> str:
+        result = run_cli("bake", *paths, "-o", tmp_path / "c.json")
+        assert result.code == 2 and result.stderr.count("\n") == 1
+        return result.stderr.strip()
+
+    assert refusal(faces([(8, 8)] * 5 + [(8, 9)])).endswith("f5.exr: a cube face must be square, this one is 9x8")
+    assert refusal(faces([(8, 8)] * 5 + [(4, 4)])).endswith(
+        "the six cube faces differ in size (+X 8, -X 8, +Y 8, -Y 8, +Z 8, -Z 4)"
+    )
+    one_texel = faces([(1, 1)] * 6)
+    result = run_cli("bake", *one_texel, "--order", 1, "-o", tmp_path / "c.json")
+    assert result.code == 0, result.stderr  # a 1x1 face is a cube map, if a coarse one
+
+
+@pytest.mark.parametrize("layout", ["hcross", "vcross", "hstrip", "vstrip"])
+def test_a_layout_read_in_many_strips_is_the_layout_read_at_once(tmp_path, monkeypatch, layout: str) -> None:
+    """Strips of 5 rows cut every face cell at other rows than its own: the baked coefficients
+    must not change, and must be those of the faces the reference composes."""
+    rng = np.random.default_rng(5)
+    faces = [rng.uniform(0.5, 2.0, (24, 24, 3)).astype(np.float32) for _ in range(6)]
+    path = write_exr(tmp_path / f"{layout}.exr", reference.compose(faces, layout))
+    whole = run_cli("bake", path, "--layout", layout, "--order", 4, "-o", tmp_path / "whole.json")
+    assert whole.code == 0, whole.stderr
+    width = reference.compose(faces, layout).shape[1]
+    monkeypatch.setattr(images, "STRIP_BYTES", 12 * width * 5)
+    strips = run_cli("bake", path, "--layout", layout, "--order", 4, "-o", tmp_path / "strips.json")
+    assert strips.code == 0, strips.stderr
+    read = [np.array(json.loads((tmp_path / f"{n}.json").read_text())["coefficients"]) for n in ("whole", "strips")]
+    np.testing.assert_allclose(read[1], read[0], rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(read[0], reference.project(faces, 4), rtol=1e-5, atol=1e-6)
+
+
+@pytest.mark.parametrize(
+    ("declared", "linear"),
+    [
+        *[("raw", True), ("acescg", True), ("aces2065-1", True), ("scene_linear", True), ("lin_rec709", True)],
+        *[("linear", True), ("rec709_linear", True), ("srgb", False), ("rec709", False), ("", False)],
+    ],
+)
+def test_colour_space_names_that_mean_linear(declared: str, linear: bool) -> None:
+    # OpenImageIO's and OpenColorIO's names (lower-cased, as the reader compares them): the
+    # linear ones and the lin_ / _linear families, against display encodings. Files cannot carry
+    # most of them (PNG stores only a gamma), so the reader's test of the name is checked.
+    assert images._is_linear_name(declared) is linear
