@@ -16,8 +16,29 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 MUTMUT = str(ROOT / ".venv" / "bin" / "mutmut")
 
-# Survivors that behave exactly like the original, with why.
-EQUIVALENT: dict[str, str] = {}
+# Survivors that behave exactly like the original, with why: by mutant name, or by a rule over
+# the mutant's diff (the removed line, the added line) that holds wherever it matches.
+EQUIVALENT: dict[str, str] = {
+    "shgen.images.x_srgb_to_linear__mutmut_20": "at exactly 0.04045 both branches of the sRGB curve give"
+    " 0.0031308 (the curve is continuous there), to within float32 rounding of the result",
+    "shgen.images.x_srgb_to_linear__mutmut_2": "astype(None) is float64, the type asked for",
+}
+
+
+def _rules(removed: str, added: str) -> str | None:
+    if "reshape(-1" in removed and added == removed.replace("reshape(-1", "reshape(-2"):
+        return "numpy infers any negative dimension of a reshape, -2 as well as -1"
+    if "strict=True" in removed and any(k in added for k in ("strict=None", "strict=False", ", )")):
+        return "the zipped sequences always have the same length here, so zip(strict=...) never fires"
+    if '"oiio:ColorSpace"' in removed and ("oiio:colorspace" in added or "OIIO:COLORSPACE" in added):
+        return "OpenImageIO looks attribute names up without regard to case"
+    if (
+        'get_string_attribute("oiio:ColorSpace", "")' in removed
+        and 'get_string_attribute("oiio:ColorSpace", )' in added
+    ):
+        return "get_string_attribute's default is the empty string already"
+    return None
+
 
 KILLED = ("killed", "timeout", "caught by type check", "segfault")
 
@@ -46,6 +67,14 @@ def main() -> int:
         counts[module]["killed" if status in KILLED else status] += 1
         if status == "survived":
             survivors.append(name)
+    reasons = {}
+    for name in survivors:
+        diff = _diff(name).splitlines()
+        removed = next((line[1:] for line in diff if line.startswith("-")), "")
+        added = next((line[1:] for line in diff if line.startswith("+")), "")
+        reason = EQUIVALENT.get(name) or _rules(removed, added)
+        if reason:
+            reasons[name] = reason
     out = ["# Mutation testing", ""]
     out += [
         "Made by `scripts/mutation.sh` (mutmut 3.10.0, the modules and tests in `[tool.mutmut]` of",
@@ -60,7 +89,7 @@ def main() -> int:
     total: Counter[str] = Counter()
     for module in sorted(counts):
         c = counts[module]
-        equivalent = sum(1 for s in survivors if s.startswith(module + ".") and s in EQUIVALENT)
+        equivalent = sum(1 for s in survivors if s.startswith(module + ".") and s in reasons)
         open_survivors = c["survived"] - equivalent
         scored = c["killed"] + open_survivors + c["no tests"]
         score = f"{100 * c['killed'] / scored:.1f}%" if scored else "-"
@@ -78,7 +107,7 @@ def main() -> int:
     ]
     out += ["## Survivors", ""]
     for name in survivors:  # the ones no test reaches are listed by count only
-        reason = EQUIVALENT.get(name, "open: no test tells it from the original yet")
+        reason = "Equivalent: " + reasons[name] if name in reasons else "Open: no test tells it from the original yet."
         out += [f"### {name}", "", reason, "", "```diff", _diff(name), "```", ""]
     sys.stdout.write("\n".join(out))
     return 0

@@ -96,3 +96,39 @@ def test_colour_space_names_that_mean_linear(declared: str, linear: bool) -> Non
     # linear ones and the lin_ / _linear families, against display encodings. Files cannot carry
     # most of them (PNG stores only a gamma), so the reader's test of the name is checked.
     assert images._is_linear_name(declared) is linear
+
+
+def _bake(tmp_path, pixels: np.ndarray, name: str, *options: object) -> list:
+    write_exr(tmp_path / f"{name}.exr", pixels)
+    result = run_cli("bake", tmp_path / f"{name}.exr", *options, "-o", tmp_path / f"{name}.json")
+    assert result.code == 0, result.stderr
+    return json.loads((tmp_path / f"{name}.json").read_text())["coefficients"]
+
+
+def test_nonfinite_zero_and_a_dim_clamp_by_value(tmp_path) -> None:
+    pixels = np.full((8, 16, 3), 0.25, np.float32)  # every finite value below 1
+    pixels[2, 3], pixels[4, 5], pixels[6, 7] = np.inf, -np.inf, np.nan
+    zeroed, clamped = pixels.copy(), pixels.copy()
+    zeroed[2, 3] = zeroed[4, 5] = zeroed[6, 7] = 0.0
+    clamped[2, 3], clamped[4, 5], clamped[6, 7] = 0.25, 0.0, 0.0  # +Inf -> the largest finite value
+    assert _bake(tmp_path, pixels, "zero", "--nonfinite", "zero") == _bake(tmp_path, zeroed, "zeroed")
+    assert _bake(tmp_path, pixels, "clamp", "--nonfinite", "clamp") == _bake(tmp_path, clamped, "clamped")
+
+
+def test_nonfinite_texels_are_counted_over_every_strip(tmp_path, monkeypatch) -> None:
+    pixels = np.ones((32, 64, 3), np.float32)
+    pixels[3, 10, 1], pixels[17, 2, 0], pixels[30, 63, 2] = np.nan, np.inf, -np.inf
+    write_exr(tmp_path / "bad.exr", pixels)
+    monkeypatch.setattr(images, "STRIP_BYTES", 12 * 64 * 4)  # strips of 4 rows
+    result = run_cli("bake", tmp_path / "bad.exr", "-o", tmp_path / "bad.json")
+    assert result.code == 2
+    assert "3 texel(s) are NaN or infinite, the first at row 3, column 10" in result.stderr
+
+
+def test_solid_angles_of_large_faces_row_by_row(monkeypatch) -> None:
+    # Faces above CACHED_FACE_SIZE compute the rows asked for; the same exact values.
+    from shgen import sphere
+
+    monkeypatch.setattr(sphere, "CACHED_FACE_SIZE", 4)
+    np.testing.assert_allclose(sphere.cube_row_solid_angles(8, 2, 5), reference.face_solid_angles(8)[2:5], rtol=1e-13)
+    np.testing.assert_allclose(sphere.cube_row_solid_angles(8, 0, 8), reference.face_solid_angles(8), rtol=1e-13)
