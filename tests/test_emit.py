@@ -25,11 +25,40 @@ CASES = [
     ("hlsl", "radiance", 3, "handmade_radiance3.hlsl"),
     ("metal", "sky", 2, "handmade_sky2.metal"),
 ]
+# Every form, precision and --normalize in some language, and a grey map (one channel times a
+# colour): the text of each is pinned, so a changed name, label or arrangement shows as a diff.
+OPTION_CASES = [
+    ("glsl", "handmade.json", ["--quantity", "sky", "--form", "packed"], "handmade_sky4_packed.glsl"),
+    (
+        "hlsl",
+        "handmade.json",
+        ["--form", "packed", "--precision", "medium", "--normalize"],
+        "handmade_packed_medium.hlsl",
+    ),
+    ("metal", "handmade.json", ["--quantity", "irradiance", "--form", "packed"], "handmade_irradiance_packed.metal"),
+    (
+        "glsl-es",
+        "handmade.json",
+        ["--quantity", "sky", "--form", "recurrence", "--precision", "medium", "--normalize"],
+        "handmade_sky4_recurrence_medium_es.glsl",
+    ),
+    (
+        "metal",
+        "handmade.json",
+        ["--quantity", "sky", "--form", "recurrence", "--precision", "medium"],
+        "handmade_sky4_recurrence_medium.metal",
+    ),
+    ("hlsl", "handmade.json", ["--quantity", "sky", "--form", "recurrence"], "handmade_sky4_recurrence.hlsl"),
+    ("glsl", "handmade_grey.json", ["--form", "packed", "--quantity", "sky"], "handmade_grey_packed.glsl"),
+    ("metal", "handmade_grey.json", ["--form", "recurrence", "--quantity", "sky"], "handmade_grey_recurrence.metal"),
+    ("hlsl", "handmade_grey.json", ["--quantity", "sky", "--precision", "medium"], "handmade_grey_medium.hlsl"),
+]
 
 
 @pytest.fixture
 def workdir(tmp_path, monkeypatch) -> Path:
     shutil.copy(HANDMADE, tmp_path / "handmade.json")
+    shutil.copy(HANDMADE.with_name("handmade_grey.json"), tmp_path / "handmade_grey.json")
     monkeypatch.chdir(tmp_path)
     return tmp_path
 
@@ -39,6 +68,17 @@ def test_golden_snippets(workdir, cli, golden, lang, quantity, order, golden_nam
     result = cli("emit", "handmade.json", "--lang", lang, "--quantity", quantity, "--order", order, "-o", golden_name)
     assert result.code == 0, result.stderr
     golden(golden_name, (workdir / golden_name).read_text())
+
+
+@pytest.mark.parametrize(("lang", "source", "options", "golden_name"), OPTION_CASES)
+def test_golden_variants(workdir, cli, golden, lang, source, options, golden_name) -> None:
+    result = cli("emit", source, "--lang", lang, *options, "-o", golden_name)
+    assert result.code == 0, result.stderr
+    text = (workdir / golden_name).read_text()
+    constants = workdir / (golden_name + ".json")
+    if constants.exists():
+        text += "\n// constants file:\n" + constants.read_text()
+    golden(golden_name, text)
 
 
 def test_identical_input_gives_identical_bytes(workdir, cli) -> None:
