@@ -132,3 +132,18 @@ def test_solid_angles_of_large_faces_row_by_row(monkeypatch) -> None:
     monkeypatch.setattr(sphere, "CACHED_FACE_SIZE", 4)
     np.testing.assert_allclose(sphere.cube_row_solid_angles(8, 2, 5), reference.face_solid_angles(8)[2:5], rtol=1e-13)
     np.testing.assert_allclose(sphere.cube_row_solid_angles(8, 0, 8), reference.face_solid_angles(8), rtol=1e-13)
+
+
+def test_a_coarse_grid_says_the_coefficient_error_to_expect(tmp_path) -> None:
+    # 8 x 16 texels for order 8 (64 coefficients): the warning gives max |G - I| of the Gram
+    # matrix of the basis summed over the texels, which the reference computes on its own.
+    path = write_exr(tmp_path / "coarse.exr", np.ones((8, 16, 3), np.float32))
+    result = run_cli("bake", path, "--order", 8, "-o", tmp_path / "c.json")
+    assert result.code == 0, result.stderr
+    directions = reference.equirect_directions(8, 16).reshape(-1, 3)
+    basis = reference.real_sh(8, directions)
+    gram = basis.T @ (basis * reference.equirect_solid_angles(8, 16).reshape(-1, 1))
+    defect = np.abs(gram - np.eye(64)).max()
+    assert f"128 texels for 64 coefficients (fewer than 4 each): expect coefficient errors of about {defect:.2g}" in (
+        result.stderr
+    )

@@ -52,6 +52,8 @@ OPTION_CASES = [
     ("glsl", "handmade_grey.json", ["--form", "packed", "--quantity", "sky"], "handmade_grey_packed.glsl"),
     ("metal", "handmade_grey.json", ["--form", "recurrence", "--quantity", "sky"], "handmade_grey_recurrence.metal"),
     ("hlsl", "handmade_grey.json", ["--quantity", "sky", "--precision", "medium"], "handmade_grey_medium.hlsl"),
+    ("glsl", "handmade.json", ["--quantity", "sky", "--window", "auto", "--prune", "0.02"], "handmade_sky4_auto.glsl"),
+    ("metal", "handmade.json", ["--quantity", "irradiance", "--window", "hann"], "handmade_irradiance4_hann.metal"),
 ]
 
 
