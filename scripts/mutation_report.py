@@ -25,7 +25,18 @@ EQUIVALENT: dict[str, str] = {
 }
 
 
+# Survivors equivalent for a reason that holds for a whole function: by name prefix.
+EQUIVALENT_FUNCTIONS = {
+    "shgen.projection.x_face_linear_map__": "face_linear_map(f) only reaches the result as F_f F_z^-1; a mutant"
+    " that changes how F is sampled gives F T for one invertible T on every face, which cancels",
+}
+
+
 def _rules(removed: str, added: str) -> str | None:
+    if "ratios: dict[int, Node] = {m: Const((1.0,))}" in removed:
+        return "R_m = 1 is never read: band m uses the coefficient alone and R_(m+2) subtracts a constant"
+    if "self.per_face = np.zeros((6," in removed and "np.zeros((7," in added:
+        return "the seventh face's row is never written and never read"
     if "reshape(-1" in removed and added == removed.replace("reshape(-1", "reshape(-2"):
         return "numpy infers any negative dimension of a reshape, -2 as well as -1"
     if "strict=True" in removed and any(k in added for k in ("strict=None", "strict=False", ", )")):
@@ -72,7 +83,8 @@ def main() -> int:
         diff = _diff(name).splitlines()
         removed = next((line[1:] for line in diff if line.startswith("-")), "")
         added = next((line[1:] for line in diff if line.startswith("+")), "")
-        reason = EQUIVALENT.get(name) or _rules(removed, added)
+        prefix = next((text for prefix, text in EQUIVALENT_FUNCTIONS.items() if name.startswith(prefix)), None)
+        reason = EQUIVALENT.get(name) or prefix or _rules(removed, added)
         if reason:
             reasons[name] = reason
     out = ["# Mutation testing", ""]
