@@ -8,13 +8,12 @@ not in it is reported as open."""
 
 from __future__ import annotations
 
-import subprocess
+import os
 import sys
 from collections import Counter, defaultdict
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-MUTMUT = str(ROOT / ".venv" / "bin" / "mutmut")
 
 # Survivors that behave exactly like the original, with why: by mutant name, or by a rule over
 # the mutant's diff (the removed line, the added line) that holds wherever it matches.
@@ -54,33 +53,41 @@ def _rules(removed: str, added: str) -> str | None:
 KILLED = ("killed", "timeout", "caught by type check", "segfault")
 
 
-def _results() -> list[tuple[str, str]]:
-    listed = subprocess.run([MUTMUT, "results", "--all", "true"], cwd=ROOT, capture_output=True, text=True, check=True)
+def _results() -> list[tuple[str, str, Path]]:
+    """(mutant, status, source file) of every mutant, from mutmut's own records (its API, in
+    this process: a `mutmut show` per survivor would take a second each)."""
+    from mutmut.__main__ import SourceFileMutationData, status_by_exit_code
+    from mutmut.utils.file_utils import walk_mutatable_files
+
     rows = []
-    for line in listed.stdout.splitlines():
-        name, _, status = line.strip().rpartition(": ")
-        if name:
-            rows.append((name, status))
+    for path in walk_mutatable_files():
+        data = SourceFileMutationData(path=path)
+        data.load()
+        rows += [(name, status_by_exit_code[code], path) for name, code in data.exit_code_by_key.items()]
     return rows
 
 
-def _diff(name: str) -> str:
-    shown = subprocess.run([MUTMUT, "show", name], cwd=ROOT, capture_output=True, text=True, check=False)
-    return "\n".join(line for line in shown.stdout.splitlines() if line.startswith(("+", "-")) and line[1:2] != "-")
+def _diff(name: str, path: Path) -> str:
+    from mutmut.mutation.diff_apply import get_diff_for_mutant
+
+    diff = get_diff_for_mutant(name, path=path)
+    return "\n".join(line for line in diff.splitlines() if line.startswith(("+", "-")) and line[1:2] not in "-+")
 
 
 def main() -> int:
+    os.chdir(ROOT)
     rows = _results()
     counts: dict[str, Counter[str]] = defaultdict(Counter)
     survivors: list[str] = []
-    for name, status in rows:
+    paths = {name: path for name, _, path in rows}
+    for name, status, _ in rows:
         module = name.split(".x_")[0] if ".x_" in name else name.rsplit(".", 1)[0]
         counts[module]["killed" if status in KILLED else status] += 1
         if status == "survived":
             survivors.append(name)
     reasons = {}
     for name in survivors:
-        diff = _diff(name).splitlines()
+        diff = _diff(name, paths[name]).splitlines()
         removed = next((line[1:] for line in diff if line.startswith("-")), "")
         added = next((line[1:] for line in diff if line.startswith("+")), "")
         prefix = next((text for prefix, text in EQUIVALENT_FUNCTIONS.items() if name.startswith(prefix)), None)
@@ -95,8 +102,8 @@ def main() -> int:
         "them). Score = killed / (killed + survivors that are not equivalent + mutants no selected",
         "test reaches).",
         "",
-        "| module | mutants | killed | survived | equivalent | no test reaches it | score |",
-        "|---|---|---|---|---|---|---|",
+        "| module | mutants | not yet run | killed | survived | equivalent | no test reaches it | score |",
+        "|---|---|---|---|---|---|---|---|",
     ]
     total: Counter[str] = Counter()
     for module in sorted(counts):
@@ -105,7 +112,16 @@ def main() -> int:
         open_survivors = c["survived"] - equivalent
         scored = c["killed"] + open_survivors + c["no tests"]
         score = f"{100 * c['killed'] / scored:.1f}%" if scored else "-"
-        cells = [module, sum(c.values()), c["killed"], c["survived"], equivalent, c["no tests"], score]
+        cells = [
+            module,
+            sum(c.values()),
+            c["not checked"],
+            c["killed"],
+            c["survived"],
+            equivalent,
+            c["no tests"],
+            score,
+        ]
         out.append("| " + " | ".join(str(cell) for cell in cells) + " |")
         total.update(c)
         total["equivalent"] += equivalent
@@ -113,14 +129,14 @@ def main() -> int:
     out += [
         "",
         f"All: {sum(v for k, v in total.items() if k != 'equivalent')} mutants, {total['killed']} killed, "
-        f"{total['survived']} survived ({total['equivalent']} equivalent), {total['no tests']} reached by no test; "
-        f"score {100 * total['killed'] / max(scored, 1):.1f}%.",
+        f"{total['survived']} survived ({total['equivalent']} equivalent), {total['no tests']} reached by no test, "
+        f"{total['not checked']} not yet run; score over those run {100 * total['killed'] / max(scored, 1):.1f}%.",
         "",
     ]
     out += ["## Survivors", ""]
     for name in survivors:  # the ones no test reaches are listed by count only
         reason = "Equivalent: " + reasons[name] if name in reasons else "Open: no test tells it from the original yet."
-        out += [f"### {name}", "", reason, "", "```diff", _diff(name), "```", ""]
+        out += [f"### {name}", "", reason, "", "```diff", _diff(name, paths[name]), "```", ""]
     sys.stdout.write("\n".join(out))
     return 0
 
