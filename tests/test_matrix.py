@@ -9,6 +9,7 @@ far below the --prune threshold and every other term far above it, in every quan
 
 from __future__ import annotations
 
+import functools
 import itertools
 import json
 import math
@@ -16,6 +17,7 @@ import multiprocessing
 import re
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pytest
@@ -78,12 +80,17 @@ def _scaled(coefficients: np.ndarray, quantity: str, window: str) -> np.ndarray:
     return scaled
 
 
+@functools.cache
+def _dense_basis() -> np.ndarray:
+    return reference.real_sh(ORDER, reference.fibonacci(20000))
+
+
 def _pruned(scaled: np.ndarray) -> tuple[np.ndarray, list[int]]:
     """Drop the terms whose largest contribution over the sphere (any channel) is below PRUNE
     of the function's maximum, checking first that the map leaves no borderline case."""
-    dense = reference.fibonacci(20000)
-    largest_basis = np.abs(reference.real_sh(ORDER, dense)).max(axis=0)
-    peak = np.abs(reference.real_sh(ORDER, dense) @ scaled).max()
+    dense = _dense_basis()
+    largest_basis = np.abs(dense).max(axis=0)
+    peak = np.abs(dense @ scaled).max()
     contribution = np.abs(scaled).max(axis=1) * largest_basis
     present = contribution > 0
     small = present & (contribution < PRUNE * peak)
@@ -138,37 +145,48 @@ def expected_coefficients(files) -> dict[str, np.ndarray]:
     }
 
 
+# The normals every snippet runs over: the unit check normals, then (what --normalize must
+# handle) very short and very long normals, a zero normal and a NaN normal.
+ODD = UNIT_NORMALS[6:20]
+
+
 def _normals() -> np.ndarray:
-    unit = UNIT_NORMALS
-    odd = [unit[6:20] * length for length in ODD_LENGTHS]
-    return np.concatenate([unit, *odd, np.zeros((1, 3)), np.full((1, 3), np.nan)])
+    return np.concatenate([UNIT_NORMALS, *(ODD * length for length in ODD_LENGTHS), np.zeros((1, 3)), [[np.nan] * 3]])
 
 
-def _expected(coefficients: np.ndarray, case: Case) -> tuple[np.ndarray, list[int]]:
+class Rows(NamedTuple):
+    """What the reference says each output row must be, for one case."""
+
+    expected: np.ndarray  # (rows, 3): the unit normals' rows, and with --normalize the rest
+    magnitude: np.ndarray  # (rows, 3): the sum of the terms' magnitudes, for the binary16 bound
+    dropped: list[int]  # the terms --prune drops
+    peak: float  # the largest |value| at the unit normals
+
+    def deviation(self, output: np.ndarray, in_half: bool) -> float:
+        """The worst error as a multiple of what is allowed: 1e-5 of the peak in float32; in
+        binary16 an a-priori bound, each term rounding a handful of times (monomial, product,
+        sum) at unit roundoff 2^-11, so below a small multiple of u times the terms' sum."""
+        allowed = np.full_like(self.expected, TOLERANCE * self.peak)
+        if in_half:
+            allowed = np.maximum(6 * ORDER * HALF_UNIT * self.magnitude, allowed)
+        return float(np.max(np.abs(output[: len(self.expected)] - self.expected) / allowed))
+
+
+def _rows(coefficients: np.ndarray, case: Case) -> Rows:
     _, _, _, normalize, prune, window, quantity, _ = case
     scaled = _scaled(coefficients, quantity, window)
     dropped: list[int] = []
     if prune:
         scaled, dropped = _pruned(scaled)
-    unit = reference.real_sh(ORDER, UNIT_NORMALS) @ scaled
-    if not normalize:
-        return unit, dropped
-    odd = [reference.real_sh(ORDER, UNIT_NORMALS[6:20]) @ scaled for _ in ODD_LENGTHS]
-    band_zero = scaled[0] * reference.real_sh(1, np.array([[0.0, 0.0, 1.0]]))[0, 0]
-    return np.concatenate([unit, *odd, band_zero[None, :], band_zero[None, :]]), dropped
-
-
-def _half_bound(coefficients: np.ndarray, case: Case, rows: int) -> np.ndarray:
-    """A priori bound for an evaluation in binary16: each of the terms rounds a handful of
-    times (the monomial, the product, the sum) at unit roundoff 2^-11, so the error stays below
-    a small multiple of u times the sum of the terms' magnitudes, per normal."""
-    _, _, _, _, prune, window, quantity, _ = case
-    scaled = _scaled(coefficients, quantity, window)
-    if prune:
-        scaled, _ = _pruned(scaled)
-    directions = np.concatenate([UNIT_NORMALS, *(UNIT_NORMALS[6:20] for _ in ODD_LENGTHS), np.eye(3)[:2]])[:rows]
-    magnitude = np.abs(reference.real_sh(ORDER, directions)) @ np.abs(scaled)
-    return 6 * ORDER * HALF_UNIT * magnitude
+    directions = np.concatenate([UNIT_NORMALS, *(ODD for _ in ODD_LENGTHS)]) if normalize else UNIT_NORMALS
+    basis = reference.real_sh(ORDER, directions)
+    expected, magnitude = basis @ scaled, np.abs(basis) @ np.abs(scaled)
+    peak = float(np.abs(expected[: len(UNIT_NORMALS)]).max())
+    if normalize:  # a zero or NaN normal gives the band-0 value
+        band_zero = scaled[:1] * reference.real_sh(1, np.array([[0.0, 0.0, 1.0]]))[0, 0]
+        expected = np.concatenate([expected, band_zero, band_zero])
+        magnitude = np.concatenate([magnitude, np.abs(band_zero), np.abs(band_zero)])
+    return Rows(expected, magnitude, dropped, peak)
 
 
 def _run_language(
@@ -212,6 +230,11 @@ def _run_language(
     return results
 
 
+def _in_half(case: Case) -> bool:
+    """Whether the runner here evaluates this case's body in real binary16 (Metal's half)."""
+    return case[2] == "medium" and LANGUAGES[case[0]].evaluates_medium_in_half
+
+
 @pytest.fixture(scope="module")
 def executed(files, tmp_path_factory) -> dict[Case, tuple[np.ndarray, str]]:
     # Two fresh interpreters (the machine's two cores), two languages each: a forked child
@@ -228,20 +251,13 @@ def test_every_variant_matches_the_reference(executed, expected_coefficients, la
     failures = []
     for case in (c for c in CASES if c[0] == lang and c[-1] == source):
         output, text = executed[case]
-        expected, dropped = _expected(expected_coefficients[source], case)
-        got = output[: len(expected)]
-        peak = np.abs(expected[: len(UNIT_NORMALS)]).max()
-        if case[2] == "medium" and LANGUAGES[lang].evaluates_medium_in_half:
-            bound = _half_bound(expected_coefficients[source], case, len(expected))
-            bound = np.maximum(bound, TOLERANCE * peak)
-            deviation = float(np.max(np.abs(got - expected) / bound))
-        else:
-            deviation = float(np.abs(got - expected).max() / (TOLERANCE * peak))
+        rows = _rows(expected_coefficients[source], case)
+        deviation = rows.deviation(output, _in_half(case))
         if not deviation <= 1.0:  # NaN fails too
             failures.append(f"{_case_id(case)}: {deviation:.3g} times the tolerance")
         found = re.search(r"Pruned (\d+) of", text)
-        if (int(found.group(1)) if found else 0) != len(dropped):
-            failures.append(f"{_case_id(case)}: pruned {found.group(1) if found else 0}, expected {len(dropped)}")
+        if (int(found.group(1)) if found else 0) != len(rows.dropped):
+            failures.append(f"{_case_id(case)}: pruned {found.group(1) if found else 0}, expected {len(rows.dropped)}")
     assert not failures, "\n".join(failures)
 
 
@@ -257,13 +273,5 @@ def test_each_language_form_and_precision_quickly(files, expected_coefficients, 
         results = _run_language(lang, files, tmp_path, chosen)
         for case in chosen:
             output, _ = results[case]
-            expected, _ = _expected(expected_coefficients["equirect"], case)
-            peak = np.abs(expected[: len(UNIT_NORMALS)]).max()
-            error = np.abs(output[: len(expected)] - expected)
-            if case[2] == "medium" and LANGUAGES[lang].evaluates_medium_in_half:
-                bound = np.maximum(
-                    _half_bound(expected_coefficients["equirect"], case, len(expected)), TOLERANCE * peak
-                )
-                assert np.all(error <= bound), _case_id(case)
-            else:
-                assert error.max() <= TOLERANCE * peak, _case_id(case)
+            deviation = _rows(expected_coefficients["equirect"], case).deviation(output, _in_half(case))
+            assert deviation <= 1.0, _case_id(case)
