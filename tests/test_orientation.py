@@ -60,23 +60,31 @@ def _check(outputs: dict[str, np.ndarray], centre: np.ndarray, normals: np.ndarr
         assert deviation <= TOLERANCE, f"{lang}: {deviation:.3g} of the maximum from the closed form"
 
 
-def _inputs(folder: Path) -> dict[tuple[str, str], tuple[np.ndarray, list[Path]]]:
-    """(layout, position) -> (the disc's direction, the files holding it)."""
-    made: dict[tuple[str, str], tuple[np.ndarray, list[Path]]] = {}
+Discs = dict[tuple[str, str], tuple[np.ndarray, list[Path]]]
+
+
+def _disc_files(folder: Path, height: int, face_size: int, radius: float, samples: int = 256) -> Discs:
+    """(layout, position) -> (the disc's direction, the files holding it), for maps of the given
+    equirect height and face size (the named texels scaled to them)."""
+    made: Discs = {}
+    cos_radius = math.cos(radius)
     for position, (row, column) in EQUIRECT_PIXELS.items():
-        centre = reference.equirect_directions(EQUIRECT_HEIGHT, 2 * EQUIRECT_HEIGHT)[row, column]
-        image = reference.cap_map(EQUIRECT_HEIGHT, centre, math.cos(RADIUS), RADIANCE)
+        row, column = row * height // EQUIRECT_HEIGHT, column * height // EQUIRECT_HEIGHT
+        centre = reference.equirect_directions(height, 2 * height)[row, column]
+        image = reference.cap_map(height, centre, cos_radius, RADIANCE, samples)
         assert image[row, column, 0] == RADIANCE  # the hot texel is the one named
-        made["equirect", position] = (centre, [write_exr(folder / f"equirect-{position}.exr", image)])
+        made["equirect", position] = (centre, [write_exr(folder / f"equirect-{height}-{position}.exr", image)])
     for position, (face, row, column) in FACE_TEXELS.items():
-        centre = reference.face_directions(FACE_SIZE, face)[row, column]
-        faces = reference.cap_faces(FACE_SIZE, centre, math.cos(RADIUS), RADIANCE)
+        row, column = row * face_size // FACE_SIZE, column * face_size // FACE_SIZE
+        centre = reference.face_directions(face_size, face)[row, column]
+        faces = reference.cap_faces(face_size, centre, cos_radius, RADIANCE, samples)
         assert faces[face][row, column, 0] == RADIANCE
         for layout in CUBE_LAYOUTS:
+            stem = folder / f"{layout}-{face_size}-{position}"
             if layout == "faces":
-                files = [write_exr(folder / f"{position}-face{k}.exr", faces[k]) for k in range(6)]
+                files = [write_exr(stem.with_name(f"{stem.name}-{k}.exr"), faces[k]) for k in range(6)]
             else:
-                files = [write_exr(folder / f"{layout}-{position}.exr", reference.compose(faces, layout))]
+                files = [write_exr(stem.with_suffix(".exr"), reference.compose(faces, layout))]
             made[layout, position] = (centre, files)
     return made
 
@@ -86,7 +94,7 @@ def executed(tmp_path_factory) -> dict[tuple[str, str], tuple[np.ndarray, np.nda
     """Every disc file emitted in every language; each language's snippets run as one batch
     (the normals differ per disc, so each batch runs over all of them)."""
     folder = tmp_path_factory.mktemp("discs")
-    inputs = _inputs(folder)
+    inputs = _disc_files(folder, EQUIRECT_HEIGHT, FACE_SIZE, RADIUS)
     normals = {key: _normals(centre) for key, (centre, _) in inputs.items()}
     everything = np.concatenate(list(normals.values()))
     results: dict[tuple[str, str], dict[str, np.ndarray]] = {key: {} for key in inputs}
@@ -124,29 +132,9 @@ def test_cube_disc(executed, layout: str, position: str) -> None:
 SMALL_HEIGHT, SMALL_FACE, SMALL_RADIUS = 64, 32, math.radians(12.0)
 
 
-def _small_inputs(folder: Path) -> list[tuple[str, np.ndarray, list[Path]]]:
-    cos_radius = math.cos(SMALL_RADIUS)
-    made = []
-    for position, (row, column) in EQUIRECT_PIXELS.items():
-        r, c = row * SMALL_HEIGHT // EQUIRECT_HEIGHT, column * SMALL_HEIGHT // EQUIRECT_HEIGHT
-        centre = reference.equirect_directions(SMALL_HEIGHT, 2 * SMALL_HEIGHT)[r, c]
-        image = reference.cap_map(SMALL_HEIGHT, centre, cos_radius, RADIANCE, samples=32)
-        made.append(("equirect", centre, [write_exr(folder / f"small-{position}.exr", image)]))
-    for position, (face, row, column) in FACE_TEXELS.items():
-        centre = reference.face_directions(SMALL_FACE, face)[
-            row * SMALL_FACE // FACE_SIZE, column * SMALL_FACE // FACE_SIZE
-        ]
-        faces = reference.cap_faces(SMALL_FACE, centre, cos_radius, RADIANCE, samples=32)
-        made.append(("faces", centre, [write_exr(folder / f"small-{position}-{k}.exr", faces[k]) for k in range(6)]))
-        for layout in CUBE_LAYOUTS[1:]:
-            image = reference.compose(faces, layout)
-            made.append((layout, centre, [write_exr(folder / f"small-{layout}-{position}.exr", image)]))
-    return made
-
-
 def test_baked_discs_are_where_the_conventions_put_them(tmp_path) -> None:
     """Every layout's baked coefficients are the closed-form cap's, to 1% of the band-0 value."""
-    for layout, centre, files in _small_inputs(tmp_path):
+    for (layout, _), (centre, files) in _disc_files(tmp_path, SMALL_HEIGHT, SMALL_FACE, SMALL_RADIUS, 32).items():
         output = tmp_path / "c.json"
         result = run_cli("bake", *files, "--layout", layout, "--order", 4, "-o", output)
         assert result.code == 0, result.stderr
