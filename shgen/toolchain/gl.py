@@ -72,7 +72,8 @@ class FragmentPass:
         self.vertex_array = self._keep(self.ctx.vertex_array(self.program, [(corners, "2f", "corner")]))
         for binding, (name, constants) in enumerate(uploads):
             if constants is not None:
-                self._upload(name, np.ascontiguousarray(constants, dtype=np.float32).tobytes(), binding, len(uploads))
+                data = np.ascontiguousarray(constants, dtype=np.float32).tobytes()
+                self._upload(name, data, binding, lone=len(uploads) == 1)
         for name in self.program:  # the one sampler, whatever a cross-compiler renamed it to
             member = self.program[name]
             if type(member).__name__ == "Uniform" and member.gl_type == _GL_SAMPLER_2D:
@@ -82,17 +83,14 @@ class FragmentPass:
         self.resources.append(resource)
         return resource
 
-    def _upload(self, function: str, data: bytes, binding: int, functions: int) -> None:
+    def _upload(self, function: str, data: bytes, binding: int, lone: bool) -> None:
         """One function's packed vec4s: to its vec4-array uniform (NAME_packed), or to the
         uniform block a cross-compiler made of its HLSL cbuffer (NAME_constants; std140: a
         vec4 each). A lone function takes the one there is, whatever it was renamed to."""
         members = [(name, self.program[name]) for name in self.program]
-        blocks = [m for name, m in members if type(m).__name__ == "UniformBlock" and _names(name, function, functions)]
-        arrays = [
-            m
-            for name, m in members
-            if type(m).__name__ == "Uniform" and m.gl_type == _GL_FLOAT_VEC4 and _names(name, function, functions)
-        ]
+        ours = [m for name, m in members if lone or _holds_constants_of(name, function)]
+        blocks = [m for m in ours if type(m).__name__ == "UniformBlock"]
+        arrays = [m for m in ours if type(m).__name__ == "Uniform" and m.gl_type == _GL_FLOAT_VEC4]
         if blocks:
             self._keep(self.ctx.buffer(data)).bind_to_uniform_block(binding)
             blocks[0].binding = binding
@@ -119,9 +117,8 @@ class FragmentPass:
         return [block[: self.count, :3].astype(np.float64) for block in blocks]
 
 
-def _names(member: str, function: str, functions: int) -> bool:
-    if functions == 1:
-        return True
+def _holds_constants_of(member: str, function: str) -> bool:
+    """Whether a program member is the function's vec4 array or (cross-compiled) uniform block."""
     stem = member.split("[")[0]
     return stem == f"{function}_packed" or stem.endswith(f"{function}_constants")
 
