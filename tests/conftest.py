@@ -55,6 +55,15 @@ def run_cli(*arguments: object) -> CliResult:
     return CliResult(code, out.getvalue(), err.getvalue())
 
 
+def baked(output: Path, *arguments: object) -> np.ndarray:
+    """`shgen bake ARGUMENTS -o OUTPUT`, which must succeed: the coefficients it wrote."""
+    import json
+
+    result = run_cli("bake", *arguments, "-o", output)
+    assert result.code == 0, result.stderr
+    return np.array(json.loads(Path(output).read_text())["coefficients"])
+
+
 @pytest.fixture
 def cli():
     return run_cli

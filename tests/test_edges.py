@@ -4,13 +4,12 @@ conventions' layouts (tests/reference.py) and the texts the tool promises."""
 
 from __future__ import annotations
 
-import json
 import math
 
 import numpy as np
 import pytest
 import reference
-from conftest import run_cli, write_exr
+from conftest import baked, run_cli, write_exr
 
 from shgen import images
 from shgen.windows import band_window
@@ -73,15 +72,12 @@ def test_a_layout_read_in_many_strips_is_the_layout_read_at_once(tmp_path, monke
     rng = np.random.default_rng(5)
     faces = [rng.uniform(0.5, 2.0, (24, 24, 3)).astype(np.float32) for _ in range(6)]
     path = write_exr(tmp_path / f"{layout}.exr", reference.compose(faces, layout))
-    whole = run_cli("bake", path, "--layout", layout, "--order", 4, "-o", tmp_path / "whole.json")
-    assert whole.code == 0, whole.stderr
+    whole = baked(tmp_path / "whole.json", path, "--layout", layout, "--order", 4)
     width = reference.compose(faces, layout).shape[1]
     monkeypatch.setattr(images, "STRIP_BYTES", 12 * width * 5)
-    strips = run_cli("bake", path, "--layout", layout, "--order", 4, "-o", tmp_path / "strips.json")
-    assert strips.code == 0, strips.stderr
-    read = [np.array(json.loads((tmp_path / f"{n}.json").read_text())["coefficients"]) for n in ("whole", "strips")]
-    np.testing.assert_allclose(read[1], read[0], rtol=1e-12, atol=1e-12)
-    np.testing.assert_allclose(read[0], reference.project(faces, 4), rtol=1e-5, atol=1e-6)
+    strips = baked(tmp_path / "strips.json", path, "--layout", layout, "--order", 4)
+    np.testing.assert_allclose(strips, whole, rtol=1e-12, atol=1e-12)
+    np.testing.assert_allclose(whole, reference.project(faces, 4), rtol=1e-5, atol=1e-6)
 
 
 @pytest.mark.parametrize(
@@ -98,11 +94,8 @@ def test_colour_space_names_that_mean_linear(declared: str, linear: bool) -> Non
     assert images._is_linear_name(declared) is linear
 
 
-def _bake(tmp_path, pixels: np.ndarray, name: str, *options: object) -> list:
-    write_exr(tmp_path / f"{name}.exr", pixels)
-    result = run_cli("bake", tmp_path / f"{name}.exr", *options, "-o", tmp_path / f"{name}.json")
-    assert result.code == 0, result.stderr
-    return json.loads((tmp_path / f"{name}.json").read_text())["coefficients"]
+def _bake(tmp_path, pixels: np.ndarray, name: str, *options: object) -> np.ndarray:
+    return baked(tmp_path / f"{name}.json", write_exr(tmp_path / f"{name}.exr", pixels), *options)
 
 
 def test_nonfinite_zero_and_a_dim_clamp_by_value(tmp_path) -> None:
@@ -111,8 +104,8 @@ def test_nonfinite_zero_and_a_dim_clamp_by_value(tmp_path) -> None:
     zeroed, clamped = pixels.copy(), pixels.copy()
     zeroed[2, 3] = zeroed[4, 5] = zeroed[6, 7] = 0.0
     clamped[2, 3], clamped[4, 5], clamped[6, 7] = 0.25, 0.0, 0.0  # +Inf -> the largest finite value
-    assert _bake(tmp_path, pixels, "zero", "--nonfinite", "zero") == _bake(tmp_path, zeroed, "zeroed")
-    assert _bake(tmp_path, pixels, "clamp", "--nonfinite", "clamp") == _bake(tmp_path, clamped, "clamped")
+    assert np.array_equal(_bake(tmp_path, pixels, "zero", "--nonfinite", "zero"), _bake(tmp_path, zeroed, "zeroed"))
+    assert np.array_equal(_bake(tmp_path, pixels, "clamp", "--nonfinite", "clamp"), _bake(tmp_path, clamped, "clamped"))
 
 
 def test_nonfinite_texels_are_counted_over_every_strip(tmp_path, monkeypatch) -> None:

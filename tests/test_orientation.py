@@ -9,14 +9,13 @@ cross cell in the wrong place moves the peak and fails here."""
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 import reference
-from conftest import run_cli, write_exr
+from conftest import baked, run_cli, write_exr
 
 from shgen.languages import LANGUAGES
 
@@ -135,9 +134,6 @@ SMALL_HEIGHT, SMALL_FACE, SMALL_RADIUS = 64, 32, math.radians(12.0)
 def test_baked_discs_are_where_the_conventions_put_them(tmp_path) -> None:
     """Every layout's baked coefficients are the closed-form cap's, to 1% of the band-0 value."""
     for (layout, _), (centre, files) in _disc_files(tmp_path, SMALL_HEIGHT, SMALL_FACE, SMALL_RADIUS, 32).items():
-        output = tmp_path / "c.json"
-        result = run_cli("bake", *files, "--layout", layout, "--order", 4, "-o", output)
-        assert result.code == 0, result.stderr
-        baked = np.array(json.loads(output.read_text())["coefficients"])[:, 0]
+        red = baked(tmp_path / "c.json", *files, "--layout", layout, "--order", 4)[:, 0]
         closed_form = reference.cap_coefficients(4, centre, math.cos(SMALL_RADIUS), RADIANCE)
-        assert np.abs(baked - closed_form).max() < 1e-2 * closed_form[0], (layout, files[0].name)
+        assert np.abs(red - closed_form).max() < 1e-2 * closed_form[0], (layout, files[0].name)

@@ -4,14 +4,13 @@ known codes, each band window's factors evaluated by hand from its formula, and 
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
 import numpy as np
 import OpenImageIO as oiio
 import pytest
-from conftest import run_cli, write_exr
+from conftest import baked, write_exr
 
 from shgen.images import read_image
 from shgen.windows import band_window
@@ -60,9 +59,6 @@ def test_nonfinite_clamp_puts_the_largest_finite_value_for_inf_and_zero_for_the_
     fixed = pixels.copy()
     fixed[2, 3], fixed[4, 5], fixed[6, 7] = 7.0, 0.0, 0.0
     write_exr(tmp_path / "fixed.exr", fixed)
-    for name in ("odd", "fixed"):
-        extra = ["--nonfinite", "clamp"] if name == "odd" else []
-        assert run_cli("bake", tmp_path / f"{name}.exr", *extra, "-o", tmp_path / f"{name}.json").code == 0
-    odd = json.loads((tmp_path / "odd.json").read_text())["coefficients"]
-    expected = json.loads((tmp_path / "fixed.json").read_text())["coefficients"]
-    assert odd == expected  # the same texels, so the same doubles
+    odd = baked(tmp_path / "odd.json", tmp_path / "odd.exr", "--nonfinite", "clamp")
+    expected = baked(tmp_path / "fixed.json", tmp_path / "fixed.exr")
+    assert np.array_equal(odd, expected)  # the same texels, so the same doubles
