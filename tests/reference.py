@@ -152,6 +152,20 @@ def lambert(l: int) -> float:
     return 2 * math.pi * sign / ((l + 2) * (l - 1)) * math.factorial(l) / (2**l * math.factorial(l // 2) ** 2)
 
 
+# Band windows w(x), x = l / width, from their definitions (zero from x = 1 on, see below).
+WINDOW_PROFILES = {
+    "hann": lambda x: 0.5 * (1 + math.cos(math.pi * x)),
+    "lanczos": lambda x: 1.0 if x == 0 else math.sin(math.pi * x) / (math.pi * x),
+    "sinc4": lambda x: 1.0 if x == 0 else (math.sin(math.pi * x) / (math.pi * x)) ** 4,
+}
+
+
+def window_factors(name: str, order: int, width: float | None = None) -> list[float]:
+    """w(l / width) for bands l < order, 0 where l / width >= 1; width defaults to the order."""
+    width = width or order
+    return [WINDOW_PROFILES[name](l / width) if l / width < 1 else 0.0 for l in range(order)]
+
+
 def band_factors(order: int, quantity: str) -> np.ndarray:
     """Per-coefficient factor turning radiance coefficients into `quantity`."""
     per_band = {

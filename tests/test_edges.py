@@ -4,8 +4,6 @@ conventions' layouts (tests/reference.py) and the texts the tool promises."""
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 import reference
@@ -18,12 +16,7 @@ from shgen.windows import band_window
 @pytest.mark.parametrize("name", ["hann", "lanczos", "sinc4"])
 def test_a_narrowed_window_is_zero_beyond_its_width(name: str) -> None:
     # w(l / h) with h = 2.5 at order 6: bands 3, 4 and 5 lie at or beyond x = 1 and get 0.
-    profile = {
-        "hann": lambda x: 0.5 * (1 + math.cos(math.pi * x)),
-        "lanczos": lambda x: 1.0 if x == 0 else math.sin(math.pi * x) / (math.pi * x),
-        "sinc4": lambda x: 1.0 if x == 0 else (math.sin(math.pi * x) / (math.pi * x)) ** 4,
-    }[name]
-    expected = [profile(l / 2.5) if l / 2.5 < 1 else 0.0 for l in range(6)]
+    expected = reference.window_factors(name, 6, 2.5)
     np.testing.assert_allclose(band_window(name, 6, 2.5), expected, rtol=1e-14, atol=1e-15)
     assert list(band_window(name, 6, 2.5)[3:]) == [0.0, 0.0, 0.0]
 

@@ -68,15 +68,12 @@ def _maps() -> dict[str, np.ndarray | list[np.ndarray]]:
     }
 
 
-def _lanczos(order: int) -> np.ndarray:
-    l = np.arange(order)
-    return np.where(l == 0, 1.0, np.sin(np.pi * l / order) / np.where(l == 0, 1.0, np.pi * l / order))
-
-
 def _scaled(coefficients: np.ndarray, quantity: str, window: str) -> np.ndarray:
     scaled = coefficients * reference.band_factors(ORDER, quantity)[:, None]
     if window == "lanczos":
-        scaled = scaled * np.repeat(_lanczos(ORDER), [2 * l + 1 for l in range(ORDER)])[:, None]
+        scaled = (
+            scaled * np.repeat(reference.window_factors("lanczos", ORDER), [2 * l + 1 for l in range(ORDER)])[:, None]
+        )
     return scaled
 
 

@@ -4,12 +4,12 @@ known codes, each band window's factors evaluated by hand from its formula, and 
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 
 import numpy as np
 import OpenImageIO as oiio
 import pytest
+import reference
 from conftest import baked, write_exr
 
 from shgen.images import read_image
@@ -31,18 +31,12 @@ def test_srgb_codes_decode_to_the_iec_61966_2_1_values(tmp_path) -> None:
     np.testing.assert_allclose(pixels, list(published.values()), rtol=2e-7, atol=1e-9)
 
 
-@pytest.mark.parametrize(
-    ("name", "profile"),
-    [
-        ("hann", lambda x: 0.5 * (1.0 + math.cos(math.pi * x))),
-        ("lanczos", lambda x: 1.0 if x == 0 else math.sin(math.pi * x) / (math.pi * x)),
-        ("sinc4", lambda x: 1.0 if x == 0 else (math.sin(math.pi * x) / (math.pi * x)) ** 4),
-    ],
-)
-def test_window_factors_follow_their_formula(name: str, profile) -> None:
+@pytest.mark.parametrize("name", ["hann", "lanczos", "sinc4"])
+def test_window_factors_follow_their_formula(name: str) -> None:
     for order in (3, 5, 9):
-        expected = [profile(l / order) for l in range(order)]
-        np.testing.assert_allclose(band_window(name, order), expected, rtol=1e-14, atol=1e-15)
+        np.testing.assert_allclose(
+            band_window(name, order), reference.window_factors(name, order), rtol=1e-14, atol=1e-15
+        )
 
 
 def test_lanczos_at_order_5_is_the_tabulated_sinc() -> None:
