@@ -157,7 +157,11 @@ def negativity_warning(prepared: Prepared, quantity: str) -> str | None:
     low = prepared.lowest
     direction = ", ".join(f"{v:.4f}" for v in low.direction)
     channel = f"channel {'rgb'[low.channel]}" if prepared.channels == 3 else "in every channel"
-    hint = "; --window auto removes the ringing" if prepared.window and prepared.window.name != "auto" else ""
+    hint = ""
+    if prepared.requested_window != "auto":
+        hint = "; --window auto removes the ringing"
+    elif prepared.dropped:  # auto windows the whole function; pruning comes after it
+        hint = "; the terms --prune drops make it so (auto windows the sum before pruning)"
     return (
         f"the emitted {quantity} goes negative: minimum {low.value:.4g} ({low.value / prepared.peak:.3g} of the"
         f" peak {prepared.peak:.4g}) at n = ({direction}), {channel}{hint}"

@@ -19,7 +19,7 @@ from shgen.sphere import fibonacci_directions
 
 WINDOWS = ("none", "hann", "lanczos", "sinc4", "auto")
 NEGATIVE = 1e-9  # of the peak: below this a function counts as going negative
-AUTO_TARGET = 1e-7  # of the peak: how far below zero auto may leave it (rounding)
+AUTO_TARGET = 0.5 * NEGATIVE  # of the windowed peak: auto leaves no minimum that would warn
 
 
 DENSE_COUNT = 20000
@@ -154,22 +154,20 @@ def choose_window(name: str, scaled: np.ndarray) -> WindowChoice:
     order = order_of(len(scaled))
     if name != "auto":
         return WindowChoice(name, None, band_window(name, order))
-    top = peak(scaled)
 
     def negative(width: float) -> bool:
         windowed = scaled * per_coefficient(band_window("hann", order, width))[:, None]
-        return minimum(windowed).value < -AUTO_TARGET * top
+        return minimum(windowed).value < -AUTO_TARGET * peak(windowed)
 
     if not negative(float("inf")) or order == 1:
         return WindowChoice("none", None, np.ones(order))
-    low, high = 0.0, float(order)  # width 0 keeps band 0 alone: non-negative for a real map
-    if negative(high):
-        high = 4.0 * order
-        while negative(high) and high < 1e6:  # pragma: no cover - never needed in practice
-            high *= 2
-    else:
-        while not negative(high) and high < 64.0 * order:
-            low, high = high, high * 2.0
+    # Width 0 keeps band 0 alone: non-negative for a real map. A wider window is milder, so
+    # the bracket [low, high] (non-negative at low, negative at high) grows to the right
+    # only while the classic width is still non-negative; a compact light at a low order
+    # rings even through the classic Hann window, and then [0, order] is the bracket.
+    low, high = 0.0, float(order)
+    while not negative(high) and high < 64.0 * order:
+        low, high = high, high * 2.0
     for _ in range(24):  # the width to 2^-24 of its bracket
         middle = 0.5 * (low + high)
         if negative(middle):

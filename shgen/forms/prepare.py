@@ -31,6 +31,7 @@ class Prepared:
     peak_loss: float = 0.0  # 1 - windowed peak / unwindowed peak
     lowest: Extreme | None = None  # the minimum over the sphere of what is emitted
     peak: float = 0.0
+    requested_window: str = "none"  # as asked: `auto` names the choice in `window`
 
     @property
     def goes_negative(self) -> bool:
@@ -80,6 +81,7 @@ def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0, window:
         peak_loss,
         windows.minimum(scaled),
         windowed_peak,
+        window,
     )
 
 

@@ -9,18 +9,19 @@
 // Form: folded (Horner's rule, every constant multiplied in), SH order 4, high precision.
 // The arrangement relies on |n| = 1 (z*z is replaced by 1 - x*x - y*y).
 // n must have unit length (nothing normalizes it; --normalize would).
-// Window: hann of width 2.8125 bands (auto); the peak drops by 64.887%.
-// Pruned 1 of 16 coefficients (l,m: 2,-2) below 0.02 of the maximum; that changes the function by at most 9.35e-03 of its maximum.
-// Measured: max |error| 1.44e-07 of the maximum against the float64 SH sum of order 4 as pruned (float32 evaluation, 4110 normals).
+// Window: hann of width 2.85942 bands (auto); the peak drops by 64.603%.
+// Warning: the emitted sky goes negative: minimum -0.001502 (-0.00137 of the peak 1.092) at n = (0.1136, -0.9909, -0.0719), channel r; the terms --prune drops make it so (auto windows the sum before pruning).
+// Pruned 1 of 16 coefficients (l,m: 2,-2) below 0.02 of the maximum; that changes the function by at most 9.99e-03 of its maximum.
+// Measured: max |error| 1.49e-07 of the maximum against the float64 SH sum of order 4 as pruned (float32 evaluation, 4110 normals).
 
 #ifndef SHGEN_SHSKY_GLSL
 #define SHGEN_SHSKY_GLSL
 
 vec3 shSky(vec3 n)
 {
-    vec3 px0 = vec3(0.548372805, 0.289858997, 0.247382209) + n.z * vec3(-0.109617591, 0.0854130909, -0.0564327724) + n.y * (vec3(0.490468532, 0.179435387, -0.0615743957) + n.z * vec3(-0.128915668, -0.0678152144, 0.0690657049) + n.y * vec3(-0.0436530337, 0.0466909744, 0.096989952));
+    vec3 px0 = vec3(0.547167301, 0.279700279, 0.244736448) + n.z * vec3(-0.110867381, 0.0863869116, -0.0570761822) + n.y * (vec3(0.49606052, 0.181481183, -0.0622764267) + n.z * vec3(-0.138741478, -0.07298401, 0.0743298084) + n.y * vec3(-0.0469802171, 0.050249707, 0.104382411));
     return px0
-        + n.x * (vec3(-0.0793834925, 0.202423006, 0.108519129) + n.z * vec3(0.137860566, -0.0390149541, -0.0187363159) + n.x * vec3(0.0911033601, 0.353158623, 0.00714780716));
+        + n.x * (vec3(-0.0802885666, 0.204730883, 0.109756388) + n.z * vec3(0.148368135, -0.0419886298, -0.0201643761) + n.x * vec3(0.0980471522, 0.380075991, 0.00769260479));
 }
 
 #endif // SHGEN_SHSKY_GLSL
