@@ -34,6 +34,8 @@ from shgen.polynomial import AXES
 _PRECEDENCE = {Add: 1, Sub: 1, Mul: 2}
 _SYMBOL = {Add: "+", Sub: "-", Mul: "*"}
 _POSTFIX = 9  # calls, constructors, names: never need parentheses
+_PREFIX = 8  # a C cast, "(type)value": binds tighter than any operator but postfix ones
+_CONDITIONAL = 0  # "c ? a : b": looser than every operator
 INDENT = "    "
 CONTINUATION = "\n" + 2 * INDENT  # where each further term of a Sum starts
 FULL = "full"  # the kind of what runs at full precision; a body's kind is its precision
@@ -159,7 +161,8 @@ class Printer:
         return f"{self.type_name(len(node.values), self._kind)}({items})"
 
     def _print_Uniform(self, node: Uniform, context: int) -> str:
-        return self.uniform_elements[self._kind].format(name=self.name, index=node.index)
+        spelling = self.uniform_elements[self._kind]
+        return _grouped(spelling.format(name=self.name, index=node.index), _binding(spelling), context)
 
     def _print_Ref(self, node: Ref, context: int) -> str:
         return node.name
@@ -181,12 +184,13 @@ class Printer:
         return f"{self.expression(node.left, 2)} > {self.expression(node.right, 2)}"
 
     def _print_Select(self, node: Select, context: int) -> str:
-        return self.select.format(
+        text = self.select.format(
             condition=self.expression(node.condition),
             value=self.expression(node.value),
             fallback=self.expression(node.fallback),
             width=width(node.value),
         )
+        return _grouped(text, _binding(self.select), context)
 
     def _print_Convert(self, node: Convert, context: int) -> str:
         pattern = self.to_full if node.to_full else self.to_body
@@ -196,12 +200,14 @@ class Printer:
             return self._in_kind(node.value, inner, context)
         inner_context = 0 if "({value})" in pattern else _POSTFIX
         value = self._in_kind(node.value, inner, inner_context)
-        return pattern.format(type=self.type_name(width(node.value), target), value=value)
+        return _grouped(
+            pattern.format(type=self.type_name(width(node.value), target), value=value), _binding(pattern), context
+        )
 
     def _print_Sum(self, node: Sum, context: int) -> str:
         # The first term stands alone; a later one is parenthesized if it is a sum itself.
         terms = [self.expression(term, 1 if k == 0 else 2) for k, term in enumerate(node.terms)]
-        return (CONTINUATION + "+ ").join(terms)
+        return _grouped((CONTINUATION + "+ ").join(terms), _PRECEDENCE[Add], context)
 
     def _print_Add(self, node: Add, context: int) -> str:
         return self._binary(node, context)
@@ -215,5 +221,16 @@ class Printer:
         # grouping is exactly the tree's, and so is the order of evaluation.
         left = self.expression(node.left, precedence)
         right = self.expression(node.right, precedence + 1)
-        text = f"{left} {_SYMBOL[type(node)]} {right}"
-        return f"({text})" if precedence < context else text
+        return _grouped(f"{left} {_SYMBOL[type(node)]} {right}", precedence, context)
+
+
+def _binding(spelling: str) -> int:
+    """How tightly a spelled construct binds: a conditional, a C cast, or a call."""
+    if "?" in spelling:
+        return _CONDITIONAL
+    return _PREFIX if spelling.startswith("(") else _POSTFIX
+
+
+def _grouped(text: str, precedence: int, context: int) -> str:
+    """Parenthesized exactly when the context binds tighter than the text."""
+    return f"({text})" if precedence < context else text

@@ -16,8 +16,8 @@ class HLSLPrinter(Printer):
     to_body = "({type}){value}"
     to_full = "({type})({value})"
     rsqrt = "rsqrt({})"
-    select = "({condition}) ? {value} : {fallback}"
-    uniform_elements = ByKind.with_medium("{name}_packed[{index}]", "((min16float4){name}_packed[{index}])")
+    select = "{condition} ? {value} : {fallback}"
+    uniform_elements = ByKind.with_medium("{name}_packed[{index}]", "(min16float4){name}_packed[{index}]")
 
     def uniform_declarations(self, count: int) -> list[str]:
         return [f"cbuffer {self.name}_constants", "{", f"    float4 {self.uniform_name()}[{count}];", "};"]

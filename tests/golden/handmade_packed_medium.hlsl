@@ -31,12 +31,12 @@ float3 shRadiance(float3 n)
     min16float y2 = m.y * m.y;
     min16float yz = m.y * m.z;
     min16float4 m1 = min16float4(xy, xz, y2, yz);
-    min16float red = dot(((min16float4)shRadiance_packed[0]), m0) + dot(((min16float4)shRadiance_packed[3]), m1);
-    min16float green = dot(((min16float4)shRadiance_packed[1]), m0) + dot(((min16float4)shRadiance_packed[4]), m1);
-    min16float blue = dot(((min16float4)shRadiance_packed[2]), m0) + dot(((min16float4)shRadiance_packed[5]), m1);
+    min16float red = dot((min16float4)shRadiance_packed[0], m0) + dot((min16float4)shRadiance_packed[3], m1);
+    min16float green = dot((min16float4)shRadiance_packed[1], m0) + dot((min16float4)shRadiance_packed[4], m1);
+    min16float blue = dot((min16float4)shRadiance_packed[2], m0) + dot((min16float4)shRadiance_packed[5], m1);
     float3 result = (float3)(min16float3(red, green, blue)
         + ((min16float4)shRadiance_packed[6]).xyz);
-    return (len2 > 1.0e-30) ? result : float3(0.564189613, 0.423142195, 0.282094806);
+    return len2 > 1.0e-30 ? result : float3(0.564189613, 0.423142195, 0.282094806);
 }
 
 #endif // SHGEN_SHRADIANCE_HLSL
