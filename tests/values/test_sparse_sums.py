@@ -14,7 +14,7 @@ import pytest
 import reference
 
 import shgen
-from shgen.expr import interpret
+from shgen.expr import Node, interpret, width
 from shgen.languages import LANGUAGES
 from shgen.model import Variant, build
 
@@ -43,6 +43,9 @@ PATTERNS = {
     "nothing": _pattern([], 7),
     "grey": _pattern([(l, m) for l in range(ORDER) for m in range(-l, l + 1)], 8, grey=True),
     "grey_sparse": _pattern([(1, -1), (2, 1), (3, -2)], 9, grey=True),
+    "white": _pattern([(l, m) for l in range(ORDER) for m in range(-l, l + 1)], 10, grey=True)[:, [0, 0, 0]],
+    # every m with two bands or more, so that each m's sum is a temporary, none a constant
+    "no_top_sectoral": _pattern([(l, m) for l in range(ORDER) for m in range(-l, l + 1) if abs(m) < 3], 11),
 }
 
 
@@ -62,7 +65,9 @@ def _tolerance(values: np.ndarray) -> float:
 def test_each_form_sums_exactly_the_terms_present(pattern: str, form: str) -> None:
     values = PATTERNS[pattern]
     built = build(values, Variant("sky", form, "high"))
-    result = interpret(built.function, NORMALS)
+    widths: list[tuple[int, int, Node]] = []
+    result = interpret(built.function, NORMALS, observe=lambda node, v: widths.append((width(node), v.shape[-1], node)))
+    assert all(declared == computed for declared, computed, _ in widths), [w for w in widths if w[0] != w[1]][:1]
     assert np.all(np.abs(result - _expected(values)) <= _tolerance(values)), pattern
     assert np.array_equal(built.target, values)
 
