@@ -23,9 +23,9 @@ FORMS = ("folded", "packed", "recurrence")
 NORMALS = reference.check_normals(64)
 
 
-def _pattern(terms: list[tuple[int, int]], seed: int, grey: bool = False) -> np.ndarray:
+def _pattern(terms: list[tuple[int, int]], seed: int, grey: bool = False, order: int = ORDER) -> np.ndarray:
     rng = np.random.default_rng(seed)
-    values = np.zeros((ORDER * ORDER, 3))
+    values = np.zeros((order * order, 3))
     for l, m in terms:
         values[reference.flat(l, m)] = rng.uniform(0.2, 1.0, 3) * rng.choice([-1.0, 1.0], 3)
     if grey:  # one colour: every coefficient the same multiple of (1, 0.5, 0.25)
@@ -46,18 +46,26 @@ PATTERNS = {
     "white": _pattern([(l, m) for l in range(ORDER) for m in range(-l, l + 1)], 10, grey=True)[:, [0, 0, 0]],
     # every m with two bands or more, so that each m's sum is a temporary, none a constant
     "no_top_sectoral": _pattern([(l, m) for l in range(ORDER) for m in range(-l, l + 1) if abs(m) < 3], 11),
+    # order 3 is packed in the engines' layout, whose x^2 - y^2 vector only Y22 fills
+    "order3_no_y22": _pattern([(0, 0), (1, 1), (2, -2), (2, 0), (2, 1)], 12, order=3),
+    "order3_band_zero": _pattern([(0, 0)], 13, order=3),
+    "order3_y22_only": _pattern([(2, 2)], 14, order=3),
 }
 
 
+def _order(values: np.ndarray) -> int:
+    return int(np.sqrt(len(values)))
+
+
 def _expected(values: np.ndarray) -> np.ndarray:
-    return reference.real_sh(ORDER, NORMALS) @ values
+    return reference.real_sh(_order(values), NORMALS) @ values
 
 
 def _tolerance(values: np.ndarray) -> float:
     """The emitted constants are float32, each off by up to 2^-24 of itself, and the folded
     forms gather several terms into one monomial's constant (z^2 = 1 - x^2 - y^2 makes them
     cancel), so a few units of that times the largest sum of the terms' magnitudes."""
-    return 8 * 2.0**-24 * float((np.abs(reference.real_sh(ORDER, NORMALS)) @ np.abs(values)).max())
+    return 8 * 2.0**-24 * float((np.abs(reference.real_sh(_order(values), NORMALS)) @ np.abs(values)).max())
 
 
 @pytest.mark.parametrize("form", FORMS)
@@ -74,7 +82,7 @@ def test_each_form_sums_exactly_the_terms_present(pattern: str, form: str) -> No
 
 def _coefficient_file(folder: Path, name: str, values: np.ndarray) -> Path:
     path = folder / f"{name}.json"
-    path.write_text(json.dumps({"order": ORDER, "coefficients": values.tolist()}))
+    path.write_text(json.dumps({"order": _order(values), "coefficients": values.tolist()}))
     return path
 
 
