@@ -21,11 +21,69 @@ EQUIVALENT: dict[str, str] = {
     "shgen.images.x_srgb_to_linear__mutmut_20": "at exactly 0.04045 both branches of the sRGB curve give"
     " 0.0031308 (the curve is continuous there), to within float32 rounding of the result",
     "shgen.images.x_srgb_to_linear__mutmut_2": "astype(None) is float64, the type asked for",
+    # The recurrence form: a band or power bound but never read is dropped by live_lets
+    # (forms.build_function), so binding one more than needed changes nothing emitted.
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_16": "a band l < m adds only l < m to the list:"
+    " the maximum is unchanged when a band >= m is used, and otherwise the loops for m (from m to top) are empty",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_34": "top = 1 for an unused m binds at most R_1 and"
+    " powers nobody reads (live_lets drops them); every coefficient of an unused m is zero, so no term appears",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_35": "-1 and -2 are both below zero, the only test",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_45": "a used m has last_band(m) >= m, so the tests"
+    " differ only at m = 0, which adds 0 to a maximum whose default is 0",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_46": "a used m has last_band(m) >= m, so the tests"
+    " differ only at m = 0, which adds 0 to a maximum whose default is 0",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_47": "the default is taken only when no coefficient is"
+    " non-zero, and then no term is emitted whatever top_m is",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_54": "the extra power c, s of m = top_m + 1 is never"
+    " read, and live_lets drops it",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_94": "m = top_m + 1 has no used band (last_band < 0)",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_116": "the extra ratio R_(top+1) is never read, and"
+    " live_lets drops it",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_182": "for m = 0, sign * m is 0 whatever the sign, and"
+    " the power the sign picks is not used",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_237": "the sign is 1 or -1: > 0 and >= 0 agree",
+    # The packed form.
+    "shgen.forms.packed.x__monomial_list__mutmut_36": "with no constant term the rotation only reorders the"
+    " monomials: each keeps its coefficient, and the count of vec4s and leftovers is the same",
+    # Sphere sampling.
+    "shgen.sphere.x_cube_row_solid_angles__mutmut_1": "at the cached size the cache holds what the direct"
+    " computation gives",
+    "shgen.sphere.x__triangle_solid_angle__mutmut_14": "p . ((q + p) x (r - p)) = p . (q x r) = p . ((q - p) x"
+    " (r - p)): every cross product with p is orthogonal to p",
+    "shgen.sphere.x__triangle_solid_angle__mutmut_15": "p . ((q - p) x (r + p)) = p . (q x r) = p . ((q - p) x"
+    " (r - p)): every cross product with p is orthogonal to p",
+    # Reading.
+    "shgen.images.xǁImageReaderǁ_integer_encoding__mutmut_14": "an unset colour space read as 'xxxx' is no linear"
+    " name either, as the empty string is not",
+    "shgen.images.xǁImageReaderǁ_integer_encoding__mutmut_19": "get_float_attribute's default is 0.0 already",
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_20": "under --nonfinite error, finish() refuses the image after"
+    " its last strip, so what _nonfinite returns for a strip is never used",
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_21": "under --nonfinite error, finish() refuses the image after"
+    " its last strip, so what _nonfinite returns for a strip is never used",
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_30": "under --nonfinite zero no ceiling is given (None), so"
+    " `ceiling or 0.0` is 0.0 as well",
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_34": "under --nonfinite zero no ceiling is given (None), so"
+    " `ceiling or 0.0` is 0.0 as well",
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_35": "under --nonfinite zero no ceiling is given (None), so"
+    " `ceiling or 0.0` is 0.0 as well",
+    "shgen.images.xǁBackgroundHashǁ__init____mutmut_2": "the digest is read only after the thread has set it"
+    " (or set the error)",
+    # Printing.
+    "shgen.printers.base.xǁPrinterǁprint_function__mutmut_3": "lines is still empty there: = and += agree",
+    "shgen.printers.base.xǁPrinterǁprint_function__mutmut_23": "a body that is not medium is high, and every"
+    " language spells high and full precision alike (ByKind.same, ByKind.with_medium)",
+    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_6": "what converts into the body is a name (the"
+    " normal or a temporary), which prints alike in every kind",
+    "shgen.printers.metal.xǁMetalPrinterǁparameters__mutmut_2": "Printer.parameters ignores the function",
 }
 
 
 # Survivors equivalent for a reason that holds for a whole function: by name prefix.
 EQUIVALENT_FUNCTIONS = {
+    "shgen.printers.base.xǁPrinterǁ__init__": "print_function sets the function and _in_kind the kind before"
+    " anything is printed: the initial values are never read",
+    "shgen.printers.base.xǁPrinterǁ_print_Greater": "a comparison's operands are a dot product and a literal,"
+    " which no context parenthesizes",
     "shgen.projection.x_face_linear_map__": "face_linear_map(f) only reaches the result as F_f F_z^-1; a mutant"
     " that changes how F is sampled gives F T for one invertible T on every face, which cancels",
 }
@@ -47,6 +105,18 @@ def _rules(removed: str, added: str) -> str | None:
         and 'get_string_attribute("oiio:ColorSpace", )' in added
     ):
         return "get_string_attribute's default is the empty string already"
+    if "terms.pop((0, 2, 0), None)" in removed:
+        return "after the engine monomials are taken nothing reads what is left: y^2 enters through x^2 - y^2 alone"
+    if "[0.0] * (3 - channels)" in removed and ("(3 + channels)" in added or "(4 - channels)" in added):
+        return "only the first three entries of the padded list are read"
+    if "width // columns != height // rows" in removed and " / " in added:
+        return "reached only when width % columns and height % rows are 0, where / and // agree"
+    if '"...i,...i->..."' in removed and added == removed.replace('"...i,...i->..."', '"...I,...I->..."'):
+        return "einsum takes any letter for an index: the contraction is the same"
+    if '"oiio:Gamma"' in removed and ('"oiio:gamma"' in added or '"OIIO:GAMMA"' in added):
+        return "OpenImageIO looks attribute names up without regard to case"
+    if "daemon=True" in removed:
+        return "a daemon thread only lets the process exit before the hash is done; no result depends on it"
     return None
 
 
