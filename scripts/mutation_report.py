@@ -42,6 +42,13 @@ EQUIVALENT: dict[str, str] = {
     "shgen.forms.recurrence.x_recurrence_function__mutmut_182": "for m = 0, sign * m is 0 whatever the sign, and"
     " the power the sign picks is not used",
     "shgen.forms.recurrence.x_recurrence_function__mutmut_237": "the sign is 1 or -1: > 0 and >= 0 agree",
+    "shgen.forms.folded.xǁ_Hornerǁ_part__mutmut_30": "after z^2 = 1 - x^2 - y^2 each power of z has one"
+    " coefficient, so a z part never has three terms to name",
+    # Kernels: A_l for even l >= 2 only reaches these lines.
+    "shgen.kernels.x_lambert_band_factor__mutmut_43": "l // 2 - 1 and l // 2 + 1 have the same parity",
+    "shgen.kernels.x_lambert_band_factor__mutmut_44": "l is even here, so l / 2 is the integer l // 2 as a float,"
+    " and its parity test is the same",
+    "shgen.kernels.x_lambert_band_factor__mutmut_51": "the sign is 1 or -1, so dividing by it is multiplying by it",
     # The packed form.
     "shgen.forms.packed.x__monomial_list__mutmut_36": "with no constant term the rotation only reorders the"
     " monomials: each keeps its coefficient, and the count of vec4s and leftovers is the same",
