@@ -1,0 +1,172 @@
+"""Compact bright sources found in the texels, to be modelled as analytic lights.
+
+A sun rings through every SH band; its irradiance is exact in closed form, c max(0, n . d).
+So the texels well above the map's background are grouped into connected regions on the
+sphere (in direction space, so the equirect seam, the poles and the cube's face edges need no
+special case); each region's excess flux over its surroundings becomes one light, and the
+region is filled with that surrounding level (no hole) before the rest is projected onto SH.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from shgen.layouts import CubeMap, EnvironmentMap, Equirect
+from shgen.sphere import Grid, texel_blocks
+
+LUMINANCE = np.array([0.2126, 0.7152, 0.0722])  # Rec. 709 / sRGB primaries
+BRIGHT = 8.0  # a candidate texel is this many times the map's median luminance, at least
+FLUX_SHARE = 0.02  # a light must hold this share of the map's luminous flux, at least
+LINK = 1.5  # texels closer than this many grid spacings belong to one region
+RING = (3.0, 9.0)  # the surroundings: this many spacings beyond the region's radius
+MAX_CANDIDATES = 1 << 18  # more bright texels than this is a bright sky, not compact lights
+
+
+@dataclass(frozen=True)
+class Light:
+    """A compact source: irradiance at normal incidence c (linear RGB), E(n) = c max(0, n . d)."""
+
+    direction: tuple[float, float, float]
+    irradiance: tuple[float, float, float]
+    angular_radius: float  # radians: the farthest of its texels' centres from the direction
+
+
+@dataclass(frozen=True)
+class Extraction:
+    lights: tuple[Light, ...]
+    residual: EnvironmentMap  # the map with each light's region filled with its surroundings
+
+
+@dataclass
+class _Texels:
+    """Every texel of a map, flattened in texel_blocks order."""
+
+    directions: np.ndarray  # (N, 3)
+    weights: np.ndarray  # (N,) solid angles
+    radiance: np.ndarray  # (N, 3)
+
+    @classmethod
+    def of(cls, environment: EnvironmentMap) -> _Texels:
+        blocks = list(texel_blocks(environment))
+        return cls(*(np.concatenate([block[k] for block in blocks]) for k in range(3)))
+
+
+def grid_spacing(grid: Grid) -> float:
+    """The largest angle between neighbouring texel centres: a row of an equirect map (pi / H,
+    its azimuth step being no larger on a 2:1 map), the centre of a cube face (2 / size)."""
+    if grid.size:
+        return 2.0 / grid.size
+    return max(np.pi / grid.height, 2.0 * np.pi / grid.width)
+
+
+def _regions(directions: np.ndarray, link: float) -> np.ndarray:
+    """A region label per direction: connected components of "closer than `link`" (chord
+    length), found by hashing the directions into cells of that size."""
+    count = len(directions)
+    parent = np.arange(count)
+
+    def root(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = int(parent[i])
+        return i
+
+    cells = np.floor(directions / link).astype(np.int64)
+    by_cell: dict[tuple[int, int, int], list[int]] = {}
+    for index, cell in enumerate(map(tuple, cells)):
+        by_cell.setdefault(cell, []).append(index)  # type: ignore[arg-type]
+    offsets = [(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)]
+    for (x, y, z), members in by_cell.items():
+        mine = np.array(members)
+        for dx, dy, dz in offsets:
+            others = by_cell.get((x + dx, y + dy, z + dz))
+            if others is None:
+                continue
+            theirs = np.array(others)
+            close = np.linalg.norm(directions[mine][:, None] - directions[theirs][None], axis=2) < link
+            for i, j in zip(*np.nonzero(close), strict=True):
+                a, b = root(int(mine[i])), root(int(theirs[j]))
+                if a != b:
+                    parent[max(a, b)] = min(a, b)
+    return np.array([root(i) for i in range(count)])
+
+
+def _weighted_median(values: np.ndarray, weights: np.ndarray) -> float:
+    order = np.argsort(values)
+    cumulative = np.cumsum(weights[order])
+    return float(values[order][np.searchsorted(cumulative, 0.5 * cumulative[-1])])
+
+
+def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
+    """Up to `count` compact lights, the brightest first, and the map without them."""
+    if count <= 0:
+        return Extraction((), environment)
+    texels = _Texels.of(environment)
+    luminance = texels.radiance @ LUMINANCE
+    median = _weighted_median(luminance, texels.weights)
+    total = float(luminance @ texels.weights)
+    candidates = np.flatnonzero(luminance > BRIGHT * max(median, 0.0))
+    if total <= 0.0 or not 0 < len(candidates) <= MAX_CANDIDATES:
+        return Extraction((), environment)
+    spacing = grid_spacing(Grid.of(environment))
+    labels = _regions(texels.directions[candidates], LINK * spacing)
+    lights: list[tuple[float, Light, np.ndarray, np.ndarray]] = []
+    for label in np.unique(labels):
+        members = candidates[labels == label]
+        found = _measure(texels, members, spacing)
+        if found is not None and found[0] >= FLUX_SHARE * total:
+            lights.append(found)
+    lights.sort(key=lambda item: -item[0])
+    radiance = texels.radiance.copy()
+    for _, _, members, level in lights[:count]:
+        radiance[members] = level
+    return Extraction(tuple(light for _, light, _, _ in lights[:count]), _rebuilt(environment, radiance))
+
+
+def _measure(texels: _Texels, members: np.ndarray, spacing: float) -> tuple[float, Light, np.ndarray, np.ndarray] | None:
+    """(excess luminous flux, the light, its texels, the level that fills them) of one region."""
+    directions, weights = texels.directions[members], texels.weights[members]
+    centre = (directions * (weights * (texels.radiance[members] @ LUMINANCE))[:, None]).sum(axis=0)
+    centre /= np.linalg.norm(centre)
+    radius = float(np.arccos(np.clip(directions @ centre, -1.0, 1.0)).max())
+    near = np.cos(np.clip(radius + np.array(RING) * spacing, 0.0, np.pi))
+    cosines = texels.directions @ centre
+    ring = np.flatnonzero((cosines <= near[0]) & (cosines >= near[1]))
+    ring = np.setdiff1d(ring, members, assume_unique=True)
+    if not len(ring):
+        return None
+    level = np.array([_weighted_median(texels.radiance[ring, c], texels.weights[ring]) for c in range(3)])
+    excess = (texels.radiance[members] - level) * weights[:, None]
+    flux = excess.sum(axis=0)
+    luminous = excess @ LUMINANCE
+    if float(luminous.sum()) <= 0.0:
+        return None
+    direction = (directions * luminous[:, None]).sum(axis=0)
+    direction /= np.linalg.norm(direction)
+    radius = float(np.arccos(np.clip(directions @ direction, -1.0, 1.0)).max())
+    light = Light(
+        tuple(float(v) for v in direction),  # type: ignore[arg-type]
+        tuple(float(v) for v in flux),  # type: ignore[arg-type]
+        radius,
+    )
+    return float(luminous.sum()), light, members, level
+
+
+def _rebuilt(environment: EnvironmentMap, radiance: np.ndarray) -> EnvironmentMap:
+    """The environment's layout around flattened texels (texel_blocks order)."""
+    if isinstance(environment, Equirect):
+        return Equirect(radiance.reshape(environment.pixels.shape).astype(np.float32))
+    assert isinstance(environment, CubeMap)
+    size = environment.size
+    faces = radiance.reshape(6, size, size, 3).astype(np.float32)
+    return CubeMap(tuple(np.ascontiguousarray(face) for face in faces))
+
+
+def light_irradiance(lights: tuple[Light, ...], normals: np.ndarray) -> np.ndarray:
+    """sum_k c_k max(0, n . d_k) at (K, 3) normals: (K, 3)."""
+    total = np.zeros((len(normals), 3))
+    for light in lights:
+        total += np.maximum(normals @ np.array(light.direction), 0.0)[:, None] * np.array(light.irradiance)
+    return total
