@@ -112,7 +112,7 @@ def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
         return Extraction((), environment)
     spacing = grid_spacing(Grid.of(environment))
     labels = _regions(texels.directions[candidates], LINK * spacing)
-    lights: list[tuple[float, Light, np.ndarray, np.ndarray]] = []
+    lights: list[_Found] = []
     for label in np.unique(labels):
         members = candidates[labels == label]
         found = _measure(texels, members, spacing)
@@ -125,7 +125,10 @@ def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
     return Extraction(tuple(light for _, light, _, _ in lights[:count]), _rebuilt(environment, radiance))
 
 
-def _measure(texels: _Texels, members: np.ndarray, spacing: float) -> tuple[float, Light, np.ndarray, np.ndarray] | None:
+_Found = tuple[float, Light, np.ndarray, np.ndarray]
+
+
+def _measure(texels: _Texels, members: np.ndarray, spacing: float) -> _Found | None:
     """(excess luminous flux, the light, its texels, the level that fills them) of one region."""
     directions, weights = texels.directions[members], texels.weights[members]
     centre = (directions * (weights * (texels.radiance[members] @ LUMINANCE))[:, None]).sum(axis=0)
