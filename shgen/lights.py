@@ -14,10 +14,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from shgen.layouts import CubeMap, EnvironmentMap, Equirect
+from shgen.projection import evaluate, project
 from shgen.sphere import Grid, texel_blocks
 
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])  # Rec. 709 / sRGB primaries
-BRIGHT = 8.0  # a candidate texel is this many times the map's median luminance, at least
+BRIGHT = 8.0  # a candidate texel is this many times its surroundings, at least
+SURROUNDINGS_ORDER = 4  # the surroundings: the map's own SH sum of this order (or its median)
+MAX_RADIUS = np.radians(10.0)  # wider than this is no compact light: the SH sum models it
 FLUX_SHARE = 0.02  # a light must hold this share of the map's luminous flux, at least
 LINK = 1.5  # texels closer than this many grid spacings belong to one region
 RING = (3.0, 9.0)  # the surroundings: this many spacings beyond the region's radius
@@ -107,7 +110,10 @@ def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
     luminance = texels.radiance @ LUMINANCE
     median = _weighted_median(luminance, texels.weights)
     total = float(luminance @ texels.weights)
-    candidates = np.flatnonzero(luminance > BRIGHT * max(median, 0.0))
+    # "Well above the surroundings": a low-order SH sum follows a bright sky or wall but not a
+    # sun (whose own share of it is its flux times (order^2) / (4 pi), far below its radiance).
+    smooth = evaluate(project(environment, SURROUNDINGS_ORDER), texels.directions) @ LUMINANCE
+    candidates = np.flatnonzero(luminance > BRIGHT * np.maximum(smooth, max(median, 0.0)))
     if total <= 0.0 or not 0 < len(candidates) <= MAX_CANDIDATES:
         return Extraction((), environment)
     spacing = grid_spacing(Grid.of(environment))
@@ -116,7 +122,7 @@ def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
     for label in np.unique(labels):
         members = candidates[labels == label]
         found = _measure(texels, members, spacing)
-        if found is not None and found[0] >= FLUX_SHARE * total:
+        if found is not None and found[0] >= FLUX_SHARE * total and found[1].angular_radius <= MAX_RADIUS:
             lights.append(found)
     lights.sort(key=lambda item: -item[0])
     radiance = texels.radiance.copy()

@@ -77,9 +77,7 @@ def test_one_sun_comes_back(layout: str, place: str) -> None:
     assert light.angular_radius < math.radians(2.0)
     # the residual is the sky, with no hole where the sun was: its projection at order 3
     # is the sky's to a small fraction
-    residual = reference.project(
-        found.residual.pixels if layout == "equirect" else list(found.residual.faces), 3
-    )
+    residual = reference.project(found.residual.pixels if layout == "equirect" else list(found.residual.faces), 3)
     sky = reference.project(
         _sky(reference.equirect_directions(HEIGHT, 2 * HEIGHT))
         if layout == "equirect"
@@ -114,3 +112,32 @@ def test_light_irradiance_is_the_clamped_cosine() -> None:
     normals = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [0.6, 0.8, 0.0]])
     expected = np.array([[2.0, 3.0, 4.0], [0, 0, 0], [0, 0, 0], [1.6, 2.4, 3.2]])
     assert np.allclose(light_irradiance((light,), normals), expected, rtol=1e-15)
+
+
+def _sample_errors(name: str, counts: tuple[int, ...]) -> list[float]:
+    """Max irradiance error at order 3 of SH(residual) + the lights against brute force from the
+    texels, over the check normals, per number of lights asked for."""
+    from pathlib import Path
+
+    full = reference.read_image(Path(__file__).resolve().parent.parent / "samples" / f"{name}.exr")[..., :3]
+    height, width = full.shape[0] // 2, full.shape[1] // 2  # 2x2 texel means: a map four times smaller
+    pixels = full[: 2 * height, : 2 * width].reshape(height, 2, width, 2, 3).mean(axis=(1, 3))
+    normals = reference.check_normals(256)
+    truth = reference.brute_force_irradiance(pixels, normals)
+    errors = []
+    for count in counts:
+        found = find_lights(Equirect(pixels), count)
+        coefficients = reference.project(found.residual.pixels, 3)
+        model = reference.evaluate(coefficients, normals, "irradiance") + light_irradiance(found.lights, normals)
+        errors.append(float(np.abs(model - truth).max() / np.abs(truth).max()))
+    return errors
+
+
+def test_lights_help_the_sample_with_lamps_and_leave_the_overcast_one_alone() -> None:
+    studio = _sample_errors("studio", (0, 1, 2, 4))
+    assert studio[0] > 0.1 and studio[3] < 0.35 * studio[0]
+    assert all(later < earlier for earlier, later in zip(studio, studio[1:], strict=False))
+    courtyard = _sample_errors("courtyard", (0, 4))
+    assert courtyard[1] == courtyard[0]  # no compact source there
+    forest = _sample_errors("forest", (0, 1))
+    assert forest[1] < 0.85 * forest[0]
