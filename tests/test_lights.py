@@ -6,6 +6,7 @@ different colours come back as two lights; a map with no compact source gives no
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -136,7 +137,7 @@ def _sample_errors(name: str, counts: tuple[int, ...]) -> list[float]:
 def test_lights_help_the_sample_with_lamps_and_leave_the_overcast_one_alone() -> None:
     studio = _sample_errors("studio", (0, 1, 2, 4))
     assert studio[0] > 0.1 and studio[3] < 0.35 * studio[0]
-    assert all(later < earlier for earlier, later in zip(studio, studio[1:], strict=False))
+    assert all(later < earlier for earlier, later in itertools.pairwise(studio))
     courtyard = _sample_errors("courtyard", (0, 4))
     assert courtyard[1] == courtyard[0]  # no compact source there
     forest = _sample_errors("forest", (0, 1))
