@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 from numpy.polynomial import legendre
-from test_windows import AXES, hann, lowest, zonal
+from values.test_windows import AXES, hann, lowest, zonal
 
 from shgen import windows
 
