@@ -122,9 +122,10 @@ EQUIVALENT: dict[str, str] = {
 
 # Survivors of the last run that a test written after it kills (each checked by planting the
 # mutant by hand): reported, and still scored as survivors until a run confirms them.
+_BRACKETS = "tests/test_window_brackets.py::"
 KILLED_SINCE = {
-    "shgen.windows.x_choose_window__mutmut_28": "tests/test_window_brackets.py::test_the_choice_is_the_same_at_any_brightness",
-    "shgen.windows.x_choose_window__mutmut_54": "tests/test_window_brackets.py::test_a_widest_window_far_beyond_the_classic_width",
+    "shgen.windows.x_choose_window__mutmut_28": _BRACKETS + "test_the_choice_is_the_same_at_any_brightness",
+    "shgen.windows.x_choose_window__mutmut_54": _BRACKETS + "test_a_widest_window_far_beyond_the_classic_width",
 }
 
 
