@@ -120,13 +120,12 @@ EQUIVALENT: dict[str, str] = {
 }
 
 
-# Survivors of the last run that a test written after it kills (each checked by planting the
-# mutant by hand): reported, and still scored as survivors until a run confirms them.
-_BRACKETS = "tests/test_window_brackets.py::"
-KILLED_SINCE = {
-    "shgen.windows.x_choose_window__mutmut_28": _BRACKETS + "test_the_choice_is_the_same_at_any_brightness",
-    "shgen.windows.x_choose_window__mutmut_54": _BRACKETS + "test_a_widest_window_far_beyond_the_classic_width",
-}
+# Survivors of the last run that a test written after it kills, each confirmed by planting it
+# (scripts/confirm_kills.py): listed as such, and scored both ways.
+sys.path.insert(0, str(ROOT / "scripts"))
+from confirm_kills import CASES  # noqa: E402
+
+KILLED_SINCE = {name: test for name, _, _, _, test in CASES}
 
 
 # Survivors equivalent for a reason that holds for a whole function: by name prefix.
@@ -269,11 +268,14 @@ def main() -> int:
         total.update(c)
         total["equivalent"] += equivalent
     scored = total["killed"] + total["survived"] - total["equivalent"] + total["no tests"]
+    since = sum(1 for name in survivors if name in KILLED_SINCE and name not in reasons)
     out += [
         "",
         f"All: {sum(v for k, v in total.items() if k != 'equivalent')} mutants, {total['killed']} killed, "
         f"{total['survived']} survived ({total['equivalent']} equivalent), {total['no tests']} reached by no test, "
-        f"{total['not checked']} not yet run; score over those run {100 * total['killed'] / max(scored, 1):.1f}%.",
+        f"{total['not checked']} not yet run; score over those run {100 * total['killed'] / max(scored, 1):.1f}%;"
+        f" counting the {since} survivors killed since (scripts/confirm_kills.py),"
+        f" {100 * (total['killed'] + since) / max(scored, 1):.1f}%.",
         "",
     ]
     out += ["## Survivors", ""]

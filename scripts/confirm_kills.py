@@ -1,0 +1,211 @@
+"""Plant survivors of the last mutation run, one at a time, in a separate worktree and run the
+test written for them since: each must fail it. The report (scripts/mutation_report.py,
+KILLED_SINCE) lists what this confirms.
+
+    .venv/bin/python scripts/confirm_kills.py
+
+Each case is the mutant's name, its one-line replacement and the test that must fail."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+DETAILS = "tests/test_texel_and_layout_details.py"
+BRACKETS = "tests/test_window_brackets.py"
+
+CASES = [
+    (
+        "shgen.windows.x_choose_window__mutmut_28",
+        "shgen/windows.py",
+        "< -AUTO_TARGET * peak(windowed)",
+        "< -AUTO_TARGET / peak(windowed)",
+        BRACKETS,
+    ),
+    (
+        "shgen.windows.x_choose_window__mutmut_54",
+        "shgen/windows.py",
+        "high < 64.0 * order:",
+        "high < 64.0 / order:",
+        BRACKETS,
+    ),
+    (
+        "shgen.layouts.x_detect_layout__mutmut_25",
+        "shgen/layouts.py",
+        "if width * 4 == height * 3 and width % 3 == 0:",
+        "if width * 4 == height * 3 and width % 4 == 0:",
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_detect_layout__mutmut_41",
+        "shgen/layouts.py",
+        '" cross (4:3), a vertical cross',
+        '"XX cross (4:3), a vertical cross',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_detect_layout__mutmut_42",
+        "shgen/layouts.py",
+        '" cross (4:3), a vertical cross (3:4) or a strip (6:1 or 1:6)"',
+        '" CROSS (4:3), A VERTICAL CROSS (3:4) OR A STRIP (6:1 OR 1:6)"',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_plan_single_image__mutmut_15",
+        "shgen/layouts.py",
+        'raise ShgenError(f"a {width}x{height} image is not an equirect map',
+        'raise ShgenError(None) or (f"',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_plan_single_image__mutmut_20",
+        "shgen/layouts.py",
+        'if layout == "faces":',
+        'if layout == "XXfacesXX":',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_plan_single_image__mutmut_21",
+        "shgen/layouts.py",
+        'if layout == "faces":',
+        'if layout == "FACES":',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_plan_single_image__mutmut_22",
+        "shgen/layouts.py",
+        'raise ShgenError("--layout faces needs',
+        'raise ShgenError(None) or ("--layout faces needs',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_plan_single_image__mutmut_23",
+        "shgen/layouts.py",
+        '"--layout faces needs six face images, one per file"',
+        '"XX--layout faces needs six face images, one per fileXX"',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_plan_single_image__mutmut_24",
+        "shgen/layouts.py",
+        '"--layout faces needs six face images, one per file"',
+        '"--LAYOUT FACES NEEDS SIX FACE IMAGES, ONE PER FILE"',
+        DETAILS,
+    ),
+    (
+        "shgen.layouts.x_plan_single_image__mutmut_87",
+        "shgen/layouts.py",
+        "return Plan(layout, size, cells)",
+        "return Plan(None, size, cells)",
+        DETAILS,
+    ),
+    (
+        "shgen.images.xǁTexelCheckǁ__init____mutmut_7",
+        "shgen/images.py",
+        "self.negatives = 0",
+        "self.negatives = 1",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_checked_pixels__mutmut_11",
+        "shgen/images.py",
+        "if finite.size else 0.0",
+        "if (finite.size) or True else 0.0",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_checked_pixels__mutmut_13",
+        "shgen/images.py",
+        "if finite.size else 0.0",
+        "if finite.size else 1.0",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_checked_pixels__mutmut_15",
+        "shgen/images.py",
+        "check = TexelCheck(where, nonfinite, negative, ceiling)",
+        "check = TexelCheck(None, nonfinite, negative, ceiling)",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_checked_pixels__mutmut_16",
+        "shgen/images.py",
+        "check = TexelCheck(where, nonfinite, negative, ceiling)",
+        "check = TexelCheck(where, None, negative, ceiling)",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_checked_pixels__mutmut_17",
+        "shgen/images.py",
+        "check = TexelCheck(where, nonfinite, negative, ceiling)",
+        "check = TexelCheck(where, nonfinite, None, ceiling)",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_checked_pixels__mutmut_28",
+        "shgen/images.py",
+        "fixed = check.apply(0, pixels)",
+        "fixed = check.apply(1, pixels)",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_read_image__mutmut_5",
+        "shgen/images.py",
+        "with ImageReader(path, colorspace, layer, max_pixels) as reader:",
+        "with ImageReader(path, colorspace, None, max_pixels) as reader:",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_read_image__mutmut_10",
+        "shgen/images.py",
+        "with ImageReader(path, colorspace, layer, max_pixels) as reader:",
+        "with ImageReader(path, colorspace, layer, ) as reader:",
+        DETAILS,
+    ),
+    (
+        "shgen.images.x_read_image__mutmut_13",
+        "shgen/images.py",
+        "pixels = np.empty((reader.height, reader.width, 3), dtype=np.float32)",
+        "pixels = np.empty((reader.height, reader.width, 3), dtype=None)",
+        DETAILS,
+    ),
+]
+
+
+def main() -> int:
+    failures = 0
+    with tempfile.TemporaryDirectory() as folder:
+        tree = Path(folder) / "tree"
+        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "-q", "--detach", str(tree)], check=True)
+        try:
+            for name, path, old, new, test in CASES:
+                source = tree / path
+                original = source.read_text()
+                if original.count(old) != 1:
+                    print(f"cannot plant {name}: {old!r} occurs {original.count(old)} times")
+                    failures += 1
+                    continue
+                source.write_text(original.replace(old, new))
+                try:
+                    run = subprocess.run(
+                        [sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider", test],
+                        cwd=tree,
+                        env={**os.environ, "PYTHONPATH": str(tree)},
+                        capture_output=True,
+                    )
+                finally:
+                    source.write_text(original)
+                killed = run.returncode != 0
+                failures += not killed
+                print(f"{'killed' if killed else 'SURVIVED'}  {name}  by {test}")
+        finally:
+            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)], check=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
