@@ -286,7 +286,6 @@ class Image:
     """One decoded image: pixels are (rows, columns, 3) linear RGB, top row first."""
 
     pixels: np.ndarray
-    sha256: str
     encoding: str  # "float" (used as stored), "linear" or "srgb" (decoded from integers)
 
 
@@ -297,7 +296,7 @@ def read_image(path: Path, colorspace: str = "auto", layer: str | None = None, m
         for start, rows in reader.strips():
             pixels[start : start + len(rows)] = rows
         encoding = reader.encoding
-    return Image(pixels=pixels, sha256=file_sha256(path), encoding=encoding)
+    return Image(pixels=pixels, encoding=encoding)  # the file's digest is taken where it is recorded
 
 
 class TexelCheck:
