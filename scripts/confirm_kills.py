@@ -173,6 +173,27 @@ CASES = [
         "pixels = np.empty((reader.height, reader.width, 3), dtype=None)",
         DETAILS,
     ),
+    (
+        "shgen.images.x_read_image__mutmut_15",
+        "shgen/images.py",
+        "pixels = np.empty((reader.height, reader.width, 3), dtype=np.float32)",
+        "pixels = np.empty((reader.height, reader.width, 3), )",
+        DETAILS,
+    ),
+    (
+        "shgen.images.xǁTexelCheckǁapply__mutmut_23",
+        "shgen/images.py",
+        "rows = np.flatnonzero((pixels < 0.0).any(axis=(1, 2)))",
+        "rows = np.flatnonzero(None)",
+        DETAILS,
+    ),
+    (
+        "shgen.images.xǁTexelCheckǁapply__mutmut_24",
+        "shgen/images.py",
+        "rows = np.flatnonzero((pixels < 0.0).any(axis=(1, 2)))",
+        "rows = np.flatnonzero((pixels < 0.0).any(axis=None))",
+        DETAILS,
+    ),
 ]
 
 

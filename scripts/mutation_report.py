@@ -44,6 +44,21 @@ EQUIVALENT: dict[str, str] = {
     "shgen.forms.recurrence.x_recurrence_function__mutmut_237": "the sign is 1 or -1: > 0 and >= 0 agree",
     "shgen.forms.folded.xǁ_Hornerǁ_part__mutmut_30": "after z^2 = 1 - x^2 - y^2 each power of z has one"
     " coefficient, so a z part never has three terms to name",
+    "shgen.basis.x_legendre_q__mutmut_7": "Q_(m+1, m) at m + 1 = order is one entry beyond the order, never read",
+    "shgen.basis.x_legendre_q__mutmut_9": "Q_(m+1, m) at m + 1 = order is one entry beyond the order, never read",
+    "shgen.basis.x_azimuthal_powers__mutmut_6": "one power beyond the order is appended and never read",
+    "shgen.images.xǁTexelCheckǁapply__mutmut_11": "an image whose lowest value is 0 takes the closer look and"
+    " finds no negative texel: only slower",
+    "shgen.images.xǁTexelCheckǁapply__mutmut_12": "an image whose lowest value is in [0, 1) takes the closer"
+    " look and finds no negative texel: only slower",
+    "shgen.images.xǁTexelCheckǁapply__mutmut_19": "comparisons with NaN do not warn: the error state is not needed",
+    "shgen.images.xǁTexelCheckǁapply__mutmut_25": "rows with a zero get the closer look too, which counts only"
+    " values below 0",
+    "shgen.images.xǁTexelCheckǁapply__mutmut_26": "rows with a value below 1 get the closer look too, which"
+    " counts only values below 0",
+    "shgen.images.x_checked_pixels__mutmut_1": "the ceiling is read only under --nonfinite clamp, where it is set",
+    "shgen.images.x_checked_pixels__mutmut_2": "the ceiling is read only for +Inf under --nonfinite clamp, where"
+    " both versions set it alike",
     # Kernels: A_l for even l >= 2 only reaches these lines.
     "shgen.kernels.x_lambert_band_factor__mutmut_43": "l // 2 - 1 and l // 2 + 1 have the same parity",
     "shgen.kernels.x_lambert_band_factor__mutmut_44": "l is even here, so l / 2 is the integer l // 2 as a float,"
