@@ -60,8 +60,8 @@ BUGS = (
     Bug(
         "HLSL --normalize with the select operands swapped",
         "shgen/printers/hlsl.py",
-        'select = "({condition}) ? {value} : {fallback}"',
-        'select = "({condition}) ? {fallback} : {value}"',
+        'select = "{condition} ? {value} : {fallback}"',
+        'select = "{condition} ? {fallback} : {value}"',
         ("tests/test_matrix.py",),
     ),
     Bug(
