@@ -194,6 +194,20 @@ CASES = [
         "rows = np.flatnonzero((pixels < 0.0).any(axis=None))",
         DETAILS,
     ),
+    (
+        "shgen.basis.x_check_order__mutmut_6",
+        "shgen/basis.py",
+        "(degree {MAX_ORDER - 1})",
+        "(degree {MAX_ORDER + 1})",
+        "tests/test_order_limit.py",
+    ),
+    (
+        "shgen.basis.x_check_order__mutmut_7",
+        "shgen/basis.py",
+        "(degree {MAX_ORDER - 1})",
+        "(degree {MAX_ORDER - 2})",
+        "tests/test_order_limit.py",
+    ),
 ]
 
 

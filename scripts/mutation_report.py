@@ -59,6 +59,15 @@ EQUIVALENT: dict[str, str] = {
     "shgen.images.x_checked_pixels__mutmut_1": "the ceiling is read only under --nonfinite clamp, where it is set",
     "shgen.images.x_checked_pixels__mutmut_2": "the ceiling is read only for +Inf under --nonfinite clamp, where"
     " both versions set it alike",
+    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_6": "chunking only sets how many rows one product"
+    " takes; at least two rows gives the same sums",
+    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_13": "chunks that start at every row overlap, and"
+    " each row's Fourier sums are written again with the same values: only slower",
+    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_16": "astype(None) is float64, the type asked for",
+    "shgen.projection.xǁEquirectProjectionǁresult__mutmut_16": "np.ones_like(None) is a scalar 1, which broadcasts"
+    " as the array of ones does, to the same float64 values",
+    "shgen.projection.xǁEquirectProjectionǁresult__mutmut_18": "np.ones_like(None) is a scalar 1, which broadcasts"
+    " as the array of ones does, to the same float64 values",
     # Kernels: A_l for even l >= 2 only reaches these lines.
     "shgen.kernels.x_lambert_band_factor__mutmut_43": "l // 2 - 1 and l // 2 + 1 have the same parity",
     "shgen.kernels.x_lambert_band_factor__mutmut_44": "l is even here, so l / 2 is the integer l // 2 as a float,"
@@ -186,6 +195,13 @@ def _rules(removed: str, added: str) -> str | None:
         return "the bracket still holds the same transition, which the bisection finds to 2^-24 of the bracket"
     if "-AUTO_TARGET * peak(windowed)" in removed and "+AUTO_TARGET" in added:
         return "the target moves from -5e-10 to +5e-10 of the peak: the width moves by about that, below any test"
+    if "self.expression(term, 1 if k == 0 else 2)" in removed:
+        return "as_sum flattens every addition on the left spine, so a Sum's terms are products, names, constants"
+        " and conversions, which no context parenthesizes"
+    if "np.pi * ((np.arange(width) + 0.5) / width - 0.5)" in removed and ("+ 0.5)" in added or "- 1.5)" in added):
+        return "the azimuth moves by a whole turn: every direction is the same"
+    if "top = np.pi * (0.5 - rows / height)" in removed or "bottom = np.pi * (0.5 - (rows + 1) / height)" in removed:
+        return "only sin of it is used, and sin(pi/2 + t) = sin(pi/2 - t)"
     if "daemon=True" in removed:
         return "a daemon thread only lets the process exit before the hash is done; no result depends on it"
     return None
@@ -258,6 +274,15 @@ def main() -> int:
         "worker that ends in an error exit under timeout; those count as killed, as mutmut scores",
         "them). Score = killed / (killed + survivors that are not equivalent + mutants no selected",
         "test reaches).",
+        "",
+        "mutmut keeps its verdicts between runs: `.venv/bin/mutmut run` goes on where a run stopped,",
+        "`.venv/bin/mutmut run 'shgen.images.*'` runs one module's mutants, and editing a selected",
+        "test file resets the verdicts of every function its tests reach (new files reset only the",
+        "survivors of what they reach). On the 2-core machine a mutant takes from a fraction of a",
+        "second (killed by the first quick test) to a minute or more (a survivor runs every test that",
+        "reaches its function); a whole run takes about two hours, the windows and projection",
+        "survivors most of it. Survivors that a test written after the run kills are confirmed by",
+        "`scripts/confirm_kills.py`, which plants each in a separate worktree.",
         "",
         "| module | mutants | not yet run | killed | survived | equivalent | no test reaches it | score |",
         "|---|---|---|---|---|---|---|---|",
