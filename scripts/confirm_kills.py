@@ -1,6 +1,6 @@
-"""Plant survivors of the last mutation run, one at a time, in a separate worktree and run the
-test written for them since: each must fail it. The report (scripts/mutation_report.py,
-KILLED_SINCE) lists what this confirms.
+"""Plant survivors of the last mutation run, one at a time, in a fresh copy of the checkout (as
+scripts/planted_bugs.py plants its bugs) and run the test written for them since: each must
+fail it. The report (scripts/mutation_report.py, KILLED_SINCE) lists what this confirms.
 
     .venv/bin/python scripts/confirm_kills.py
 
@@ -8,13 +8,8 @@ Each case is the mutant's name, its one-line replacement and the test that must 
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
-import tempfile
-from pathlib import Path
+from planted_bugs import Bug, plant
 
-ROOT = Path(__file__).resolve().parent.parent
 DETAILS = "tests/test_texel_and_layout_details.py"
 BRACKETS = "tests/test_window_brackets.py"
 
@@ -212,34 +207,12 @@ CASES = [
 
 
 def main() -> int:
-    failures = 0
-    with tempfile.TemporaryDirectory() as folder:
-        tree = Path(folder) / "tree"
-        subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "-q", "--detach", str(tree)], check=True)
-        try:
-            for name, path, old, new, test in CASES:
-                source = tree / path
-                original = source.read_text()
-                if original.count(old) != 1:
-                    print(f"cannot plant {name}: {old!r} occurs {original.count(old)} times")
-                    failures += 1
-                    continue
-                source.write_text(original.replace(old, new))
-                try:
-                    run = subprocess.run(
-                        [sys.executable, "-m", "pytest", "-q", "-x", "-p", "no:cacheprovider", test],
-                        cwd=tree,
-                        env={**os.environ, "PYTHONPATH": str(tree)},
-                        capture_output=True,
-                    )
-                finally:
-                    source.write_text(original)
-                killed = run.returncode != 0
-                failures += not killed
-                print(f"{'killed' if killed else 'SURVIVED'}  {name}  by {test}")
-        finally:
-            subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force", str(tree)], check=True)
-    return 1 if failures else 0
+    survivors = 0
+    for name, path, old, new, test in CASES:
+        caught, _ = plant(Bug(name, path, old, new, (test,)))
+        survivors += not caught
+        print(f"{'killed' if caught else 'SURVIVED'}  {name}  by {test}", flush=True)
+    return 1 if survivors else 0
 
 
 if __name__ == "__main__":

@@ -282,7 +282,7 @@ def main() -> int:
         "second (killed by the first quick test) to a minute or more (a survivor runs every test that",
         "reaches its function); a whole run takes about two hours, the windows and projection",
         "survivors most of it. Survivors that a test written after the run kills are confirmed by",
-        "`scripts/confirm_kills.py`, which plants each in a separate worktree.",
+        "`scripts/confirm_kills.py`, which plants each in a fresh copy of the checkout.",
         "",
         "| module | mutants | not yet run | killed | survived | equivalent | no test reaches it | score |",
         "|---|---|---|---|---|---|---|---|",
