@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from planted_bugs import Bug, plant
 
-DETAILS = "tests/test_texel_and_layout_details.py"
-BRACKETS = "tests/test_window_brackets.py"
+DETAILS = "tests/values/test_texel_and_layout_details.py"
+BRACKETS = "tests/values/test_window_brackets.py"
 
 CASES = [
     (
@@ -194,14 +194,14 @@ CASES = [
         "shgen/basis.py",
         "(degree {MAX_ORDER - 1})",
         "(degree {MAX_ORDER + 1})",
-        "tests/test_order_limit.py",
+        "tests/values/test_order_limit.py",
     ),
     (
         "shgen.basis.x_check_order__mutmut_7",
         "shgen/basis.py",
         "(degree {MAX_ORDER - 1})",
         "(degree {MAX_ORDER - 2})",
-        "tests/test_order_limit.py",
+        "tests/values/test_order_limit.py",
     ),
 ]
 

@@ -321,15 +321,13 @@ class TexelCheck:
             return pixels  # the common case, in two passes: no NaN, no infinity, nothing negative
         if not finite:
             pixels = self._nonfinite(top, pixels)
-        with np.errstate(invalid="ignore"):
-            rows = np.flatnonzero((pixels < 0.0).any(axis=(1, 2)))  # only these rows need a closer look
+        # Comparisons with NaN are quietly false. A NaN left here (--nonfinite error) ends in a
+        # refusal at finish(), so the lowest value found beside it is never reported.
+        rows = np.flatnonzero((pixels < 0.0).any(axis=(1, 2)))  # only these rows need a closer look
         if rows.size:
             flat = pixels[rows].reshape(-1, 3)
             per_texel = np.minimum(np.minimum(flat[:, 0], flat[:, 1]), flat[:, 2])
-            with np.errstate(invalid="ignore"):
-                self.negatives += int(np.count_nonzero(per_texel < 0.0))
-            if not np.isfinite(per_texel).all():
-                per_texel = np.where(np.isfinite(per_texel), per_texel, np.inf)
+            self.negatives += int(np.count_nonzero(per_texel < 0.0))
             index = int(np.argmin(per_texel))
             value = float(per_texel[index])
             width = pixels.shape[1]
