@@ -3,6 +3,7 @@ allows, collapsed to one channel times a colour."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,6 +16,9 @@ from shgen.windows import NEGATIVE, Extreme, WindowChoice, choose_window, per_co
 
 # A rank-1 (grey times colour) fit this close to the RGB function is exact for float32.
 EXACT_CHROMA = 1e-7
+# Power steps for the colour of a rank-1 fit: a map within tolerance of rank 1 converges in a
+# few, each step multiplying the error by the second singular value over the first, squared.
+POWER_STEPS = 200
 
 
 @dataclass(frozen=True)
@@ -91,11 +95,33 @@ def _collapse_chroma(
     """One scalar SH sum times a colour, if that reproduces the RGB function within tolerance."""
     if not np.any(scaled):
         return None, scaled
-    _, _, vt = np.linalg.svd(scaled, full_matrices=False)
-    direction = vt[0] / vt[0][np.argmax(np.abs(vt[0]))]  # largest component 1, sign fixed
-    grey = scaled @ direction / float(direction @ direction)
+    direction = dominant_direction(scaled.tolist())
+    norm = math.fsum(d * d for d in direction)
+    grey = np.array([math.fsum(v * d for v, d in zip(row, direction, strict=True)) / norm for row in scaled.tolist()])
     residual = scaled - np.outer(grey, direction)
     if np.abs(evaluate(residual, normals, "sky")).max() > tolerance * peak:
         return None, scaled
-    colour = tuple(float(c) for c in direction)
-    return colour, grey[:, None]  # type: ignore[return-value]
+    colour = (direction[0], direction[1], direction[2])
+    return colour, grey[:, None]
+
+
+def dominant_direction(rows: list[list[float]]) -> list[float]:
+    """The top right singular vector of a matrix, scaled so its largest component is 1, in
+    plain IEEE arithmetic: exactly rounded sums and a power iteration on the Gram matrix give
+    the same bits on every machine, where LAPACK's SVD differs in the last bits from one CPU's
+    kernels to another's and would change the emitted constants."""
+    columns = [list(column) for column in zip(*rows, strict=True)]
+    gram = [[math.fsum(a * b for a, b in zip(p, q, strict=True)) for q in columns] for p in columns]
+    start = max(range(len(gram)), key=lambda k: gram[k][k])  # the column with the most energy
+    vector = _largest_one(gram[start])
+    for _ in range(POWER_STEPS):
+        step = _largest_one([math.fsum(g * v for g, v in zip(row, vector, strict=True)) for row in gram])
+        if step == vector:
+            break
+        vector = step
+    return vector
+
+
+def _largest_one(vector: list[float]) -> list[float]:
+    largest = max(vector, key=abs)
+    return [v / largest for v in vector]
