@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
 from shgen.basis import MAX_ORDER
 from shgen.errors import ShgenError
+from shgen.lights import Light
 from shgen.version import __version__
 
 CONVENTIONS = (
@@ -33,16 +34,16 @@ class CoefficientSet:
     values: np.ndarray
     sources: tuple[SourceFile, ...]
     details: dict[str, object] = field(default_factory=dict)
+    lights: tuple[Light, ...] = ()  # taken out of the map before it was projected
 
     def truncated(self, order: int) -> CoefficientSet:
         if order > self.order:
             raise ShgenError(f"order {order} asked for, but the coefficients only go up to order {self.order}")
-        return CoefficientSet(order, self.values[: order * order], self.sources, self.details)
+        return replace(self, order=order, values=self.values[: order * order])
 
     def renamed(self, paths: list[str], digests: list[str]) -> CoefficientSet:
         """The same values, from these input files."""
-        sources = tuple(SourceFile(p, d) for p, d in zip(paths, digests, strict=True))
-        return CoefficientSet(self.order, self.values, sources, self.details)
+        return replace(self, sources=tuple(SourceFile(p, d) for p, d in zip(paths, digests, strict=True)))
 
 
 def _format_number(value: float) -> str:
@@ -61,7 +62,51 @@ def coefficient_file_text(coefficients: CoefficientSet) -> str:
     rows = ",\n".join("    [" + ", ".join(_format_number(v) for v in row) + "]" for row in coefficients.values)
     entries = [f"  {json.dumps(key)}: {json.dumps(value)}" for key, value in header.items()]
     entries.append(f'  "coefficients": [\n{rows}\n  ]')
+    if coefficients.lights:
+        lights = ",\n".join("    " + _light_text(light) for light in coefficients.lights)
+        entries.append(f'  "lights": [\n{lights}\n  ]')
     return "{\n" + ",\n".join(entries) + "\n}\n"
+
+
+def _light_text(light: Light) -> str:
+    direction = ", ".join(_format_number(v) for v in light.direction)
+    irradiance = ", ".join(_format_number(v) for v in light.irradiance)
+    radius = _format_number(math.degrees(light.angular_radius))
+    return f'{{"direction": [{direction}], "irradiance": [{irradiance}], "angular_radius_degrees": {radius}}}'
+
+
+def _three_finite(value: object) -> bool:
+    return (
+        isinstance(value, list)
+        and len(value) == 3
+        and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
+    )
+
+
+def _read_lights(entries: object, where: str) -> tuple[Light, ...]:
+    """A file's "lights": unit directions (normalized here) and irradiance at normal incidence."""
+    if entries is None:
+        return ()
+    if not isinstance(entries, list):
+        raise ShgenError(f"{where}: 'lights' must be a list of {{'direction': [x, y, z], 'irradiance': [r, g, b]}}")
+    lights = []
+    for index, entry in enumerate(entries):
+        if not isinstance(entry, dict) or not _three_finite(entry.get("direction")):
+            raise ShgenError(f"{where}: light {index} needs 'direction': three finite numbers [x, y, z]")
+        if not _three_finite(entry.get("irradiance")) or min(entry["irradiance"]) < 0:
+            raise ShgenError(
+                f"{where}: light {index} needs 'irradiance': three finite numbers [r, g, b], none negative"
+            )
+        direction = np.array(entry["direction"], dtype=np.float64)
+        length = float(np.linalg.norm(direction))
+        if not length > 0.0:
+            raise ShgenError(f"{where}: light {index} has a zero direction")
+        radius = entry.get("angular_radius_degrees", 0.0)
+        if isinstance(radius, bool) or not isinstance(radius, int | float) or not 0.0 <= radius < 90.0:
+            raise ShgenError(f"{where}: light {index}: 'angular_radius_degrees' must be a number from 0 up to 90")
+        unit = tuple(float(v) for v in direction / length) if abs(length - 1.0) > 1e-12 else tuple(entry["direction"])
+        lights.append(Light(unit, tuple(float(v) for v in entry["irradiance"]), math.radians(radius)))  # type: ignore[arg-type]
+    return tuple(lights)
 
 
 def read_coefficient_file(path: Path, sha256: str, given_as: str) -> CoefficientSet:
@@ -84,11 +129,12 @@ def read_coefficient_file(path: Path, sha256: str, given_as: str) -> Coefficient
         count = len(rows) if isinstance(rows, list) else "no"
         raise ShgenError(f"{where}: order {order} needs {order * order} coefficients, found {count}")
     for index, row in enumerate(rows):
-        if (
-            not isinstance(row, list)
-            or len(row) != 3
-            or not all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in row)
-        ):
+        if not _three_finite(row):
             raise ShgenError(f"{where}: coefficient {index} must be three finite numbers [r, g, b], got {row!r}")
     values = np.array(rows, dtype=np.float64)
-    return CoefficientSet(order, values, (SourceFile(given_as, sha256),), {"layout": "coefficients"})
+    lights = _read_lights(document.get("lights"), where)
+    details = {"layout": "coefficients"}
+    search = document.get("light_search")
+    if lights and isinstance(search, dict):
+        details["light_search"] = search  # how the lights were chosen, for the banner
+    return CoefficientSet(order, values, (SourceFile(given_as, sha256),), details, lights)

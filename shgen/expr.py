@@ -28,6 +28,11 @@ class Input:
 
 
 @dataclass(frozen=True)
+class Normal:
+    """The normal the body reads, as a vector (what Input takes components of)."""
+
+
+@dataclass(frozen=True)
 class Parameter:
     """The function's argument n, a full-precision vec3."""
 
@@ -103,6 +108,14 @@ class Swizzle:
 
 
 @dataclass(frozen=True)
+class Max:
+    """max(value, floor), componentwise (a scalar floor applies to every component)."""
+
+    value: Node
+    floor: Node
+
+
+@dataclass(frozen=True)
 class Rsqrt:
     """1 / sqrt(value)."""
 
@@ -135,7 +148,9 @@ class Convert:
 
 
 Node = (
-    (Input | Parameter | Const | Uniform | Ref | Add | Sub | Mul | Sum | Dot | Construct | Swizzle | Rsqrt | Greater)
+    (Input | Normal | Parameter | Const | Uniform | Ref | Add | Sub | Mul | Sum | Dot | Construct | Swizzle | Max)
+    | Rsqrt
+    | Greater
     | Select
     | Convert
 )
@@ -172,7 +187,7 @@ class Function:
 
 # The smallest squared length --normalize accepts; shorter normals (and NaN) get the fallback.
 SHORTEST_SQUARED = 1e-30
-LEAF_TYPES = (Input, Parameter, Const, Uniform, Ref)
+LEAF_TYPES = (Input, Normal, Parameter, Const, Uniform, Ref)
 
 
 def children(node: Node) -> Iterator[Node]:
@@ -190,7 +205,7 @@ def children(node: Node) -> Iterator[Node]:
 def width(node: Node) -> int:
     if isinstance(node, Input | Dot | Greater):
         return 1
-    if isinstance(node, Parameter):
+    if isinstance(node, Parameter | Normal):
         return 3
     if isinstance(node, Const):
         return len(node.values)
@@ -328,6 +343,8 @@ def interpret(
     def compute(node: Node, kind: type) -> np.ndarray:
         if isinstance(node, Input):
             return source[0][:, node.component : node.component + 1]
+        if isinstance(node, Normal):
+            return source[0]
         if isinstance(node, Parameter):
             return parameter
         if isinstance(node, Const):
@@ -367,6 +384,8 @@ def interpret(
             return (left + right).astype(kind)
         if isinstance(node, Sub):
             return (left - right).astype(kind)
+        if isinstance(node, Max):
+            return np.maximum(left, right).astype(kind)
         return (left * right).astype(kind)
 
     with np.errstate(over="ignore", invalid="ignore", under="ignore", divide="ignore"):

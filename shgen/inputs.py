@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import argparse
 from dataclasses import dataclass
 from pathlib import Path
 from typing import NamedTuple
@@ -37,15 +38,29 @@ from shgen.layouts import (
     plan_single_image,
     split_single_image,
 )
+from shgen.lights import AUTO_MOST, MOST, Light, LightChoice, choose_lights
 from shgen.optionset import Option, OptionSet, option, positive_integer
 from shgen.sphere import Grid
 
 DEFAULT_ORDER = 3
 
 
+def light_request(text: str) -> int | str:
+    """--lights: a count from 0 to lights.MOST, or auto."""
+    if text == "auto":
+        return text
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of lights or auto, got {text!r}") from None
+    if not 0 <= value <= MOST:
+        raise argparse.ArgumentTypeError(f"the number of lights must be from 0 to {MOST}, got {value}")
+    return value
+
+
 @dataclass(frozen=True)
 class ImageOptions(OptionSet):
-    """How the input images are read."""
+    """How the input images are read, and what of them is modelled as compact lights."""
 
     layout: str = option(Option("--layout", "image layout; auto detects it from the shape", LAYOUTS, "auto"))
     colorspace: str = option(
@@ -69,6 +84,17 @@ class ImageOptions(OptionSet):
             default=MAX_PIXELS,
             parse=positive_integer("the pixel count"),
             metavar="N",
+            quiet_default=True,
+        )
+    )
+    lights: int | str = option(
+        Option(
+            "--lights",
+            "take up to N compact lights (suns, lamps) out of the map as analytic terms; auto: as many of"
+            f" 0..{AUTO_MOST} as lower the measured error",
+            default=0,
+            parse=light_request,
+            metavar="N|auto",
             quiet_default=True,
         )
     )
@@ -206,6 +232,8 @@ def load_coefficients(
         return stored if order is None else stored.truncated(order)
     _check_count(paths, options)
     order = DEFAULT_ORDER if order is None else order
+    if options.lights != 0:
+        return _load_with_lights(paths, order, options, digests)
     hashes = [BackgroundHash(Path(p)) for p in paths] if digests is None else []
     try:
         projected = (
@@ -213,12 +241,38 @@ def load_coefficients(
         )
     except ValueError as error:
         raise ShgenError(str(error)) from None
+    found = digests if digests is not None else [digest.result() for digest in hashes]
+    return _coefficient_set(paths, order, projected, found)
+
+
+def _coefficient_set(
+    paths: list[str], order: int, projected: _Projected, digests: list[str], choice: LightChoice | None = None
+) -> CoefficientSet:
     check_resolution(projected.grid, order, " ".join(paths) if len(paths) == 1 else "the cube faces")
     details: dict[str, object] = {"layout": projected.layout, "encoding": sorted(projected.encodings)}
     if projected.grid.size:
         details["face_size"] = projected.grid.size
     else:
         details["size"] = [projected.grid.width, projected.grid.height]
-    found = digests if digests is not None else [digest.result() for digest in hashes]
-    sources = tuple(SourceFile(p, digest) for p, digest in zip(paths, found, strict=True))
-    return CoefficientSet(order, projected.values, sources, details)
+    lights: tuple[Light, ...] = ()
+    if choice is not None:
+        lights = choice.extraction.lights
+        details["light_search"] = {
+            "requested": choice.requested,
+            "found": len(choice.errors) - 1,
+            "kept": choice.count,
+            "max_irradiance_error_by_count": list(choice.errors),
+        }
+    sources = tuple(SourceFile(p, digest) for p, digest in zip(paths, digests, strict=True))
+    return CoefficientSet(order, projected.values, sources, details, lights)
+
+
+def _load_with_lights(paths: list[str], order: int, options: ImageOptions, digests: list[str] | None) -> CoefficientSet:
+    """The lights taken out of the whole map in memory, and the SH projection of what is left."""
+    environment, images = load_environment(paths, options)
+    choice = choose_lights(environment, order, options.lights)
+    grid = Grid.of(environment)
+    layout = "faces" if len(paths) == 6 else plan_single_image(*images[0].pixels.shape[:2], options.layout).layout
+    projected = _Projected(choice.coefficients, grid, layout, {image.encoding for image in images})
+    found = digests if digests is not None else [file_sha256(Path(p)) for p in paths]
+    return _coefficient_set(paths, order, projected, found, choice)

@@ -36,3 +36,12 @@ def quantity_band_factor(quantity: str, l: int) -> float:
     if quantity == "sky":
         return 1.0
     raise ValueError(f"unknown quantity {quantity!r}; expected one of {', '.join(QUANTITIES)}")
+
+
+def compact_light_factor(quantity: str) -> float:
+    """What a compact light's irradiance at normal incidence is multiplied by for each emitted
+    quantity: the lights light surfaces, but are not part of the sky field's SH sum."""
+    factors = {"irradiance": 1.0, "radiance": 1.0 / math.pi, "sky": 0.0}
+    if quantity not in factors:
+        raise ValueError(f"unknown quantity {quantity!r}; expected one of {', '.join(QUANTITIES)}")
+    return factors[quantity]

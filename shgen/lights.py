@@ -14,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from shgen.layouts import CubeMap, EnvironmentMap, Equirect
-from shgen.projection import evaluate, project
-from shgen.sphere import Grid, texel_blocks
+from shgen.projection import evaluate, project, texel_irradiance
+from shgen.sphere import ACCURACY_NORMALS, Grid, check_normals, texel_blocks
 
 LUMINANCE = np.array([0.2126, 0.7152, 0.0722])  # Rec. 709 / sRGB primaries
 BRIGHT = 8.0  # a candidate texel is this many times its surroundings, at least
@@ -25,6 +25,8 @@ FLUX_SHARE = 0.02  # a light must hold this share of the map's luminous flux, at
 LINK = 1.5  # texels closer than this many grid spacings belong to one region
 RING = (3.0, 9.0)  # the surroundings: this many spacings beyond the region's radius
 MAX_CANDIDATES = 1 << 18  # more bright texels than this is a bright sky, not compact lights
+AUTO_MOST = 4  # --lights auto tries 0 .. this many
+MOST = 8  # the most --lights N takes
 
 
 @dataclass(frozen=True)
@@ -38,8 +40,20 @@ class Light:
 
 @dataclass(frozen=True)
 class Extraction:
+    """The lights found (the brightest first) and the map with their regions filled with their
+    surroundings."""
+
     lights: tuple[Light, ...]
-    residual: EnvironmentMap  # the map with each light's region filled with its surroundings
+    residual: EnvironmentMap
+    source: EnvironmentMap
+    fills: tuple[tuple[np.ndarray, np.ndarray], ...] = ()  # per light: its texels, the level put there
+
+    def keeping(self, count: int) -> Extraction:
+        """The first `count` lights only, the others left in the map."""
+        if count >= len(self.lights):
+            return self
+        fills = self.fills[:count]
+        return Extraction(self.lights[:count], _filled(self.source, fills), self.source, fills)
 
 
 @dataclass
@@ -66,34 +80,48 @@ def grid_spacing(grid: Grid) -> float:
 
 def _regions(directions: np.ndarray, link: float) -> np.ndarray:
     """A region label per direction: connected components of "closer than `link`" (chord
-    length), found by hashing the directions into cells of that size."""
+    length). Directions are hashed into cubic cells of that size, so every close pair lies in
+    one cell or in two neighbouring ones; the components come from propagating the smallest
+    index along those pairs, with pointer jumping."""
     count = len(directions)
-    parent = np.arange(count)
-
-    def root(i: int) -> int:
-        while parent[i] != i:
-            parent[i] = parent[parent[i]]
-            i = int(parent[i])
-        return i
-
     cells = np.floor(directions / link).astype(np.int64)
-    by_cell: dict[tuple[int, int, int], list[int]] = {}
-    for index, cell in enumerate(map(tuple, cells)):
-        by_cell.setdefault(cell, []).append(index)  # type: ignore[arg-type]
-    offsets = [(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1)]
-    for (x, y, z), members in by_cell.items():
-        mine = np.array(members)
-        for dx, dy, dz in offsets:
-            others = by_cell.get((x + dx, y + dy, z + dz))
-            if others is None:
-                continue
-            theirs = np.array(others)
-            close = np.linalg.norm(directions[mine][:, None] - directions[theirs][None], axis=2) < link
-            for i, j in zip(*np.nonzero(close), strict=True):
-                a, b = root(int(mine[i])), root(int(theirs[j]))
-                if a != b:
-                    parent[max(a, b)] = min(a, b)
-    return np.array([root(i) for i in range(count)])
+    cells -= cells.min(axis=0)
+    span = int(cells.max()) + 3  # room for an offset of -1 .. +1 in each axis
+    keys = ((cells[:, 0] + 1) * span + cells[:, 1] + 1) * span + cells[:, 2] + 1
+    order = np.argsort(keys, kind="stable")
+    sorted_keys = keys[order]
+    firsts, seconds = [], []
+    for offset in _HALF_NEIGHBOURHOOD:  # each unordered pair of cells once
+        wanted = keys + (offset[0] * span + offset[1]) * span + offset[2]
+        low = np.searchsorted(sorted_keys, wanted, side="left")
+        high = np.searchsorted(sorted_keys, wanted, side="right")
+        sizes = high - low
+        first = np.repeat(np.arange(count), sizes)
+        starts = np.repeat(low - np.cumsum(sizes) + sizes, sizes)
+        second = order[starts + np.arange(len(first))]
+        if offset == (0, 0, 0):
+            keep = first < second
+            first, second = first[keep], second[keep]
+        close = np.einsum("ij,ij->i", directions[first] - directions[second], directions[first] - directions[second])
+        near = close < link * link
+        firsts.append(first[near])
+        seconds.append(second[near])
+    first, second = np.concatenate(firsts), np.concatenate(seconds)
+    labels = np.arange(count)
+    while True:
+        lowest = np.minimum(labels[first], labels[second])
+        updated = labels.copy()
+        np.minimum.at(updated, first, lowest)
+        np.minimum.at(updated, second, lowest)
+        updated = updated[updated]  # pointer jumping: a label's own label is no larger
+        if np.array_equal(updated, labels):
+            return labels
+        labels = updated
+
+
+_HALF_NEIGHBOURHOOD = [
+    (a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1) if (a, b, c) >= (0, 0, 0)
+]
 
 
 def _weighted_median(values: np.ndarray, weights: np.ndarray) -> float:
@@ -105,7 +133,7 @@ def _weighted_median(values: np.ndarray, weights: np.ndarray) -> float:
 def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
     """Up to `count` compact lights, the brightest first, and the map without them."""
     if count <= 0:
-        return Extraction((), environment)
+        return Extraction((), environment, environment)
     texels = _Texels.of(environment)
     luminance = texels.radiance @ LUMINANCE
     median = _weighted_median(luminance, texels.weights)
@@ -115,7 +143,7 @@ def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
     smooth = evaluate(project(environment, SURROUNDINGS_ORDER), texels.directions) @ LUMINANCE
     candidates = np.flatnonzero(luminance > BRIGHT * np.maximum(smooth, max(median, 0.0)))
     if total <= 0.0 or not 0 < len(candidates) <= MAX_CANDIDATES:
-        return Extraction((), environment)
+        return Extraction((), environment, environment)
     spacing = grid_spacing(Grid.of(environment))
     labels = _regions(texels.directions[candidates], LINK * spacing)
     lights: list[_Found] = []
@@ -125,10 +153,18 @@ def find_lights(environment: EnvironmentMap, count: int) -> Extraction:
         if found is not None and found[0] >= FLUX_SHARE * total and found[1].angular_radius <= MAX_RADIUS:
             lights.append(found)
     lights.sort(key=lambda item: -item[0])
-    radiance = texels.radiance.copy()
-    for _, _, members, level in lights[:count]:
+    fills = tuple((members, level) for _, _, members, level in lights[:count])
+    chosen = tuple(light for _, light, _, _ in lights[:count])
+    return Extraction(chosen, _filled(environment, fills), environment, fills)
+
+
+def _filled(environment: EnvironmentMap, fills: tuple[tuple[np.ndarray, np.ndarray], ...]) -> EnvironmentMap:
+    if not fills:
+        return environment
+    radiance = _Texels.of(environment).radiance
+    for members, level in fills:
         radiance[members] = level
-    return Extraction(tuple(light for _, light, _, _ in lights[:count]), _rebuilt(environment, radiance))
+    return _rebuilt(environment, radiance)
 
 
 _Found = tuple[float, Light, np.ndarray, np.ndarray]
@@ -175,7 +211,46 @@ def _rebuilt(environment: EnvironmentMap, radiance: np.ndarray) -> EnvironmentMa
 
 def light_irradiance(lights: tuple[Light, ...], normals: np.ndarray) -> np.ndarray:
     """sum_k c_k max(0, n . d_k) at (K, 3) normals: (K, 3)."""
+    return clamped_cosines([light.direction for light in lights], [light.irradiance for light in lights], normals)
+
+
+def clamped_cosines(directions: list, colours: list, normals: np.ndarray) -> np.ndarray:
+    """sum_k colours[k] max(0, n . directions[k]) at (K, 3) normals, in float64: (K, 3)."""
     total = np.zeros((len(normals), 3))
-    for light in lights:
-        total += np.maximum(normals @ np.array(light.direction), 0.0)[:, None] * np.array(light.irradiance)
+    for direction, colour in zip(directions, colours, strict=True):
+        total += np.maximum(normals @ np.array(direction), 0.0)[:, None] * np.array(colour)
     return total
+
+
+@dataclass(frozen=True)
+class LightChoice:
+    """The extraction kept, with the order-`order` SH sum of its residual, and how far the SH
+    sum plus the first k lights is from the texels' irradiance for k = 0 .. all found."""
+
+    extraction: Extraction
+    coefficients: np.ndarray  # the residual's radiance coefficients
+    errors: tuple[float, ...]  # max |error| / max |E| over ACCURACY_NORMALS normals
+    requested: int | str  # a count, or "auto"
+
+    @property
+    def count(self) -> int:
+        return len(self.extraction.lights)
+
+
+def choose_lights(environment: EnvironmentMap, order: int, request: int | str) -> LightChoice:
+    """`request` lights, or with "auto" the count of 0 .. AUTO_MOST whose model is closest to
+    the irradiance integrated from the texels (the fewest where several tie), so that taking
+    lights never makes the map's error worse."""
+    found = find_lights(environment, AUTO_MOST if request == "auto" else int(request))
+    normals = check_normals(ACCURACY_NORMALS)
+    truth = texel_irradiance(environment, normals)
+    peak = max(float(np.abs(truth).max()), np.finfo(float).tiny)
+    models = []
+    for count in range(len(found.lights) + 1):
+        kept = found.keeping(count)
+        coefficients = project(kept.residual, order)
+        model = evaluate(coefficients, normals, "irradiance") + light_irradiance(kept.lights, normals)
+        models.append((kept, coefficients, float(np.abs(model - truth).max() / peak)))
+    errors = tuple(error for _, _, error in models)
+    chosen = int(np.argmin(errors)) if request == "auto" else len(found.lights)
+    return LightChoice(models[chosen][0], models[chosen][1], errors, request)

@@ -15,16 +15,14 @@ from shgen.expr import Construct, Function, Input, interpret
 from shgen.forms import FORMS, PRECISIONS, prepare
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
 from shgen.languages import LANGUAGES
-from shgen.layouts import EnvironmentMap
 from shgen.model import EVALUATION_TYPES, make_function
-from shgen.projection import evaluate
-from shgen.sphere import check_normals, texel_blocks
+from shgen.projection import evaluate, texel_irradiance
+from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.table import format_table as table_lines
 from shgen.toolchain import gl
 
 DEFAULT_ORDERS = tuple(range(1, 10))
 COST_RULE = "scalar ALU ops from SPIR-V after spirv-opt -O; vecN = N, dot of vecN = N, mul + add = 1 fma"
-ACCURACY_NORMALS = 1024
 
 
 @dataclass(frozen=True)
@@ -60,15 +58,7 @@ class GroundTruth:
     description: str
 
 
-def brute_force_irradiance(environment: EnvironmentMap, normals: np.ndarray) -> np.ndarray:
-    """E(n) = sum over texels of L * max(0, n.w) * dOmega, straight from the texels."""
-    total = np.zeros((len(normals), 3))
-    for directions, weights, radiance in texel_blocks(environment):
-        weighted = radiance.astype(np.float64) * weights[:, None]
-        for start in range(0, len(directions), 1 << 15):
-            part = slice(start, start + (1 << 15))
-            total += np.maximum(normals @ directions[part].T, 0.0) @ weighted[part]
-    return total
+brute_force_irradiance = texel_irradiance  # the tradeoff's ground truth, by the name its tests use
 
 
 def time_per_normal(function: Function, repeats: int = 20) -> float:
@@ -96,7 +86,7 @@ def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> Grou
             f"the coefficient file's own order-{stored.order} SH sum (no texels to integrate)",
         )
     environment, _ = load_environment(paths, options)
-    irradiance = brute_force_irradiance(environment, normals)
+    irradiance = texel_irradiance(environment, normals)
     values = irradiance / math.pi if quantity == "radiance" else irradiance
     return GroundTruth(normals, values, f"brute-force integration over every texel at {len(normals)} normals")
 

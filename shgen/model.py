@@ -17,6 +17,8 @@ from shgen.basis import order_of
 from shgen.errors import ShgenError
 from shgen.expr import Function, interpret, with_full_precision_parts
 from shgen.forms import Prepared, build_function, prepare
+from shgen.forms.prepare import LightTerm, scaled
+from shgen.lights import Light, clamped_cosines
 from shgen.projection import evaluate
 from shgen.sphere import check_normals
 from shgen.windows import per_coefficient
@@ -79,9 +81,11 @@ def check_variant(order: int, variant: Variant) -> None:
         )
 
 
-def build(coefficients: np.ndarray, variant: Variant) -> Built:
+def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] = ()) -> Built:
+    """The variant's function of the SH coefficients (of what is left after `lights`, if any)
+    plus the lights' analytic terms."""
     check_variant(order_of(len(coefficients)), variant)
-    prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window)
+    prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window, lights)
     if not np.isfinite(prepared.peak) or prepared.peak > FLOAT32_LIMIT:
         raise ShgenError(
             f"the {variant.quantity} reaches {prepared.peak:.3g}, beyond what a float32 shader can hold"
@@ -95,7 +99,7 @@ def build(coefficients: np.ndarray, variant: Variant) -> Built:
         target = target.copy()
         target[list(prepared.dropped)] = 0.0
     normals = check_normals()
-    reference = evaluate(target, normals, variant.quantity)
+    reference = evaluate(target, normals, variant.quantity) + light_values(prepared.lights, normals)
     scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
 
     def error(dtype: type) -> float:
@@ -107,14 +111,14 @@ def build(coefficients: np.ndarray, variant: Variant) -> Built:
 
 
 @lru_cache(maxsize=32)
-def _build_from_bytes(data: bytes, shape: tuple[int, int], variant: Variant) -> Built:
-    return build(np.frombuffer(data, dtype=np.float64).reshape(shape), variant)
+def _build_from_bytes(data: bytes, shape: tuple[int, int], variant: Variant, lights: tuple[Light, ...]) -> Built:
+    return build(np.frombuffer(data, dtype=np.float64).reshape(shape), variant, lights)
 
 
-def build_cached(coefficients: np.ndarray, variant: Variant) -> Built:
+def build_cached(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] = ()) -> Built:
     """build(), remembered: several outputs of one probe share one model."""
     values = np.ascontiguousarray(coefficients, dtype=np.float64)
-    return _build_from_bytes(values.tobytes(), values.shape, variant)
+    return _build_from_bytes(values.tobytes(), values.shape, variant, lights)
 
 
 def make_function(prepared: Prepared, form: str, precision: str, normalize: bool = False) -> Shaped:
@@ -134,9 +138,9 @@ def make_function(prepared: Prepared, form: str, precision: str, normalize: bool
     function = build_function(body, form)
     exponent = ranges.scale_exponent(function, precision, body.values)
     if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
-        function = build_function(replace(body, values=body.values * 2.0**-exponent), form)
+        function = build_function(scaled(body, 2.0**-exponent), form)
         ranges.check_range(function, precision)
-    fallback = band_zero_value(prepared) if normalize else (0.0, 0.0, 0.0)
+    fallback = average_value(prepared) if normalize else (0.0, 0.0, 0.0)
     scale = 2.0**exponent
     whole = with_full_precision_parts(
         function, precision, normalize=normalize, fallback=fallback, scale=scale, offset=offset
@@ -149,6 +153,18 @@ def band_zero_value(prepared: Prepared) -> tuple[float, float, float]:
     value = prepared.values[0] * Y00
     rgb = value * np.array(prepared.colour) if prepared.colour is not None else value
     return tuple(float(v) for v in np.broadcast_to(rgb, (3,)))  # type: ignore[return-value]
+
+
+def average_value(prepared: Prepared) -> tuple[float, float, float]:
+    """The function's average over the sphere: the band-0 value, plus a quarter of each
+    light's colour (the mean of max(0, n . d) over all n)."""
+    total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour) / 4.0 for t in prepared.lights), np.zeros(3))
+    return tuple(float(v) for v in total)  # type: ignore[return-value]
+
+
+def light_values(lights: tuple[LightTerm, ...], normals: np.ndarray) -> np.ndarray:
+    """sum_k colour_k max(0, n . d_k) at (K, 3) normals, in float64."""
+    return clamped_cosines([t.direction for t in lights], [t.colour for t in lights], normals)
 
 
 def negativity_warning(prepared: Prepared, quantity: str) -> str | None:

@@ -115,6 +115,18 @@ class CubeProjection:
         return total
 
 
+def texel_irradiance(environment: EnvironmentMap, normals: np.ndarray) -> np.ndarray:
+    """E(n) = sum over texels of L max(0, n . w) dOmega, straight from the texels: the ground
+    truth every SH sum is measured against. (K, 3)."""
+    total = np.zeros((len(normals), 3))
+    for directions, weights, radiance in sphere.texel_blocks(environment):
+        weighted = radiance.astype(np.float64) * weights[:, None]
+        for start in range(0, len(directions), 1 << 15):
+            part = slice(start, start + (1 << 15))
+            total += np.maximum(normals @ directions[part].T, 0.0) @ weighted[part]
+    return total
+
+
 def orthogonality_defect(grid: sphere.Grid, order: int) -> float:
     """max |sum over texels of Y_i Y_j dOmega - delta_ij|: the grid's aliasing at this order."""
     gram = np.zeros((order * order, order * order))

@@ -179,6 +179,10 @@ def fibonacci_directions(count: int) -> np.ndarray:
     return directions
 
 
+# Where accuracy against the texels is measured (tradeoff, --max-error, --lights auto).
+ACCURACY_NORMALS = 1024
+
+
 @lru_cache(maxsize=4)
 def check_normals(count: int = 4096) -> np.ndarray:
     """The normals every check runs on: the axes, the cube diagonals and a Fibonacci sphere;

@@ -33,7 +33,7 @@ from shgen.model import (
 )
 from shgen.options import DEFAULT_NAMES, ORDER, ArgumentParser, add_command_arguments, fraction
 from shgen.optionset import Option, OptionSet, nested, option
-from shgen.sphere import check_normals
+from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.version import __version__
 from shgen.windows import WINDOWS
 
@@ -200,6 +200,7 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
     warning = negativity_warning(prepared, options.quantity)
     if warning:
         lines.append(f"Warning: {warning}.")
+    lines += light_lines(coefficients, options.quantity)
     if prepared.colour is not None:
         colour = ", ".join(float_literal(c) for c in prepared.colour)
         lines.append(f"The map's chroma is uniform: one scalar polynomial times the colour ({colour}).")
@@ -212,9 +213,43 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
     evaluation = "float16" if options.precision == "medium" else "float32"
     lines.append(
         f"Measured: max |error| {built.max_error:.2e} of the maximum against the float64 SH sum of order"
-        f" {prepared.order}{' as pruned' if prepared.dropped else ''} ({evaluation} evaluation,"
+        f" {prepared.order}{' as pruned' if prepared.dropped else ''}{' plus the lights' if prepared.lights else ''}"
+        f" ({evaluation} evaluation,"
         f" {len(check_normals())} normals)."
     )
+    return lines
+
+
+def light_lines(coefficients: CoefficientSet, quantity: str) -> list[str]:
+    """The banner's account of the compact lights: each one, and what taking them changed."""
+    search = coefficients.details.get("light_search")
+    lines = []
+    if isinstance(search, dict) and not coefficients.lights:
+        lines.append(
+            f"Lights: none taken (--lights {search.get('requested')}): {search.get('found')} found, none lowers"
+            " the measured error."
+        )
+    if not coefficients.lights:
+        return lines
+    where = "added as c max(0, n.d) after the SH sum" + (", divided by pi" if quantity == "radiance" else "")
+    if quantity == "sky":
+        where = "not part of the returned sky field (light surfaces with them separately)"
+    lines.append(
+        f"Lights: {len(coefficients.lights)} compact light(s) taken out of the map before projection, {where}:"
+    )
+    for number, light in enumerate(coefficients.lights, start=1):
+        direction = ", ".join(f"{v:.4f}" for v in light.direction)
+        colour = ", ".join(f"{v:.4g}" for v in light.irradiance)
+        lines.append(
+            f"  {number}: d = ({direction}), irradiance at normal incidence ({colour}),"
+            f" angular radius {math.degrees(light.angular_radius):.2f} deg."
+        )
+    errors = search.get("max_irradiance_error_by_count") if isinstance(search, dict) else None
+    if isinstance(errors, list) and len(errors) > len(coefficients.lights):
+        lines.append(
+            f"Against the texels' irradiance, order {coefficients.order}: max error {errors[0]:.2e} without lights,"
+            f" {errors[len(coefficients.lights)]:.2e} with them (float64, {ACCURACY_NORMALS} normals)."
+        )
     return lines
 
 
@@ -275,7 +310,7 @@ def check_accuracy(coefficients: CoefficientSet, built: Built) -> None:
     variant, order = built.variant, built.prepared.order
     advice = f"no form reaches it at order {order}; a lower --order may"
     if variant.form != "recurrence":
-        other = build(coefficients.values, replace(variant, form="recurrence"))
+        other = build(coefficients.values, replace(variant, form="recurrence"), coefficients.lights)
         if other.float32_error <= HIGH_PRECISION_TOLERANCE:
             advice = f"--form recurrence at order {order} measures {other.float32_error:.2e}"
     raise ShgenError(
@@ -332,14 +367,16 @@ def emit_files(
         options, chosen_by = choose_variant(sources, options)
     if options.order is not None:
         check_variant(options.order, options.variant)
-    if coefficients is None or (options.order is not None and options.order > coefficients.order):
+    # An automatic light count is chosen for the order: another order's set may hold others.
+    rechoose = options.image.lights == "auto" and coefficients is not None and options.order != coefficients.order
+    if coefficients is None or rechoose or (options.order is not None and options.order > coefficients.order):
         # Projected again at the chosen order, as the regenerate command will: the same bytes.
         coefficients = load_coefficients(sources, options.order, options.image)
     elif options.order is not None and options.order < coefficients.order:
         coefficients = coefficients.truncated(options.order)
     request = EmitRequest(tuple(inputs), output, options.resolved(coefficients.order, output), chosen_by)
     resolved = request.options
-    built = build_cached(coefficients.values, resolved.variant)
+    built = build_cached(coefficients.values, resolved.variant, coefficients.lights)
     warning = negativity_warning(built.prepared, resolved.quantity)
     if warning:
         warn(warning)

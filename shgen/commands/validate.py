@@ -17,7 +17,7 @@ from shgen.expr import interpret
 from shgen.images import file_sha256
 from shgen.inputs import load_coefficients
 from shgen.languages import LANGUAGES, Language
-from shgen.model import HIGH_PRECISION_TOLERANCE, build
+from shgen.model import HIGH_PRECISION_TOLERANCE, build, light_values
 from shgen.projection import evaluate
 from shgen.sphere import check_normals
 from shgen.table import format_table as table_lines
@@ -129,8 +129,8 @@ def check_snippet(path: Path) -> Outcome:
     options, language = recipe.options, recipe.language
     coefficients = load_coefficients([str(p) for p in recipe.inputs], options.order, options.image)
     normals = check_normals()
-    built = build(coefficients.values, options.variant)
-    reference = evaluate(built.target, normals, options.quantity)
+    built = build(coefficients.values, options.variant, coefficients.lights)
+    reference = evaluate(built.target, normals, options.quantity) + light_values(built.prepared.lights, normals)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
     if language.evaluates_medium_in_half and options.precision == "medium":

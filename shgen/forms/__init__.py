@@ -7,6 +7,7 @@ from dataclasses import replace
 
 from shgen.expr import Function, live_lets
 from shgen.forms.folded import folded_function
+from shgen.forms.light_terms import with_light_terms
 from shgen.forms.packed import packed_function
 from shgen.forms.prepare import Prepared, prepare
 from shgen.forms.recurrence import recurrence_function
@@ -22,7 +23,7 @@ PRECISIONS = ("high", "medium")
 
 def build_function(prepared: Prepared, form: str) -> Function:
     """The form's function, keeping only the temporaries its result reads."""
-    function = BUILDERS[form](prepared)
+    function = with_light_terms(BUILDERS[form](prepared), prepared.lights, packed=form == "packed")
     return replace(function, lets=live_lets(list(function.lets), function.result))
 
 

@@ -4,12 +4,14 @@ allows, collapsed to one channel times a colour."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from shgen import windows
 from shgen.basis import order_of
+from shgen.kernels import compact_light_factor
+from shgen.lights import Light
 from shgen.projection import band_factors, basis_matrix, evaluate
 from shgen.sphere import check_normals
 from shgen.windows import NEGATIVE, Extreme, WindowChoice, choose_window, per_coefficient
@@ -19,6 +21,15 @@ EXACT_CHROMA = 1e-7
 # Power steps for the colour of a rank-1 fit: a map within tolerance of rank 1 converges in a
 # few, each step multiplying the error by the second singular value over the first, squared.
 POWER_STEPS = 200
+
+
+@dataclass(frozen=True)
+class LightTerm:
+    """One compact light as the function adds it: colour * max(0, n . direction), the colour
+    in the function's quantity (irradiance, or irradiance / pi for radiance)."""
+
+    direction: tuple[float, float, float]
+    colour: tuple[float, float, float]
 
 
 @dataclass(frozen=True)
@@ -36,6 +47,7 @@ class Prepared:
     lowest: Extreme | None = None  # the minimum over the sphere of what is emitted
     peak: float = 0.0
     requested_window: str = "none"  # as asked: `auto` names the choice in `window`
+    lights: tuple[LightTerm, ...] = ()  # added after the SH sum; none for the sky quantity
 
     @property
     def goes_negative(self) -> bool:
@@ -52,7 +64,15 @@ def _largest_basis_values(order: int) -> np.ndarray:
     return np.abs(basis_matrix(order, normals)).max(axis=0)
 
 
-def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0, window: str = "none") -> Prepared:
+def prepare(
+    coefficients: np.ndarray,
+    quantity: str,
+    prune: float = 0.0,
+    window: str = "none",
+    lights: tuple[Light, ...] = (),
+) -> Prepared:
+    """The SH sum of the residual (what is left after the lights) as the form evaluates it, and
+    the lights' terms in the same quantity."""
     order = order_of(len(coefficients))
     scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]
     choice = choose_window(window, scaled)
@@ -86,7 +106,21 @@ def prepare(coefficients: np.ndarray, quantity: str, prune: float = 0.0, window:
         windows.minimum(scaled),
         windowed_peak,
         window,
+        light_terms(lights, quantity),
     )
+
+
+def scaled(prepared: Prepared, factor: float) -> Prepared:
+    """The same function times `factor` (a power of two: exact)."""
+    lights = tuple(LightTerm(t.direction, tuple(factor * c for c in t.colour)) for t in prepared.lights)  # type: ignore[misc]
+    return replace(prepared, values=prepared.values * factor, lights=lights)
+
+
+def light_terms(lights: tuple[Light, ...], quantity: str) -> tuple[LightTerm, ...]:
+    factor = compact_light_factor(quantity)
+    if factor == 0.0:
+        return ()
+    return tuple(LightTerm(light.direction, tuple(factor * c for c in light.irradiance)) for light in lights)  # type: ignore[misc]
 
 
 def _collapse_chroma(

@@ -16,8 +16,10 @@ from shgen.expr import (
     Greater,
     Input,
     Let,
+    Max,
     Mul,
     Node,
+    Normal,
     Parameter,
     Ref,
     Rsqrt,
@@ -150,6 +152,12 @@ class Printer:
 
     def _print_Input(self, node: Input, context: int) -> str:
         return f"{self.expression(self._function.source, _POSTFIX)}.{AXES[node.component]}"
+
+    def _print_Normal(self, node: Normal, context: int) -> str:
+        return self.expression(self._function.source, context)
+
+    def _print_Max(self, node: Max, context: int) -> str:
+        return f"max({self.expression(node.value)}, {self.expression(node.floor)})"
 
     def _print_Parameter(self, node: Parameter, context: int) -> str:
         return "n"
