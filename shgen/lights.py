@@ -119,9 +119,7 @@ def _regions(directions: np.ndarray, link: float) -> np.ndarray:
         labels = updated
 
 
-_HALF_NEIGHBOURHOOD = [
-    (a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1) if (a, b, c) >= (0, 0, 0)
-]
+_HALF_NEIGHBOURHOOD = [(a, b, c) for a in (-1, 0, 1) for b in (-1, 0, 1) for c in (-1, 0, 1) if (a, b, c) >= (0, 0, 0)]
 
 
 def _weighted_median(values: np.ndarray, weights: np.ndarray) -> float:

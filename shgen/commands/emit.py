@@ -223,14 +223,16 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
 def light_lines(coefficients: CoefficientSet, quantity: str) -> list[str]:
     """The banner's account of the compact lights: each one, and what taking them changed."""
     search = coefficients.details.get("light_search")
-    lines = []
-    if isinstance(search, dict) and not coefficients.lights:
-        lines.append(
-            f"Lights: none taken (--lights {search.get('requested')}): {search.get('found')} found, none lowers"
-            " the measured error."
-        )
     if not coefficients.lights:
-        return lines
+        # --lights auto that takes none writes what --lights 0 writes, byte for byte.
+        asked = search.get("requested") if isinstance(search, dict) else 0
+        return [f"Lights: none found (--lights {asked})."] if asked not in (0, "auto") else []
+    lines = []
+    if isinstance(search, dict) and search.get("requested") == "auto":
+        lines.append(
+            f"Lights chosen by --lights auto: of the {search.get('found')} found, the first {len(coefficients.lights)}"
+            " give the least error against the texels."
+        )
     where = "added as c max(0, n.d) after the SH sum" + (", divided by pi" if quantity == "radiance" else "")
     if quantity == "sky":
         where = "not part of the returned sky field (light surfaces with them separately)"
@@ -374,6 +376,8 @@ def emit_files(
         coefficients = load_coefficients(sources, options.order, options.image)
     elif options.order is not None and options.order < coefficients.order:
         coefficients = coefficients.truncated(options.order)
+    if options.image.lights == "auto" and not coefficients.lights:  # then --lights 0, byte for byte
+        options = options.with_values(image=options.image.with_values(lights=0))
     request = EmitRequest(tuple(inputs), output, options.resolved(coefficients.order, output), chosen_by)
     resolved = request.options
     built = build_cached(coefficients.values, resolved.variant, coefficients.lights)
