@@ -4,6 +4,7 @@ ground truth integrated straight from the texels."""
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -13,10 +14,13 @@ from shgen.cost import Cost, measure_cost
 from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
 from shgen.forms import FORMS, PRECISIONS, prepare
+from shgen.forms.prepare import light_terms
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
 from shgen.languages import LANGUAGES
-from shgen.model import EVALUATION_TYPES, make_function
-from shgen.projection import evaluate, texel_irradiance
+from shgen.layouts import EnvironmentMap
+from shgen.lights import AUTO_MOST, find_lights
+from shgen.model import EVALUATION_TYPES, light_values, make_function
+from shgen.projection import evaluate, project, texel_irradiance
 from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.table import format_table as table_lines
 from shgen.toolchain import gl
@@ -36,10 +40,19 @@ class Measured:
     mean_error: float  # mean signed error / mean truth
     gpu_ms_per_million_normals: float | None
     pareto: bool = False
+    lights: int = 0  # compact lights modelled analytically beside the SH sum
+
+    @property
+    def label(self) -> str:
+        """order 3, or order 3 + 1 light."""
+        if not self.lights:
+            return f"order {self.order}"
+        return f"order {self.order} + {self.lights} light{'s' if self.lights > 1 else ''}"
 
     def as_dict(self) -> dict[str, object]:
         return {
             "order": self.order,
+            "lights": self.lights,
             "form": self.form,
             "precision": self.precision,
             **self.cost.as_dict(),
@@ -74,18 +87,28 @@ def time_per_normal(function: Function, repeats: int = 20) -> float:
     return max(timed - empty, 0.0) / len(normals)
 
 
-def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> GroundTruth:
-    normals = check_normals(ACCURACY_NORMALS)
+def _check_quantity(quantity: str) -> None:
     if quantity == "sky":
         raise ShgenError("accuracy against the texels is measured for radiance and irradiance, not sky")
+
+
+def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> GroundTruth:
+    _check_quantity(quantity)
     if is_coefficient_file(paths[0]):
+        normals = check_normals(ACCURACY_NORMALS)
         stored = load_coefficients(paths, None, options)
+        values = evaluate(stored.values, normals, quantity) + light_values(
+            light_terms(stored.lights, quantity), normals
+        )
         return GroundTruth(
-            normals,
-            evaluate(stored.values, normals, quantity),
-            f"the coefficient file's own order-{stored.order} SH sum (no texels to integrate)",
+            normals, values, f"the coefficient file's own order-{stored.order} SH sum (no texels to integrate)"
         )
     environment, _ = load_environment(paths, options)
+    return truth_from_texels(environment, quantity)
+
+
+def truth_from_texels(environment: EnvironmentMap, quantity: str) -> GroundTruth:
+    normals = check_normals(ACCURACY_NORMALS)
     irradiance = texel_irradiance(environment, normals)
     values = irradiance / math.pi if quantity == "radiance" else irradiance
     return GroundTruth(normals, values, f"brute-force integration over every texel at {len(normals)} normals")
@@ -93,11 +116,24 @@ def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> Grou
 
 def load_for_measuring(
     inputs: list[str], image: ImageOptions, quantity: str, highest_order: int
-) -> tuple[CoefficientSet, GroundTruth]:
+) -> tuple[list[CoefficientSet], GroundTruth]:
     """The coefficients to build variants from (a file's own order, or the image projected to
-    `highest_order`) and the ground truth to measure them against."""
-    order = None if is_coefficient_file(inputs[0]) else highest_order
-    return load_coefficients(inputs, order, image), ground_truth(inputs, image, quantity)
+    `highest_order`), one set per number of lights taken out of the map (--lights N: 0 .. N,
+    auto: 0 .. as many as are found, up to lights.AUTO_MOST), and the ground truth to measure
+    them against."""
+    if is_coefficient_file(inputs[0]):
+        return [load_coefficients(inputs, None, image)], ground_truth(inputs, image, quantity)
+    if image.lights == 0:
+        return [load_coefficients(inputs, highest_order, image)], ground_truth(inputs, image, quantity)
+    _check_quantity(quantity)
+    environment, _ = load_environment(inputs, image)
+    truth = truth_from_texels(environment, quantity)
+    found = find_lights(environment, AUTO_MOST if image.lights == "auto" else int(image.lights))
+    sets = []
+    for count in range(len(found.lights) + 1):
+        kept = found.keeping(count)
+        sets.append(CoefficientSet(highest_order, project(kept.residual, highest_order), (), {}, kept.lights))
+    return sets, truth
 
 
 def errors(result: np.ndarray, truth: np.ndarray) -> tuple[float, float, float]:
@@ -113,7 +149,7 @@ def errors(result: np.ndarray, truth: np.ndarray) -> tuple[float, float, float]:
 
 
 def measure(
-    coefficients: CoefficientSet,
+    sets: Sequence[CoefficientSet],
     truth: GroundTruth,
     quantity: str,
     orders: tuple[int, ...] = DEFAULT_ORDERS,
@@ -122,19 +158,25 @@ def measure(
     prune: float = 0.0,
     window: str = "none",
 ) -> list[Measured]:
-    """Every (order, form, precision), sorted by cost, with the Pareto front marked."""
+    """Every (order, form, precision) of every coefficient set (one per light count), sorted by
+    cost, with the Pareto front marked."""
     measured: list[Measured] = []
-    for order in orders:
-        if order > coefficients.order:
-            raise ShgenError(f"order {order} asked for, but the coefficients only go up to order {coefficients.order}")
-        prepared = prepare(coefficients.values[: order * order], quantity, prune, window)
-        for form in forms:
-            for precision in precisions:
-                function = make_function(prepared, form, precision).function
-                cost = measure_cost(function)
-                timing = time_per_normal(function) if gl.has_hardware_gpu() else None
-                result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
-                measured.append(Measured(order, form, precision, cost, *errors(result, truth.values), timing))
+    for coefficients in sets:
+        lights = len(coefficients.lights)
+        for order in orders:
+            if order > coefficients.order:
+                raise ShgenError(
+                    f"order {order} asked for, but the coefficients only go up to order {coefficients.order}"
+                )
+            prepared = prepare(coefficients.values[: order * order], quantity, prune, window, coefficients.lights)
+            for form in forms:
+                for precision in precisions:
+                    function = make_function(prepared, form, precision).function
+                    cost = measure_cost(function)
+                    timing = time_per_normal(function) if gl.has_hardware_gpu() else None
+                    result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
+                    errors_found = errors(result, truth.values)
+                    measured.append(Measured(order, form, precision, cost, *errors_found, timing, lights=lights))
     return mark_pareto(sorted(measured, key=lambda m: (m.cost.scalar_ops, m.max_error)))
 
 
@@ -160,6 +202,7 @@ def cheapest_within(measured: list[Measured], max_error: float) -> Measured | No
 def format_table(measured: list[Measured], truth: GroundTruth) -> str:
     header = (
         "order",
+        "lights",
         "form",
         "precision",
         "ops",
@@ -180,6 +223,7 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
         rows.append(
             (
                 str(m.order),
+                str(m.lights),
                 m.form,
                 m.precision,
                 str(m.cost.scalar_ops),
@@ -196,7 +240,7 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
                 "*" if m.pareto else "",
             )
         )
-    lines = table_lines(rows, [k >= 3 for k in range(len(header))])
+    lines = table_lines(rows, [k >= 4 or k == 1 for k in range(len(header))])
     gpu = "GPU time: n/a on the software renderer " + gl.renderer() if not gl.has_hardware_gpu() else ""
     notes = [
         f"errors against {truth.description}; * marks the Pareto front (cost against max error)",
@@ -224,11 +268,13 @@ def plot(measured: list[Measured], title: str) -> bytes:
             marker=markers[m.form],
             color=colours[m.precision],
             edgecolors="black" if m.pareto else "none",
-            s=40,
+            linewidths=1.0,
+            hatch="////" if m.lights else None,
+            s=60 if m.lights else 40,
             zorder=3,
         )
         axes.annotate(
-            str(m.order),
+            str(m.order) + (f"+{m.lights}L" if m.lights else ""),
             (m.cost.scalar_ops, m.max_error),
             fontsize=7,
             xytext=(3, 3),
@@ -248,6 +294,8 @@ def plot(measured: list[Measured], title: str) -> bytes:
         axes.scatter([], [], marker=marker, color="grey", label=form)
     for precision, colour in colours.items():
         axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")
+    if any(m.lights for m in measured):
+        axes.scatter([], [], marker="o", color="white", edgecolors="grey", hatch="////", s=60, label="+ lights (3+1L)")
     axes.set_xscale("symlog", linthresh=1.0)  # order 1 is a constant: zero operations
     axes.set_yscale("log")
     axes.set_xlabel("scalar ALU operations (SPIR-V, spirv-opt -O)")

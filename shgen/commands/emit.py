@@ -18,7 +18,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 from shgen.forms import FORMS, PRECISIONS
-from shgen.inputs import ImageOptions, load_coefficients
+from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.kernels import QUANTITIES
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
 from shgen.literals import float_literal
@@ -279,28 +279,26 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     """--max-error: measure every variant on the map, keep the cheapest that is good enough.
     Returns the options with that order, form and precision, and the banner's account of it."""
     assert options.max_error is not None
-    coefficients, truth = measure.load_for_measuring(
-        inputs, options.image, options.quantity, max(measure.DEFAULT_ORDERS)
-    )
-    orders = tuple(order for order in measure.DEFAULT_ORDERS if order <= coefficients.order)
-    measured = measure.measure(
-        coefficients, truth, options.quantity, orders, prune=options.prune, window=options.window
-    )
+    sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(measure.DEFAULT_ORDERS))
+    orders = tuple(order for order in measure.DEFAULT_ORDERS if order <= sets[0].order)
+    measured = measure.measure(sets, truth, options.quantity, orders, prune=options.prune, window=options.window)
     best = measure.cheapest_within(measured, options.max_error)
     if best is None:
         closest = min(measured, key=lambda m: m.max_error)
         raise ShgenError(
             f"no variant reaches --max-error {options.max_error:g}: the best measured is"
-            f" {closest.max_error:.3g} (order {closest.order}, {closest.form}, {closest.precision} precision)"
+            f" {closest.max_error:.3g} ({closest.label}, {closest.form}, {closest.precision} precision)"
         )
     qualifying = sum(m.max_error <= options.max_error for m in measured)
     account = (
-        f"--max-error {options.max_error:g}: order {best.order}, {best.form}, {best.precision} precision,"
+        f"--max-error {options.max_error:g}: {best.label}, {best.form}, {best.precision} precision,"
         f" {best.cost.scalar_ops} scalar ops, measured max error {best.max_error:.3g} against"
         f" {truth.description}; the cheapest of {qualifying} of {len(measured)} variants within it"
     )
     diagnostics.note(f"chose {account}")
     chosen = options.with_values(order=best.order, form=best.form, precision=best.precision, max_error=None)
+    if not is_coefficient_file(inputs[0]):  # the light count measured, which a rerun takes the same way
+        chosen = chosen.with_values(image=chosen.image.with_values(lights=best.lights))
     return chosen, account
 
 

@@ -82,9 +82,9 @@ class TradeoffResult:
 
 def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffResult:
     orders = options.orders or measure.DEFAULT_ORDERS
-    coefficients, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(orders))
+    sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(orders))
     measured = measure.measure(
-        coefficients,
+        sets,
         truth,
         options.quantity,
         orders,
