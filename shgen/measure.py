@@ -13,7 +13,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import Cost, measure_cost
 from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
-from shgen.forms import FORMS, PRECISIONS, prepare
+from shgen.forms import FORM_ORDERS, FORMS, PRECISIONS, form_coefficients, prepare
 from shgen.forms.prepare import light_terms
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
 from shgen.languages import LANGUAGES
@@ -168,8 +168,14 @@ def measure(
                 raise ShgenError(
                     f"order {order} asked for, but the coefficients only go up to order {coefficients.order}"
                 )
-            prepared = prepare(coefficients.values[: order * order], quantity, prune, window, coefficients.lights)
+            values = coefficients.values[: order * order]
+            plain = prepare(values, quantity, prune, window, coefficients.lights)
             for form in forms:
+                if FORM_ORDERS.get(form, order) != order or (form in FORM_ORDERS and prune > 0.0):
+                    continue  # ZH3 is one order (and keeps one term for band 2: nothing to prune)
+                prepared = plain
+                if form in FORM_ORDERS:
+                    prepared = prepare(form_coefficients(values, form), quantity, prune, window, coefficients.lights)
                 for precision in precisions:
                     function = make_function(prepared, form, precision).function
                     cost = measure_cost(function)

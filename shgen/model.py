@@ -16,7 +16,7 @@ from shgen import ranges
 from shgen.basis import order_of
 from shgen.errors import ShgenError
 from shgen.expr import Function, interpret, with_full_precision_parts
-from shgen.forms import Prepared, build_function, prepare
+from shgen.forms import FORM_ORDERS, Prepared, build_function, form_coefficients, prepare
 from shgen.forms.prepare import LightTerm, scaled
 from shgen.lights import Light, clamped_cosines
 from shgen.projection import evaluate
@@ -74,6 +74,11 @@ FLOAT32_LIMIT = float(np.finfo(np.float32).max) / 4.0
 
 def check_variant(order: int, variant: Variant) -> None:
     """Refuse at once what cannot pass (before any projection)."""
+    wanted = FORM_ORDERS.get(variant.form)
+    if wanted is not None and order != wanted:
+        raise ShgenError(f"the {variant.form} form is built from SH order {wanted}: use --order {wanted}")
+    if wanted is not None and variant.prune > 0.0:
+        raise ShgenError(f"--prune is not for the {variant.form} form: it keeps one zonal term for band 2 already")
     if variant.form != "recurrence" and order > EXPANDED_ORDER_LIMIT:
         raise ShgenError(
             f"the {variant.form} form expands the SH sum into monomials, which cancel beyond float32 above"
@@ -85,6 +90,7 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
     """The variant's function of the SH coefficients (of what is left after `lights`, if any)
     plus the lights' analytic terms."""
     check_variant(order_of(len(coefficients)), variant)
+    coefficients = form_coefficients(coefficients, variant.form)
     prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window, lights)
     if not np.isfinite(prepared.peak) or prepared.peak > FLOAT32_LIMIT:
         raise ShgenError(

@@ -69,7 +69,12 @@ class EmitOptions(OptionSet):
     lang: str | None = option(Option("--lang", "target language", choices=LANGUAGE_NAMES, required=True))
     order: int | None = option(ORDER)
     form: str = option(
-        Option("--form", "folded literals, packed run-time vec4 constants, or recurrences", FORMS, "folded")
+        Option(
+            "--form",
+            "folded literals, packed run-time vec4 constants, recurrences, or ZH3 (order 3; its estimate from order 2)",
+            FORMS,
+            "folded",
+        )
     )
     precision: str = option(
         Option("--precision", "medium: mediump / min16float / half inside the function", PRECISIONS, "high")
@@ -131,6 +136,10 @@ _FORMS = {
     "folded": "folded (Horner's rule, every constant multiplied in)",
     "packed": "packed (run-time vec4 constants, dot products)",
     "recurrence": "recurrence (Legendre recurrence in z, complex powers of x + iy)",
+    "zh3": "zh3 (bands 0-1 and one zonal band-2 term per channel about the luminance's band-1 axis;"
+    " Roughton et al. 2024)",
+    "zh3-hallucinated": "zh3-hallucinated (bands 0-1, and a zonal band-2 term estimated from them alone;"
+    " Roughton et al. 2024)",
 }
 
 
