@@ -13,7 +13,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import Cost, measure_cost
 from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
-from shgen.forms import FORM_ORDERS, FORMS, PRECISIONS, form_coefficients, prepare
+from shgen.forms import ALL_FORMS, FORM_ORDERS, PRECISIONS, form_coefficients, prepare
 from shgen.forms.prepare import light_terms
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
 from shgen.languages import LANGUAGES
@@ -153,7 +153,7 @@ def measure(
     truth: GroundTruth,
     quantity: str,
     orders: tuple[int, ...] = DEFAULT_ORDERS,
-    forms: tuple[str, ...] = FORMS,
+    forms: tuple[str, ...] = ALL_FORMS,
     precisions: tuple[str, ...] = PRECISIONS,
     prune: float = 0.0,
     window: str = "none",
@@ -265,7 +265,7 @@ def plot(measured: list[Measured], title: str) -> bytes:
     import matplotlib.pyplot as plt
 
     figure, axes = plt.subplots(figsize=(7, 4.5), dpi=110)
-    markers = {"folded": "o", "packed": "s", "recurrence": "^"}
+    markers = {"folded": "o", "packed": "s", "recurrence": "^", "zh3": "D", "zh3-hallucinated": "d"}
     colours = {"high": "tab:blue", "medium": "tab:orange"}
     for m in measured:
         axes.scatter(

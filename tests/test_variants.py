@@ -220,7 +220,7 @@ def test_tradeoff_table_json_and_plot(tmp_path) -> None:
     assert result.code == 0, result.stderr
     assert "n/a" in result.stdout and "Pareto" in result.stdout
     variants = json.loads(report.read_text())["variants"]
-    assert len(variants) == 3 * 3 * 2
+    assert len(variants) == 3 * 3 * 2 + 2 * 2  # and ZH3 at order 3, its estimate at order 2, both precisions
     for key in ("order", "form", "precision", "scalar_ops", "max_error", "rms_error"):
         assert all(key in v for v in variants)
     assert [v["scalar_ops"] for v in variants] == sorted(v["scalar_ops"] for v in variants)

@@ -17,7 +17,7 @@ from shgen.basis import band_of
 from shgen.coefficients import CoefficientSet
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.forms import FORMS, PRECISIONS
+from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.kernels import QUANTITIES
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
@@ -72,7 +72,7 @@ class EmitOptions(OptionSet):
         Option(
             "--form",
             "folded literals, packed run-time vec4 constants, recurrences, or ZH3 (order 3; its estimate from order 2)",
-            FORMS,
+            ALL_FORMS,
             "folded",
         )
     )

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from shgen import measure
 from shgen.commands.emit import PRUNE, QUANTITY, WINDOW
-from shgen.forms import FORMS, PRECISIONS
+from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
 from shgen.optionset import Option, OptionSet, nested, option
 
@@ -47,7 +47,7 @@ class TradeoffOptions(OptionSet):
         Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
     )
     forms: tuple[str, ...] | None = option(
-        Option("--forms", "forms to measure (default all)", parse=_choice_list(FORMS), metavar="LIST")
+        Option("--forms", "forms to measure (default all)", parse=_choice_list(ALL_FORMS), metavar="LIST")
     )
     precisions: tuple[str, ...] | None = option(
         Option("--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST")
@@ -88,7 +88,7 @@ def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffRes
         truth,
         options.quantity,
         orders,
-        options.forms or FORMS,
+        options.forms or ALL_FORMS,
         options.precisions or PRECISIONS,
         options.prune,
         options.window,

@@ -23,7 +23,8 @@ BUILDERS: dict[str, Callable[[Prepared], Function]] = {
     "zh3": zh3_function,  # of shgen.zh3.zonal_projection's coefficients
     "zh3-hallucinated": zh3_function,  # of shgen.zh3.hallucinated's
 }
-FORMS = tuple(BUILDERS)
+ALL_FORMS = tuple(BUILDERS)
+FORMS = ("folded", "packed", "recurrence")  # the forms of a whole SH sum, at any order
 # The order a form takes, where it takes only one: ZH3 reads bands 0-2, its estimate 0-1.
 FORM_ORDERS = {"zh3": 3, "zh3-hallucinated": 2}
 COEFFICIENTS_FOR: dict[str, Callable[[np.ndarray], np.ndarray]] = {
@@ -47,4 +48,13 @@ def build_function(prepared: Prepared, form: str) -> Function:
     return replace(function, lets=live_lets(list(function.lets), function.result))
 
 
-__all__ = ["FORMS", "FORM_ORDERS", "PRECISIONS", "Prepared", "build_function", "form_coefficients", "prepare"]
+__all__ = [
+    "ALL_FORMS",
+    "FORMS",
+    "FORM_ORDERS",
+    "PRECISIONS",
+    "Prepared",
+    "build_function",
+    "form_coefficients",
+    "prepare",
+]
