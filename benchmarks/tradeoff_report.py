@@ -2,8 +2,10 @@
 
     .venv/bin/python benchmarks/tradeoff_report.py
 
-Each map runs `shgen tradeoff` (orders 1-9, every form and precision, radiance) with --json and
---plot; this script turns the JSON into the page's tables.
+Each map runs `shgen tradeoff --lights auto` (orders 1-9, every form and precision, radiance,
+with 0 .. as many compact lights as the map has, up to 4) with --json and --plot; this script
+turns the JSON into the page's tables: every variant without lights, and the ones with lights
+that are on the Pareto front.
 """
 
 from __future__ import annotations
@@ -26,6 +28,8 @@ def run_tradeoff(name: str) -> dict:
         "shgen",
         "tradeoff",
         f"samples/{name}.exr",
+        "--lights",
+        "auto",
         "--json",
         str(report),
         "--plot",
@@ -39,16 +43,39 @@ def run_tradeoff(name: str) -> dict:
 
 def table(document: dict) -> list[str]:
     lines = [
-        "| order | form | precision | scalar ops | add | mul | fma | dot | bytes | max error | rms error | front |",
-        "|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|",
+        "| order | lights | form | precision | scalar ops | add | mul | fma | dot | bytes | max error | rms error"
+        " | front |",
+        "|---:|---:|---|---|---:|---:|---:|---:|---:|---:|---:|---:|:---:|",
     ]
     for v in document["variants"]:
+        if v["lights"] and not v["pareto"]:
+            continue
         lines.append(
-            f"| {v['order']} | {v['form']} | {v['precision']} | {v['scalar_ops']} | {v['adds']} | {v['muls']}"
-            f" | {v['fmas']} | {v['dots']} | {v['constant_bytes']} | {v['max_error']:.2e} | {v['rms_error']:.2e}"
-            f" | {'*' if v['pareto'] else ''} |"
+            f"| {v['order']} | {v['lights']} | {v['form']} | {v['precision']} | {v['scalar_ops']} | {v['adds']}"
+            f" | {v['muls']} | {v['fmas']} | {v['dots']} | {v['constant_bytes']} | {v['max_error']:.2e}"
+            f" | {v['rms_error']:.2e} | {'*' if v['pareto'] else ''} |"
         )
     return lines
+
+
+def light_summary(document: dict) -> list[str]:
+    """Per order, the best max error with no lights and with each number of lights."""
+    counts = sorted({v["lights"] for v in document["variants"]})
+    if counts == [0]:
+        return ["No compact light found: the plain variants are all there is (`--lights auto` takes none)."]
+    header = "| order | " + " | ".join(f"{k} light{'s' if k != 1 else ''}" for k in counts) + " |"
+    lines = [header, "|---:|" + "---:|" * len(counts)]
+    for order in sorted({v["order"] for v in document["variants"]}):
+        best = []
+        for count in counts:
+            errors = [
+                v["max_error"]
+                for v in document["variants"]
+                if v["order"] == order and v["lights"] == count and v["form"] == "folded"
+            ]
+            best.append(f"{min(errors):.2e}" if errors else "")
+        lines.append(f"| {order} | " + " | ".join(best) + " |")
+    return ["Best max error of the folded form per order and number of lights:", "", *lines]
 
 
 def main() -> None:
@@ -66,10 +93,15 @@ def main() -> None:
         "",
         "Order-3 targets: RGB folded at most 33 operations (24 here, a Horner arrangement on the unit",
         "sphere), the seven-vec4 engine layout 37, a grey map at most 12 (8, or 11 with a colour).",
+        "",
+        "Lights: a compact light costs 7 operations (a dot product, a max and three multiply-adds); the",
+        "tables list every variant without lights and those with lights that are on the front. ZH3",
+        "(`zh3` at order 3, `zh3-hallucinated` at order 2) costs 16 operations in RGB.",
     ]
     for name in SAMPLES:
         document = run_tradeoff(name)
-        page += ["", f"## {name}", "", f"![{name}](tradeoff-{name}.png)", "", *table(document)]
+        page += ["", f"## {name}", "", f"![{name}](tradeoff-{name}.png)", "", *light_summary(document)]
+        page += ["", *table(document)]
     (DOCS / "tradeoff.md").write_text("\n".join(page) + "\n")
 
 

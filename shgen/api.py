@@ -25,6 +25,7 @@ from shgen.atomic import Output, check_outputs, write_files
 from shgen.coefficients import CoefficientSet, SourceFile, coefficient_file_text
 from shgen.errors import ShgenError
 from shgen.inputs import load_coefficients
+from shgen.lights import Light
 from shgen.options import DEFAULT_NAMES, BakeOptions
 from shgen.optionset import OptionSet
 
@@ -36,7 +37,8 @@ if TYPE_CHECKING:
 # Each command's modules are imported when it is first used: a bake never loads the printers,
 # the toolchain or matplotlib.
 
-__all__ = ["BakeOptions", "Coefficients", "EmitOptions", "Outcome", "ShgenError", "TradeoffOptions", "TradeoffResult"]
+__all__ = ["BakeOptions", "Coefficients", "EmitOptions", "Light", "Outcome", "ShgenError"]
+__all__ += ["TradeoffOptions", "TradeoffResult"]
 __all__ += ["bake", "build", "check", "emit", "tradeoff"]
 __all__ += ["validate", "validate_all"]
 
@@ -47,11 +49,13 @@ PathLike = str | os.PathLike[str]
 @dataclass(frozen=True)
 class Coefficients:
     """Radiance coefficients L_lm of docs/conventions.md: `coefficients` is float64, shape
-    (order * order, 3), rows in the order l(l+1)+m; `sources` are the files they came from."""
+    (order * order, 3), rows in the order l(l+1)+m; `sources` are the files they came from;
+    `lights` the compact lights taken out of the map before it was projected (`lights=`)."""
 
     order: int
     coefficients: np.ndarray
     sources: tuple[SourceFile, ...] = ()
+    lights: tuple[Light, ...] = ()
 
     @classmethod
     def from_array(cls, values: object) -> Coefficients:
@@ -64,7 +68,7 @@ class Coefficients:
         return cls(order, array)
 
     def as_set(self) -> CoefficientSet:
-        return CoefficientSet(self.order, self.coefficients, self.sources)
+        return CoefficientSet(self.order, self.coefficients, self.sources, lights=self.lights)
 
 
 def _inputs(inputs: PathLike | Sequence[PathLike]) -> list[str]:
@@ -96,7 +100,7 @@ def bake(
     loaded = load_coefficients(paths, chosen.order, chosen.image)
     if output is not None:
         write_files([(Path(output), coefficient_file_text(loaded))])
-    return Coefficients(loaded.order, np.array(loaded.values), loaded.sources)
+    return Coefficients(loaded.order, np.array(loaded.values), loaded.sources, loaded.lights)
 
 
 def emit(

@@ -20,3 +20,13 @@ def float_literal(value: float) -> str:
             mantissa += ".0"
         return f"{mantissa}e{int(exponent)}"
     return text if "." in text else text + ".0"
+
+
+def float32_number(value: float) -> float:
+    """A value as a float32 reads it, for JSON: the double of the shortest decimal that reads
+    back as the same float32, so the file carries what the shader gets (and not the last bits
+    of a float64 sum, which differ between CPUs' BLAS kernels)."""
+    single = np.float32(value)
+    if not np.isfinite(single):
+        raise ValueError(f"{value!r} does not fit a 32-bit float")
+    return float(np.format_float_scientific(single, unique=True)) if single != 0.0 else 0.0

@@ -209,3 +209,14 @@ def test_a_hand_written_light_is_normalized_and_lights_the_snippet(tmp_path: Pat
     normals = np.array([[0.0, 1.0, 0.0], [0.6, 0.8, 0.0], [0.0, -1.0, 0.0]])
     output = LANGUAGES["glsl"].run(snippet.read_text(), "shIrradiance", normals, None)
     assert np.allclose(output, [[1, 2, 3], [0.8, 1.6, 2.4], [0, 0, 0]], atol=1e-6)
+
+
+def test_the_python_api_carries_the_lights(sun_maps) -> None:
+    from shgen import api
+
+    files, _, _ = sun_maps["equirect"]
+    baked = api.bake(files[0], lights=1)
+    (light,) = baked.lights
+    assert _angle(light.direction, PLACES["generic"]) < 0.25
+    snippet = api.emit(baked, lang="glsl", quantity="irradiance")
+    assert "max(dot(n, vec3(" in snippet and "Lights: 1 compact light(s)" in snippet

@@ -21,7 +21,7 @@ from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.kernels import QUANTITIES
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
-from shgen.literals import float_literal
+from shgen.literals import float32_number, float_literal
 from shgen.model import (
     HIGH_PRECISION_TOLERANCE,
     Built,
@@ -269,15 +269,16 @@ def snippet_text(request: EmitRequest, coefficients: CoefficientSet, built: Buil
 
 
 def constants_text(request: EmitRequest, built: Built) -> str:
-    """The packed form's run-time values, for the engine to upload (std140: one vec4 each)."""
+    """The packed form's run-time values, for the engine to upload (std140: one vec4 each), as
+    the float32 values the shader gets."""
     function = built.function
     document = {
         "shgen": __version__,
         "function": request.name,
         "uniform": request.language.printer(request.name).uniform_name(),
-        "colour": list(built.prepared.colour) if built.prepared.colour else None,
+        "colour": [float32_number(c) for c in built.prepared.colour] if built.prepared.colour else None,
         "vectors": [
-            {"multiplies": label, "value": list(row)}
+            {"multiplies": label, "value": [float32_number(v) for v in row]}
             for label, row in zip(function.uniform_labels, function.uniforms, strict=True)
         ],
     }

@@ -45,6 +45,15 @@ def _constants(tmp_path: Path, source: str, **options: object) -> dict:
     return json.loads(output.with_name(output.name + ".json").read_text())
 
 
+# The file holds the float32 values the shader gets: each is the float64 value rounded to the
+# nearest float32, within half a unit in the last place (2^-24 relative).
+FLOAT32_HALF_ULP = 2.0**-24
+
+
+def _as_float32(values: list[float]) -> object:
+    return pytest.approx([float(np.float32(v)) for v in values], rel=FLOAT32_HALF_ULP, abs=1e-38)
+
+
 @pytest.mark.parametrize("quantity", ["sky", "irradiance"])
 def test_order_three_is_the_engine_layout_with_the_published_constants(tmp_path, quantity: str) -> None:
     coefficients = np.array(json.loads((DATA / "handmade.json").read_text())["coefficients"])[:9]
@@ -60,8 +69,8 @@ def test_order_three_is_the_engine_layout_with_the_published_constants(tmp_path,
     for channel in range(3):
         for group, names in ((0, "x y z 1"), (1, "xy yz z2 xz")):
             wanted = [expected[name][channel] for name in names.split()]
-            assert vectors[3 * group + channel]["value"] == pytest.approx(wanted, rel=1e-12, abs=1e-15)
-    assert vectors[6]["value"] == pytest.approx([*expected["x2-y2"], 0.0], rel=1e-12)
+            assert vectors[3 * group + channel]["value"] == _as_float32(wanted)
+    assert vectors[6]["value"] == _as_float32([*expected["x2-y2"], 0.0])
     assert vectors[6]["value"][3] == 0.0
 
 
@@ -75,7 +84,7 @@ def test_a_grey_map_packs_one_channel_and_its_colour(tmp_path) -> None:
     for vector, names in zip(vectors, ("x y z 1", "xy yz z2 xz", "x2-y2"), strict=True):
         wanted = np.array([expected[name] for name in names.split()])  # (lanes, rgb)
         grey = np.array(vector["value"][: len(wanted)])
-        assert np.allclose(np.outer(grey, colour), wanted, rtol=1e-12, atol=1e-15)
+        assert np.allclose(np.outer(grey, colour), wanted, rtol=3 * FLOAT32_HALF_ULP, atol=1e-15)
     assert vectors[2]["value"][1:] == [0.0, 0.0, 0.0]
 
 
