@@ -279,6 +279,8 @@ def plot(measured: list[Measured], title: str) -> bytes:
             s=60 if m.lights else 40,
             zorder=3,
         )
+        if len(measured) > 60 and not m.pareto:
+            continue  # a crowded plot names the front only
         axes.annotate(
             str(m.order) + (f"+{m.lights}L" if m.lights else ""),
             (m.cost.scalar_ops, m.max_error),

@@ -74,6 +74,7 @@ def test_every_language_form_and_precision_is_within_half_a_percent(
     normals = reference.check_normals(512)
     truth = reference.brute_force_irradiance(pixels, normals)
     language = LANGUAGES[lang]
+    snippets = []
     for form, precision in VARIANTS:
         snippet = tmp_path / f"sun-{form}-{precision}{language.extensions[0]}"
         options = ["--lang", lang, "--form", form, "--precision", precision, "--quantity", "irradiance"]
@@ -89,6 +90,11 @@ def test_every_language_form_and_precision_is_within_half_a_percent(
         output = language.run(text, "sunlit", normals, constants)
         deviation = float(np.abs(output - truth).max() / np.abs(truth).max())
         assert deviation <= TOLERANCE[precision], (form, precision, deviation)
+        snippets.append(snippet)
+    if layout == "equirect":  # validate checks the light terms too, against its own reference
+        checked = run_cli("validate", "--format", "json", *snippets)
+        assert checked.code == 0, checked.stdout
+        assert all(entry["ok"] for entry in json.loads(checked.stdout)["snippets"])
 
 
 def test_the_light_divides_by_pi_for_radiance_and_leaves_the_sky_field(sun_maps, tmp_path: Path) -> None:
