@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from dataclasses import dataclass
+import math
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import NamedTuple
 
@@ -13,6 +14,7 @@ from shgen import projection
 from shgen.coefficients import CoefficientSet, SourceFile, read_coefficient_file
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
+from shgen.frames import Rotation, project_turned, rotated_coefficients, turned_lights
 from shgen.images import (
     COLORSPACES,
     MAX_PIXELS,
@@ -58,6 +60,17 @@ def light_request(text: str) -> int | str:
     return value
 
 
+def rotation(text: str) -> Rotation:
+    """--rotate YAW,PITCH,ROLL in degrees."""
+    try:
+        values = [float(part) for part in text.split(",")]
+    except ValueError:
+        values = []
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"expected YAW,PITCH,ROLL in degrees (three numbers), got {text!r}")
+    return Rotation(*values)
+
+
 @dataclass(frozen=True)
 class ImageOptions(OptionSet):
     """How the input images are read, and what of them is modelled as compact lights."""
@@ -96,6 +109,16 @@ class ImageOptions(OptionSet):
             parse=light_request,
             metavar="N|auto",
             quiet_default=True,
+        )
+    )
+
+    rotate: Rotation | None = option(
+        Option(
+            "--rotate",
+            "turn the environment by YAW,PITCH,ROLL degrees (right-hand rule about +Y, +X, +Z; roll first),"
+            " exactly: images by turning texel directions, coefficient files by SH rotation",
+            parse=rotation,
+            metavar="Y,P,R",
         )
     )
 
@@ -225,15 +248,17 @@ def load_coefficients(
         path = Path(paths[0])
         if not path.is_file():
             raise ShgenError(f"{paths[0]}: {'not a file' if path.exists() else 'no such file'}")
-        changed = [o.flag for o in ImageOptions.declared() if getattr(options, o.dest) != o.default]
+        reading = [o for o in ImageOptions.declared() if o.dest != "rotate"]  # a rotation turns a file too
+        changed = [o.flag for o in reading if getattr(options, o.dest) != o.default]
         if changed:
             warn(f"{' '.join(changed)} has no effect on a coefficient file (no image is read)")
         stored = read_coefficient_file(path, file_sha256(path), paths[0])
-        return stored if order is None else stored.truncated(order)
+        stored = stored if order is None else stored.truncated(order)
+        return stored if options.rotate is None else turned(stored, options.rotate)
     _check_count(paths, options)
     order = DEFAULT_ORDER if order is None else order
-    if options.lights != 0:
-        return _load_with_lights(paths, order, options, digests)
+    if options.lights != 0 or options.rotate is not None:
+        return _load_in_memory(paths, order, options, digests)
     hashes = [BackgroundHash(Path(p)) for p in paths] if digests is None else []
     try:
         projected = (
@@ -267,12 +292,29 @@ def _coefficient_set(
     return CoefficientSet(order, projected.values, sources, details, lights)
 
 
-def _load_with_lights(paths: list[str], order: int, options: ImageOptions, digests: list[str] | None) -> CoefficientSet:
-    """The lights taken out of the whole map in memory, and the SH projection of what is left."""
+def _load_in_memory(paths: list[str], order: int, options: ImageOptions, digests: list[str] | None) -> CoefficientSet:
+    """The whole map in memory: its lights taken out, and what is left projected (turned by
+    --rotate texel by texel, where asked)."""
     environment, images = load_environment(paths, options)
-    choice = choose_lights(environment, order, options.lights)
+    choice = None
+    if options.lights != 0:
+        choice = choose_lights(environment, order, options.lights)
+        values, residual = choice.coefficients, choice.extraction.residual
+    else:
+        values, residual = np.zeros(0), environment
+    if options.rotate is not None:
+        values = project_turned(residual, order, options.rotate)
     grid = Grid.of(environment)
     layout = "faces" if len(paths) == 6 else plan_single_image(*images[0].pixels.shape[:2], options.layout).layout
-    projected = _Projected(choice.coefficients, grid, layout, {image.encoding for image in images})
+    projected = _Projected(values, grid, layout, {image.encoding for image in images})
     found = digests if digests is not None else [file_sha256(Path(p)) for p in paths]
-    return _coefficient_set(paths, order, projected, found, choice)
+    coefficients = _coefficient_set(paths, order, projected, found, choice)
+    if options.rotate is not None:  # the lights turn with the map (their coefficients already have)
+        coefficients = replace(coefficients, lights=turned_lights(coefficients.lights, options.rotate))
+    return coefficients
+
+
+def turned(coefficients: CoefficientSet, rotation: Rotation) -> CoefficientSet:
+    """A coefficient set of the environment turned by the rotation: exact SH rotation."""
+    values = rotated_coefficients(coefficients.values, rotation)
+    return replace(coefficients, values=values, lights=turned_lights(coefficients.lights, rotation))

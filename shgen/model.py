@@ -18,6 +18,7 @@ from shgen.errors import ShgenError
 from shgen.expr import Function, interpret, with_full_precision_parts
 from shgen.forms import FORM_ORDERS, Prepared, build_function, form_coefficients, prepare
 from shgen.forms.prepare import LightTerm, scaled
+from shgen.frames import in_frame, lights_in_frame
 from shgen.lights import Light, clamped_cosines
 from shgen.projection import evaluate
 from shgen.sphere import check_normals
@@ -40,6 +41,7 @@ class Variant:
     prune: float = 0.0
     window: str = "none"
     normalize: bool = False
+    frame: str = "gl"  # the world the function's normals are in (shgen.frames)
 
 
 @dataclass(frozen=True)
@@ -90,7 +92,8 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
     """The variant's function of the SH coefficients (of what is left after `lights`, if any)
     plus the lights' analytic terms."""
     check_variant(order_of(len(coefficients)), variant)
-    coefficients = form_coefficients(coefficients, variant.form)
+    coefficients = form_coefficients(in_frame(coefficients, variant.frame), variant.form)
+    lights = lights_in_frame(lights, variant.frame)
     prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window, lights)
     if not np.isfinite(prepared.peak) or prepared.peak > FLOAT32_LIMIT:
         raise ShgenError(

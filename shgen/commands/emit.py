@@ -18,6 +18,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, PRECISIONS
+from shgen.frames import FRAME_NAMES
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.kernels import QUANTITIES
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
@@ -90,6 +91,15 @@ class EmitOptions(OptionSet):
         )
     )
     prune: float = option(PRUNE)
+    frame: str = option(
+        Option(
+            "--frame",
+            "the world of the function's normals: gl (shgen's own), godot, unity, unreal or blender",
+            FRAME_NAMES,
+            "gl",
+            quiet_default=True,
+        )
+    )
     constants: str | None = option(
         Option("--constants", "where the packed form writes its values (default: OUTPUT.json)", metavar="FILE")
     )
@@ -108,7 +118,7 @@ class EmitOptions(OptionSet):
 
     @property
     def variant(self) -> Variant:
-        return Variant(self.quantity, self.form, self.precision, self.prune, self.window, self.normalize)
+        return Variant(self.quantity, self.form, self.precision, self.prune, self.window, self.normalize, self.frame)
 
     def resolved(self, order: int, output: str) -> EmitOptions:
         """With the order, the function name and the constants path filled in, as recorded."""
@@ -131,6 +141,13 @@ _RETURNS = {
     "radiance": "radiance E(n)/pi leaving a white Lambertian surface (multiply by albedo)",
     "irradiance": "irradiance E(n) = integral L(w) max(0, n.w) dw",
     "sky": "the radiance field sum L_lm Y_lm(n) itself (for sky and background use)",
+}
+FRAME_WORDS = {
+    "gl": "right-handed, +Y up; see shgen CONVENTIONS",
+    "godot": "Godot's world: right-handed, +Y up, -Z forward, as shgen CONVENTIONS",
+    "unity": "Unity's world: left-handed, +Y up, +Z forward; shgen's direction is (x, y, -z)",
+    "unreal": "Unreal's world: left-handed, +Z up, +X forward, +Y right; shgen's direction is (y, z, -x)",
+    "blender": "Blender's world: right-handed, +Z up, +Y forward; shgen's direction is (x, z, -y)",
 }
 _FORMS = {
     "folded": "folded (Horner's rule, every constant multiplied in)",
@@ -186,7 +203,7 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         lines.append(f"Chosen by: {request.chosen_by}")
     lines.append("")
     lines.append(f"Returns {_RETURNS[options.quantity]}, linear RGB,")
-    lines.append("for a unit world-space normal n (right-handed, +Y up; see shgen CONVENTIONS).")
+    lines.append(f"for a unit world-space normal n ({FRAME_WORDS[options.frame]}).")
     lines.append(f"Form: {_FORMS[options.form]}, SH order {prepared.order}, {options.precision} precision.")
     lines += [f"The arrangement {note}." for note in shaped.function.notes]
     if options.normalize:

@@ -1,0 +1,114 @@
+"""World frames and exact rotations of the environment.
+
+A frame is the matrix F that takes a direction written in that engine's world to shgen's
+(CONVENTIONS: right-handed, +Y up, -Z forward): d_shgen = F d_frame. A rotation R turns the
+environment: what was seen in direction d is afterwards seen in R d.
+
+Both act on SH coefficients through the per-band matrix M of an orthogonal P, Y(P d) = M Y(d)
+(`projection.orthogonal_transform_matrix`, exact to rounding at any order):
+    the environment turned by R:          L'_lm = (M_R L)_lm,   since L'(w) = L(R^T w);
+    a function of frame normals n:        f(n) = sum_i c_i Y_i(F n) = sum_j (M_F^T c)_j Y_j(n).
+Both are orthogonal, so neither changes a band's energy.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from typing import NamedTuple
+
+import numpy as np
+
+from shgen.basis import order_of
+from shgen.lights import Light
+from shgen.projection import basis_matrix, orthogonal_transform_matrix
+from shgen.sphere import texel_blocks
+
+# F by rows (d_shgen = F d_frame); its columns are the engine's x, y and z axes in shgen's frame.
+FRAMES: dict[str, tuple[tuple[float, ...], ...]] = {
+    "gl": ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),  # OpenGL, glTF, three.js: shgen's own
+    "godot": ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0)),  # right-handed, +Y up, -Z forward
+    "unity": ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, -1.0)),  # left-handed, +Y up, +Z forward
+    "unreal": ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (-1.0, 0.0, 0.0)),  # left-handed, +Z up, +X forward, +Y right
+    "blender": ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, -1.0, 0.0)),  # right-handed, +Z up, +Y forward
+}
+FRAME_NAMES = tuple(FRAMES)
+
+
+class Rotation(NamedTuple):
+    """--rotate YAW,PITCH,ROLL in degrees, each by the right-hand rule about its axis:
+    yaw about +Y (up), pitch about +X, roll about +Z, applied roll, then pitch, then yaw."""
+
+    yaw: float
+    pitch: float
+    roll: float
+
+    def __str__(self) -> str:
+        return ",".join(repr(float(v)) for v in self)
+
+    @property
+    def matrix(self) -> np.ndarray:
+        return _about(1, self.yaw) @ _about(0, self.pitch) @ _about(2, self.roll)
+
+
+def _about(axis: int, degrees: float) -> np.ndarray:
+    """The right-hand rotation about a coordinate axis; quarter turns are exact."""
+    turns = degrees / 90.0
+    if turns == round(turns):
+        cosine, sine = ((1.0, 0.0), (0.0, 1.0), (-1.0, 0.0), (0.0, -1.0))[round(turns) % 4]
+    else:
+        cosine, sine = math.cos(math.radians(degrees)), math.sin(math.radians(degrees))
+    first, second = [(1, 2), (2, 0), (0, 1)][axis]  # the plane turned: first -> second
+    matrix = np.eye(3)
+    matrix[first, first] = matrix[second, second] = cosine
+    matrix[second, first], matrix[first, second] = sine, -sine
+    return matrix
+
+
+def _key(matrix: np.ndarray) -> tuple[tuple[float, ...], ...]:
+    return tuple(tuple(float(v) for v in row) for row in matrix)
+
+
+def rotated_coefficients(coefficients: np.ndarray, rotation: Rotation) -> np.ndarray:
+    """The coefficients of the environment turned by the rotation: M_R L."""
+    order = order_of(len(coefficients))
+    return orthogonal_transform_matrix(order, _key(rotation.matrix)) @ coefficients
+
+
+def in_frame(coefficients: np.ndarray, frame: str) -> np.ndarray:
+    """Coefficients of the same function written for normals in the frame: M_F^T c."""
+    if frame == "gl":
+        return coefficients
+    order = order_of(len(coefficients))
+    return orthogonal_transform_matrix(order, FRAMES[frame]).T @ coefficients
+
+
+def lights_in_frame(lights: tuple[Light, ...], frame: str) -> tuple[Light, ...]:
+    """The lights' directions written in the frame: F^T d."""
+    if frame == "gl":
+        return lights
+    matrix = np.array(FRAMES[frame]).T
+    return tuple(replace(light, direction=_vector(matrix @ np.array(light.direction))) for light in lights)
+
+
+def turned_lights(lights: tuple[Light, ...], rotation: Rotation) -> tuple[Light, ...]:
+    """The lights of the environment turned by the rotation."""
+    matrix = rotation.matrix
+    return tuple(replace(light, direction=_vector(matrix @ np.array(light.direction))) for light in lights)
+
+
+def _vector(values: np.ndarray) -> tuple[float, float, float]:
+    return (float(values[0]), float(values[1]), float(values[2]))
+
+
+def project_turned(environment: object, order: int, rotation: Rotation) -> np.ndarray:
+    """The turned environment's coefficients straight from the texels: every texel's direction
+    d is turned to R d before the basis is evaluated there (sum of L Y(R d) dOmega)."""
+    matrix = rotation.matrix
+    total = np.zeros((order * order, 3))
+    for directions, weights, radiance in texel_blocks(environment):  # type: ignore[arg-type]
+        for start in range(0, len(directions), 1 << 14):
+            part = slice(start, start + (1 << 14))
+            basis = basis_matrix(order, directions[part] @ matrix.T)
+            total += basis.T @ (radiance[part].astype(np.float64) * weights[part, None])
+    return total
