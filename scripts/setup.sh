@@ -4,11 +4,15 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-debian_packages=(glslang-tools spirv-tools spirv-cross libegl1 libegl-mesa0 libgl1-mesa-dri g++)
+debian_packages=(glslang-tools spirv-tools spirv-cross libegl1 libegl-mesa0 libgl1-mesa-dri g++ nodejs)
 missing=()
 for package in "${debian_packages[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
 done
+# Some nodejs packages bring npm with them; Debian's own does not.
+if ! command -v npm >/dev/null 2>&1; then
+    missing+=(npm)
+fi
 if [ ${#missing[@]} -gt 0 ]; then
     if [ "$(id -u)" -eq 0 ]; then
         echo "setup: installing Debian packages: ${missing[*]}"
@@ -30,4 +34,14 @@ if ! .venv/bin/python -m pip install -q --disable-pip-version-check -c constrain
     >.venv/pip.log 2>&1; then
     cat .venv/pip.log >&2
     exit 1
+fi
+
+# The engines whose own code the tests run (tests/engines), exactly as the lock file pins them.
+engines=tests/engines
+if [ ! -d "$engines/node_modules" ] || [ "$engines/package-lock.json" -nt "$engines/node_modules" ]; then
+    if ! npm ci --prefix "$engines" --no-audit --no-fund >.venv/npm.log 2>&1; then
+        cat .venv/npm.log >&2
+        exit 1
+    fi
+    touch "$engines/node_modules"
 fi

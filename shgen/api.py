@@ -31,6 +31,7 @@ from shgen.optionset import OptionSet
 
 if TYPE_CHECKING:
     from shgen.commands.emit import EmitOptions
+    from shgen.commands.profiles import ExportOptions, ImportOptions
     from shgen.commands.tradeoff import TradeoffOptions, TradeoffResult
     from shgen.commands.validate import Outcome
 
@@ -39,7 +40,7 @@ if TYPE_CHECKING:
 
 __all__ = ["BakeOptions", "Coefficients", "EmitOptions", "Light", "Outcome", "ShgenError"]
 __all__ += ["TradeoffOptions", "TradeoffResult"]
-__all__ += ["bake", "build", "check", "emit", "tradeoff"]
+__all__ += ["bake", "build", "check", "emit", "export", "import_coefficients", "tradeoff"]
 __all__ += ["validate", "validate_all"]
 
 Options = TypeVar("Options", bound=OptionSet)
@@ -136,6 +137,43 @@ def emit(
     if output is not None:
         write_files(emitted.files())
     return emitted.snippet
+
+
+def export(
+    inputs: PathLike | Sequence[PathLike],
+    *,
+    output: PathLike | None = None,
+    options: ExportOptions | None = None,
+    **settings: object,
+) -> str:
+    """The coefficients as `profile`'s engine stores them, for these images; with `output`,
+    also write them."""
+    from shgen.commands.profiles import ExportOptions, export_text
+
+    paths = _inputs(inputs)
+    chosen = _options(ExportOptions, options, settings, "shgen.export")
+    if output is not None:
+        check_outputs([Output(Path(output), "-o", (".json",))], paths)
+    text = export_text(paths, chosen)
+    if output is not None:
+        write_files([(Path(output), text)])
+    return text
+
+
+def import_coefficients(
+    path: PathLike, *, output: PathLike | None = None, options: ImportOptions | None = None, **settings: object
+) -> Coefficients:
+    """An engine's file (`profile`) as radiance coefficients in shgen's convention; with
+    `output`, also write the coefficient file."""
+    from shgen.commands.profiles import ImportOptions, import_set
+
+    chosen = _options(ImportOptions, options, settings, "shgen.import_coefficients")
+    if output is not None:
+        check_outputs([Output(Path(output), "-o", (".json",))], [os.fspath(path)])
+    loaded = import_set(os.fspath(path), chosen)
+    if output is not None:
+        write_files([(Path(output), coefficient_file_text(loaded))])
+    return Coefficients(loaded.order, np.array(loaded.values), loaded.sources, loaded.lights)
 
 
 def validate(path: PathLike) -> Outcome:

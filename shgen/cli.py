@@ -61,6 +61,37 @@ def _run_bake(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def _export_arguments(parser: argparse.ArgumentParser) -> None:
+    from shgen.commands.profiles import ExportOptions
+    from shgen.options import add_command_arguments
+
+    add_command_arguments(parser, ExportOptions, output=True)
+
+
+def _run_export(arguments: argparse.Namespace) -> int:
+    from shgen import api
+    from shgen.commands.profiles import ExportOptions
+
+    api.export(arguments.inputs, output=arguments.output, options=ExportOptions.from_values(vars(arguments)))
+    return 0
+
+
+def _import_arguments(parser: argparse.ArgumentParser) -> None:
+    from shgen.commands.profiles import ImportOptions
+
+    parser.add_argument("file", metavar="FILE", help="an engine's file (see --profile)")
+    ImportOptions.add_arguments(parser)
+    parser.add_argument("-o", "--output", required=True, metavar="FILE", help="the coefficient file to write")
+
+
+def _run_import(arguments: argparse.Namespace) -> int:
+    from shgen import api
+    from shgen.commands.profiles import ImportOptions
+
+    api.import_coefficients(arguments.file, output=arguments.output, options=ImportOptions.from_values(vars(arguments)))
+    return 0
+
+
 def _emit_arguments(parser: argparse.ArgumentParser) -> None:
     from shgen.commands.emit import EmitOptions
     from shgen.options import add_command_arguments
@@ -139,6 +170,8 @@ def _run_check(arguments: argparse.Namespace) -> int:
 COMMANDS = (
     Command("bake", "project an environment map onto SH and write the coefficients", _bake_arguments, _run_bake),
     Command("emit", "write a shader function with every constant folded in", _emit_arguments, _run_emit),
+    Command("export", "write the coefficients as an engine stores them", _export_arguments, _run_export),
+    Command("import", "read an engine's coefficients into a coefficient file", _import_arguments, _run_import),
     Command(
         "tradeoff", "measure the cost and the accuracy of every variant on this map", _tradeoff_arguments, _run_tradeoff
     ),

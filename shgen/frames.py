@@ -71,16 +71,20 @@ def _key(matrix: np.ndarray) -> tuple[tuple[float, ...], ...]:
 
 def rotated_coefficients(coefficients: np.ndarray, rotation: Rotation) -> np.ndarray:
     """The coefficients of the environment turned by the rotation: M_R L."""
-    order = order_of(len(coefficients))
-    return orthogonal_transform_matrix(order, _key(rotation.matrix)) @ coefficients
+    return transformed(coefficients, _key(rotation.matrix))
 
 
 def in_frame(coefficients: np.ndarray, frame: str) -> np.ndarray:
     """Coefficients of the same function written for normals in the frame: M_F^T c."""
     if frame == "gl":
         return coefficients
-    order = order_of(len(coefficients))
-    return orthogonal_transform_matrix(order, FRAMES[frame]).T @ coefficients
+    return transformed(coefficients, FRAMES[frame], transpose=True)
+
+
+def transformed(coefficients: np.ndarray, matrix: tuple[tuple[float, ...], ...], transpose: bool = False) -> np.ndarray:
+    """M c (or M^T c) for the per-band matrix of Y(P d) = M Y(d), P orthogonal."""
+    band_matrix = orthogonal_transform_matrix(order_of(len(coefficients)), matrix)
+    return (band_matrix.T if transpose else band_matrix) @ coefficients
 
 
 def lights_in_frame(lights: tuple[Light, ...], frame: str) -> tuple[Light, ...]:

@@ -1,0 +1,60 @@
+"""`shgen export` and `shgen import`: coefficients as an engine stores them (shgen.profiles),
+for the image the user gives that engine, and back."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from shgen.coefficients import CoefficientSet, coefficient_file_text
+from shgen.errors import ShgenError
+from shgen.inputs import ImageOptions, load_coefficients
+from shgen.optionset import Option, OptionSet, nested, option
+from shgen.profiles import PROFILE_NAMES, PROFILES
+
+PROFILE = Option("--profile", "the engine whose convention to write", PROFILE_NAMES, required=True)
+
+
+@dataclass(frozen=True)
+class ExportOptions(OptionSet):
+    profile: str | None = option(PROFILE)
+    image: ImageOptions = nested(ImageOptions)
+
+
+@dataclass(frozen=True)
+class ImportOptions(OptionSet):
+    profile: str | None = option(PROFILE)
+    texture: str | None = option(
+        Option(
+            "--texture",
+            "what the engine was given, where the file does not say: an equirect or a cube texture",
+            ("equirect", "cube"),
+            metavar="KIND",
+        )
+    )
+
+
+def export_text(inputs: list[str], options: ExportOptions) -> str:
+    profile = PROFILES[str(options.profile)]
+    if options.image.lights != 0:
+        raise ShgenError(f"--profile {profile.name} stores SH only: export without --lights, so the lights stay in it")
+    coefficients = load_coefficients(inputs, profile.order, options.image)
+    return profile.export_text(coefficients)
+
+
+def import_set(path: str, options: ImportOptions) -> CoefficientSet:
+    profile = PROFILES[str(options.profile)]
+    try:
+        document = json.loads(Path(path).read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise ShgenError(f"{path}: no such file") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise ShgenError(f"{path}: cannot read: {error}") from None
+    except json.JSONDecodeError as error:
+        raise ShgenError(f"{path}: not valid JSON: {error.msg} at line {error.lineno}") from None
+    return profile.import_set(document, path, options.texture)
+
+
+def import_text(path: str, options: ImportOptions) -> str:
+    return coefficient_file_text(import_set(path, options))
