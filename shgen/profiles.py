@@ -27,6 +27,10 @@ MIRROR_X = ((-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
 CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")
 
 
+def _finite_numbers(values: list[object]) -> bool:
+    return all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in values)
+
+
 def texture_kind(coefficients: CoefficientSet) -> str:
     """How the engine is given the map: an equirect texture, or a cube texture of six faces."""
     layout = coefficients.details.get("layout")
@@ -84,11 +88,7 @@ class ThreeProfile:
             array = probe.get("sh") if isinstance(probe, dict) else None
             user = probe.get("userData", {}) if isinstance(probe, dict) else {}
             stored_kind = user.get("shgen", {}).get("texture") if isinstance(user, dict) else None
-        if (
-            not isinstance(array, list)
-            or len(array) != 27
-            or not all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in array)
-        ):
+        if not isinstance(array, list) or len(array) != 27 or not _finite_numbers(array):
             raise ShgenError(f"{where}: a three.js probe is 27 finite numbers (SphericalHarmonics3.toArray())")
         kind = texture or stored_kind or "equirect"
         values = np.array(array, dtype=np.float64).reshape(9, 3)
@@ -97,5 +97,87 @@ class ThreeProfile:
         return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
 
 
-PROFILES = {"three": ThreeProfile()}
+# Babylon's basis carries the Condon-Shortley phase (-1)^m: l1_1, l11, l2_1 and l21 change sign.
+BABYLON_SIGNS = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0])
+LAMBERTIAN = np.array([1.0, 2.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0, 0.25, 0.25, 0.25, 0.25, 0.25])  # A_l / pi
+K0 = 1.0 / math.sqrt(4.0 * math.pi)
+K1 = math.sqrt(3.0 / (4.0 * math.pi))
+K2 = math.sqrt(15.0 / (4.0 * math.pi))  # xy, yz, zx
+K20 = math.sqrt(5.0 / (16.0 * math.pi))  # 3 z^2 - 1
+K22 = math.sqrt(15.0 / (16.0 * math.pi))  # x^2 - y^2
+BABYLON_HARMONICS = ("l00", "l1_1", "l10", "l11", "l2_2", "l2_1", "l20", "l21", "l22")
+BABYLON_POLYNOMIAL = ("x", "y", "z", "xx", "yy", "zz", "yz", "zx", "xy")  # SphericalPolynomial.FromArray's order
+
+
+def babylon_polynomial(radiance: np.ndarray) -> dict[str, np.ndarray]:
+    """E / pi as Babylon's SphericalPolynomial (x, y, z, xx, ..., evaluated on the unit sphere),
+    from shgen's radiance coefficients: the constant in xx, yy and zz alike, 3 z^2 - 1 as
+    2 z^2 - x^2 - y^2, as Babylon's own updateFromHarmonics arranges it."""
+    c = radiance * LAMBERTIAN[:, None]
+    constant, zonal, sectoral = K0 * c[0], K20 * c[6], K22 * c[8]
+    return {
+        "x": K1 * c[3],
+        "y": K1 * c[1],
+        "z": K1 * c[2],
+        "xx": constant - zonal + sectoral,
+        "yy": constant - zonal - sectoral,
+        "zz": constant + 2.0 * zonal,
+        "yz": K2 * c[5],
+        "zx": K2 * c[7],
+        "xy": K2 * c[4],
+    }
+
+
+@dataclass(frozen=True)
+class BabylonProfile:
+    """Babylon.js (`CubeMapToSphericalPolynomialTools`, `SphericalHarmonics`,
+    `SphericalPolynomial`): the GL face table (shgen's), the Condon-Shortley phase, and
+    harmonics stored pre-convolved as Lambertian radiance, A_l / pi times the coefficient, so
+    that its shader's sum of pre-scaled harmonics returns E / pi."""
+
+    name: str = "babylon"
+    order: int = 3
+
+    def harmonics(self, coefficients: CoefficientSet) -> np.ndarray:
+        if texture_kind(coefficients) != "cube":
+            raise ShgenError(
+                "--profile babylon is for the six faces Babylon is given as a cube texture; an equirect"
+                " texture is resampled by Babylon's PanoramaToCubeMapTools first: export its faces"
+            )
+        values = coefficients.truncated(self.order).values
+        return values * (LAMBERTIAN * BABYLON_SIGNS)[:, None]
+
+    def export_text(self, coefficients: CoefficientSet) -> str:
+        """SphericalHarmonics.FromArray's and SphericalPolynomial.FromArray's arrays, and the
+        same by name."""
+        harmonics = self.harmonics(coefficients)
+        polynomial = babylon_polynomial(coefficients.truncated(self.order).values)
+        rows = [[float(v) for v in row] for row in harmonics]
+        terms = [[float(v) for v in polynomial[name]] for name in BABYLON_POLYNOMIAL]
+        document = {
+            "generator": "shgen",
+            "texture": "cube",
+            "harmonics": rows,
+            "polynomial": terms,
+            "harmonicsByName": dict(zip(BABYLON_HARMONICS, rows, strict=True)),
+            "polynomialByName": dict(zip(BABYLON_POLYNOMIAL, terms, strict=True)),
+        }
+        return json.dumps(document, indent=2) + "\n"
+
+    def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
+        rows = document.get("harmonics") if isinstance(document, dict) else document
+        if (
+            not isinstance(rows, list)
+            or len(rows) != 9
+            or not all(isinstance(row, list) and len(row) == 3 for row in rows)
+            or not all(
+                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for row in rows for v in row
+            )
+        ):
+            raise ShgenError(f"{where}: Babylon harmonics are nine [r, g, b] rows, l00 .. l22")
+        values = np.array(rows, dtype=np.float64) / (LAMBERTIAN * BABYLON_SIGNS)[:, None]
+        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "cube"})
+
+
+PROFILES = {"three": ThreeProfile(), "babylon": BabylonProfile()}
 PROFILE_NAMES = tuple(PROFILES)

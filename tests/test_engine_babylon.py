@@ -1,0 +1,97 @@
+"""The Babylon.js profile, checked by Babylon's own code in Node (tests/engines): its
+CubeMapToSphericalPolynomialTools reads the same six float faces, SphericalHarmonics.FromArray
+and SphericalPolynomial.FromArray read shgen's export, and the two formulas of its shader
+include harmonicsFunctions.fx evaluate them. Both of shgen's must give E / pi as shgen's own
+function does at the same directions (Babylon's face table is CONVENTIONS'); Babylon's own
+polynomial, which convolves with the Lambert kernel twice, does not."""
+
+from __future__ import annotations
+
+import base64
+import json
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import reference
+from conftest import run_cli, write_exr
+
+ENGINES = Path(__file__).resolve().parent / "engines"
+SIZE = 64
+
+
+def _faces() -> list[np.ndarray]:
+    faces = []
+    for face in range(6):
+        d = reference.face_directions(SIZE, face)
+        sky = 0.3 + 0.5 * np.clip(np.stack([d[..., 0] + d[..., 1], d[..., 1], d[..., 2] - d[..., 0]], -1), 0, None)
+        faces.append((sky + 3.0 * np.maximum(d[..., 0:1] * 0.6 + d[..., 1:2] * 0.8, 0.0) ** 8).astype(np.float32))
+    return faces
+
+
+@pytest.fixture(scope="module")
+def babylon(tmp_path_factory) -> dict:
+    folder = tmp_path_factory.mktemp("babylon")
+    faces = _faces()
+    files = [write_exr(folder / f"face{k}.exr", face) for k, face in enumerate(faces)]
+    exported = folder / "babylon.json"
+    result = run_cli("export", *files, "--profile", "babylon", "-o", exported)
+    assert result.code == 0, result.stderr
+    plain = folder / "plain.json"
+    assert run_cli("bake", *files, "-o", plain).code == 0
+    normals = reference.check_normals(512)
+    rgba = [np.concatenate([face, np.ones((*face.shape[:2], 1), np.float32)], -1) for face in faces]
+    payload = {
+        "faces": [{"size": SIZE, "rgba": base64.b64encode(face.tobytes()).decode()} for face in rgba],
+        "export": json.loads(exported.read_text()),
+        "normals": normals.tolist(),
+    }
+    completed = subprocess.run(
+        ["node", str(ENGINES / "babylon_probe.mjs")],
+        input=json.dumps(payload).encode(),
+        capture_output=True,
+        check=False,
+    )
+    assert completed.returncode == 0, completed.stderr.decode()
+    output = json.loads(completed.stdout)
+    coefficients = np.array(json.loads(plain.read_text())["coefficients"])
+    output["shgen"] = reference.evaluate(coefficients, normals, "radiance")  # E / pi
+    output["files"], output["coefficients"] = files, coefficients
+    return output
+
+
+def _peak_deviation(a: object, b: object) -> float:
+    a, b = np.array(a), np.array(b)
+    return float(np.abs(a - b).max() / np.abs(b).max())
+
+
+def test_the_export_is_babylons_own_harmonics(babylon) -> None:
+    assert _peak_deviation(babylon["exportedHarmonics"], babylon["generatedHarmonics"]) <= 1e-5
+
+
+def test_babylons_shader_on_the_export_is_shgens_function(babylon) -> None:
+    irradiance = babylon["irradiance"]
+    assert _peak_deviation(irradiance["harmonicsExported"], babylon["shgen"]) <= 1e-5
+    assert _peak_deviation(irradiance["harmonicsGenerated"], babylon["shgen"]) <= 1e-5
+    assert _peak_deviation(irradiance["polynomialExported"], babylon["shgen"]) <= 1e-5
+
+
+def test_babylons_own_polynomial_convolves_twice(babylon) -> None:
+    assert _peak_deviation(babylon["irradiance"]["polynomialGenerated"], babylon["shgen"]) > 0.05
+
+
+def test_import_of_the_export_is_the_coefficients(babylon, tmp_path: Path) -> None:
+    exported = tmp_path / "b.json"
+    assert run_cli("export", *babylon["files"], "--profile", "babylon", "-o", exported).code == 0
+    back = tmp_path / "back.json"
+    result = run_cli("import", exported, "--profile", "babylon", "-o", back)
+    assert result.code == 0, result.stderr
+    values = np.array(json.loads(back.read_text())["coefficients"])
+    assert np.abs(values - babylon["coefficients"]).max() <= 1e-12 * np.abs(babylon["coefficients"]).max()
+
+
+def test_an_equirect_is_refused_with_what_to_do(tmp_path: Path) -> None:
+    image = write_exr(tmp_path / "e.exr", np.ones((16, 32, 3), np.float32))
+    result = run_cli("export", image, "--profile", "babylon", "-o", tmp_path / "b.json")
+    assert result.code == 2 and "PanoramaToCubeMapTools" in result.stderr
