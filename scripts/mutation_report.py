@@ -56,6 +56,10 @@ EQUIVALENT: dict[str, str] = {
     " values below 0",
     "shgen.images.xǁTexelCheckǁapply__mutmut_26": "rows with a value below 1 get the closer look too, which"
     " counts only values below 0",
+    "shgen.images.xǁTexelCheckǁapply__mutmut_22": "rows with a zero get the closer look too, which counts only"
+    " values below 0",
+    "shgen.images.xǁTexelCheckǁfinish__mutmut_9": "the lowest texel is recorded only in a strip with a value"
+    " below 0, which counts at least one negative: the two tests agree",
     "shgen.images.x_checked_pixels__mutmut_1": "the ceiling is read only under --nonfinite clamp, where it is set",
     "shgen.images.x_checked_pixels__mutmut_2": "the ceiling is read only for +Inf under --nonfinite clamp, where"
     " both versions set it alike",
@@ -202,6 +206,18 @@ def _rules(removed: str, added: str) -> str | None:
         return "the azimuth moves by a whole turn: every direction is the same"
     if "top = np.pi * (0.5 - rows / height)" in removed or "bottom = np.pi * (0.5 - (rows + 1) / height)" in removed:
         return "only sin of it is used, and sin(pi/2 + t) = sin(pi/2 - t)"
+    if "step = max(1, (1 << 18) // max(1, rgb.shape[1]))" in removed:
+        return "how many rows the sRGB curve takes at a time: any step of at least one row decodes the same"
+    if "step = max(1, STRIP_BYTES // (12 * self.width))" in removed or "step -= step % STRIP_ALIGNMENT" in removed:
+        return "how many rows a strip holds: every strip size reads and checks the same texels"
+    if "stream.read(1 << 20)" in removed:
+        return "the block size of the digest: sha256 of the same bytes in any blocks is the same"
+    if "np.asarray(pixels, dtype=np.float32)" in removed and "reshape(stop - start, -1" in added:
+        return "read_scanlines is asked for FLOAT and returns float32: converting it to float32 changes nothing"
+    if "np.ascontiguousarray(rgb, dtype=np.float32)" in removed:
+        return "rgb is float32 already (read as FLOAT): only its layout in memory is at stake"
+    if "y + start, y + stop, 0, first, last, self._oiio.FLOAT" in removed:
+        return "OpenImageIO's Python read_scanlines returns float32 by default and ignores z for a 2D image"
     if "daemon=True" in removed:
         return "a daemon thread only lets the process exit before the hash is done; no result depends on it"
     return None
