@@ -212,11 +212,18 @@ def _rules(removed: str, added: str) -> str | None:
         return "how many rows a strip holds: every strip size reads and checks the same texels"
     if "stream.read(1 << 20)" in removed:
         return "the block size of the digest: sha256 of the same bytes in any blocks is the same"
-    if "np.asarray(pixels, dtype=np.float32)" in removed and "reshape(stop - start, -1" in added:
+    if "np.asarray(pixels, dtype=np.float32)" in removed and added.strip() in (
+        "pixels = np.asarray(pixels, dtype=None).reshape(stop - start, -1, last - first)",
+        "pixels = np.asarray(pixels, ).reshape(stop - start, -1, last - first)",
+    ):
         return "read_scanlines is asked for FLOAT and returns float32: converting it to float32 changes nothing"
-    if "np.ascontiguousarray(rgb, dtype=np.float32)" in removed:
+    if "np.ascontiguousarray(rgb, dtype=np.float32)" in removed and "dtype=np.float32" not in added:
         return "rgb is float32 already (read as FLOAT): only its layout in memory is at stake"
-    if "y + start, y + stop, 0, first, last, self._oiio.FLOAT" in removed:
+    scanlines = "self.picked.subimage, 0, y + start, y + stop, 0, first, last, self._oiio.FLOAT"
+    if scanlines in removed and added.strip() in (
+        "self.picked.subimage, 0, y + start, y + stop, 0, first, last, )",
+        "self.picked.subimage, 0, y + start, y + stop, 1, first, last, self._oiio.FLOAT",
+    ):
         return "OpenImageIO's Python read_scanlines returns float32 by default and ignores z for a 2D image"
     if "daemon=True" in removed:
         return "a daemon thread only lets the process exit before the hash is done; no result depends on it"
