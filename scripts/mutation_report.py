@@ -210,6 +210,13 @@ def _rules(removed: str, added: str) -> str | None:
         return "how many rows the sRGB curve takes at a time: any step of at least one row decodes the same"
     if "step = max(1, STRIP_BYTES // (12 * self.width))" in removed or "step -= step % STRIP_ALIGNMENT" in removed:
         return "how many rows a strip holds: every strip size reads and checks the same texels"
+    if "for top in range(0, len(rgb), step):" in removed and added.strip() == "for top in range(0, len(rgb), ):":
+        return "rows decoded one at a time: the same values, slower"
+    if "if picked == list(range(picked[0], picked[0] + len(picked))):" in removed:
+        return (
+            "the test only chooses a view of contiguous channels over a copy; a survivor here takes the copy"
+            " for channels the view could have given (out-of-order channels on the view path fail the tests)"
+        )
     if "stream.read(1 << 20)" in removed:
         return "the block size of the digest: sha256 of the same bytes in any blocks is the same"
     if "np.asarray(pixels, dtype=np.float32)" in removed and added.strip() in (
