@@ -32,7 +32,9 @@ FRAMES: dict[str, tuple[tuple[float, ...], ...]] = {
     "unreal": ((0.0, 1.0, 0.0), (0.0, 0.0, 1.0), (-1.0, 0.0, 0.0)),  # left-handed, +Z up, +X forward, +Y right
     "blender": ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0), (0.0, -1.0, 0.0)),  # right-handed, +Z up, +Y forward
 }
-FRAME_NAMES = tuple(FRAMES)
+FRAME_NAMES = tuple(FRAMES)  # what --frame offers; the engine profiles add the frames below
+# three.js samples a CubeTexture made from files at (-x, y, z): its world for such a map.
+FRAMES["three-cube"] = ((-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
 
 
 class Rotation(NamedTuple):

@@ -21,9 +21,9 @@ import numpy as np
 
 from shgen.coefficients import CoefficientSet, SourceFile
 from shgen.errors import ShgenError
-from shgen.frames import transformed
+from shgen.frames import FRAMES, transformed
 
-MIRROR_X = ((-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+MIRROR_X = FRAMES["three-cube"]
 CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")
 
 
@@ -51,6 +51,10 @@ def texture_kind(coefficients: CoefficientSet) -> str:
 class ThreeProfile:
     name: str = "three"
     order: int = 3
+
+    def frame(self, coefficients: CoefficientSet) -> str:
+        """The world three.js shows this map in (shgen.frames)."""
+        return "three-cube" if texture_kind(coefficients) == "cube" else "gl"
 
     def engine_coefficients(self, coefficients: CoefficientSet) -> np.ndarray:
         """(9, 3): the radiance coefficients of the world three.js shows for this map."""
@@ -138,12 +142,20 @@ class BabylonProfile:
     name: str = "babylon"
     order: int = 3
 
-    def harmonics(self, coefficients: CoefficientSet) -> np.ndarray:
+    def frame(self, coefficients: CoefficientSet) -> str:
+        """The world Babylon shows this map in: its face table is CONVENTIONS'."""
+        self._check_cube(coefficients)
+        return "gl"
+
+    def _check_cube(self, coefficients: CoefficientSet) -> None:
         if texture_kind(coefficients) != "cube":
             raise ShgenError(
                 "--profile babylon is for the six faces Babylon is given as a cube texture; an equirect"
                 " texture is resampled by Babylon's PanoramaToCubeMapTools first: export its faces"
             )
+
+    def harmonics(self, coefficients: CoefficientSet) -> np.ndarray:
+        self._check_cube(coefficients)
         values = coefficients.truncated(self.order).values
         return values * (LAMBERTIAN * BABYLON_SIGNS)[:, None]
 

@@ -95,3 +95,13 @@ def test_an_equirect_is_refused_with_what_to_do(tmp_path: Path) -> None:
     image = write_exr(tmp_path / "e.exr", np.ones((16, 32, 3), np.float32))
     result = run_cli("export", image, "--profile", "babylon", "-o", tmp_path / "b.json")
     assert result.code == 2 and "PanoramaToCubeMapTools" in result.stderr
+
+
+def test_a_function_emitted_for_babylon_is_babylons_shader(babylon, tmp_path: Path) -> None:
+    from shgen.languages import LANGUAGES
+
+    snippet = tmp_path / "babylon.glsl"
+    result = run_cli("emit", *babylon["files"], "--lang", "glsl", "--profile", "babylon", "-o", snippet)
+    assert result.code == 0, result.stderr
+    output = LANGUAGES["glsl"].run(snippet.read_text(), "shRadiance", reference.check_normals(512), None)
+    assert _peak_deviation(output, babylon["irradiance"]["harmonicsGenerated"]) <= 1e-5

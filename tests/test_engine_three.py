@@ -123,3 +123,20 @@ def test_an_equirect_texture_needs_no_mirror(tmp_path: Path) -> None:
     assert run_cli("export", image, "--profile", "three", "-o", tmp_path / "p.json").code == 0
     exported = np.array(json.loads((tmp_path / "p.json").read_text())["object"]["sh"]).reshape(9, 3)
     assert np.abs(exported - reference.project(pixels, 3)).max() < 1e-12
+
+
+def test_a_function_emitted_for_three_lights_threes_world(three, tmp_path: Path) -> None:
+    from shgen.languages import LANGUAGES
+
+    snippet = tmp_path / "three.glsl"
+    words = ["--lang", "glsl", "--quantity", "irradiance", "--profile", "three"]
+    result = run_cli("emit", *three["files"], *words, "-o", snippet)
+    assert result.code == 0, result.stderr
+    text = snippet.read_text()
+    assert "three.js's world for a CubeTexture" in text
+    output = LANGUAGES["glsl"].run(text, "shIrradiance", three["normals"], None)
+    generated = np.array(three["irradiance"]["generated"])  # three's own probe, by three's own code
+    assert np.abs(output - generated).max() <= 1e-5 * np.abs(generated).max()
+    assert run_cli("validate", snippet).code == 0
+    both = run_cli("emit", *three["files"], *words, "--frame", "unity", "-o", tmp_path / "x.glsl")
+    assert both.code == 2 and "give --frame or --profile, not both" in both.stderr

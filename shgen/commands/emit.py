@@ -34,6 +34,7 @@ from shgen.model import (
 )
 from shgen.options import DEFAULT_NAMES, ORDER, ArgumentParser, add_command_arguments, fraction
 from shgen.optionset import Option, OptionSet, nested, option
+from shgen.profiles import PROFILE_NAMES, PROFILES
 from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.version import __version__
 from shgen.windows import WINDOWS
@@ -100,6 +101,13 @@ class EmitOptions(OptionSet):
             quiet_default=True,
         )
     )
+    profile: str | None = option(
+        Option(
+            "--profile",
+            "the function takes normals in this engine's world, for the map as the engine is given it",
+            PROFILE_NAMES,
+        )
+    )
     constants: str | None = option(
         Option("--constants", "where the packed form writes its values (default: OUTPUT.json)", metavar="FILE")
     )
@@ -115,6 +123,14 @@ class EmitOptions(OptionSet):
             recorded=False,
         )
     )
+
+    def variant_for(self, coefficients: CoefficientSet) -> Variant:
+        """The variant, its frame the engine profile's for these coefficients where one is named."""
+        if self.profile is None:
+            return self.variant
+        if self.frame != "gl":
+            raise ShgenError("--profile sets the world of the normals itself: give --frame or --profile, not both")
+        return replace(self.variant, frame=PROFILES[self.profile].frame(coefficients))
 
     @property
     def variant(self) -> Variant:
@@ -148,6 +164,8 @@ FRAME_WORDS = {
     "unity": "Unity's world: left-handed, +Y up, +Z forward; shgen's direction is (x, y, -z)",
     "unreal": "Unreal's world: left-handed, +Z up, +X forward, +Y right; shgen's direction is (y, z, -x)",
     "blender": "Blender's world: right-handed, +Z up, +Y forward; shgen's direction is (x, z, -y)",
+    "three-cube": "three.js's world for a CubeTexture of these files, which three samples at (-x, y, z);"
+    " shgen's direction is (-x, y, z)",
 }
 _FORMS = {
     "folded": "folded (Horner's rule, every constant multiplied in)",
@@ -203,7 +221,7 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         lines.append(f"Chosen by: {request.chosen_by}")
     lines.append("")
     lines.append(f"Returns {_RETURNS[options.quantity]}, linear RGB,")
-    lines.append(f"for a unit world-space normal n ({FRAME_WORDS[options.frame]}).")
+    lines.append(f"for a unit world-space normal n ({FRAME_WORDS[built.variant.frame]}).")
     lines.append(f"Form: {_FORMS[options.form]}, SH order {prepared.order}, {options.precision} precision.")
     lines += [f"The arrangement {note}." for note in shaped.function.notes]
     if options.normalize:
@@ -405,7 +423,7 @@ def emit_files(
         options = options.with_values(image=options.image.with_values(lights=0))
     request = EmitRequest(tuple(inputs), output, options.resolved(coefficients.order, output), chosen_by)
     resolved = request.options
-    built = build_cached(coefficients.values, resolved.variant, coefficients.lights)
+    built = build_cached(coefficients.values, resolved.variant_for(coefficients), coefficients.lights)
     warning = negativity_warning(built.prepared, resolved.quantity)
     if warning:
         warn(warning)

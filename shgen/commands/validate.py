@@ -129,7 +129,7 @@ def check_snippet(path: Path) -> Outcome:
     options, language = recipe.options, recipe.language
     coefficients = load_coefficients([str(p) for p in recipe.inputs], options.order, options.image)
     normals = check_normals()
-    built = build(coefficients.values, options.variant, coefficients.lights)
+    built = build(coefficients.values, options.variant_for(coefficients), coefficients.lights)
     reference = evaluate(built.target, normals, options.quantity) + light_values(built.prepared.lights, normals)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
