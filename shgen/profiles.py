@@ -21,7 +21,7 @@ import numpy as np
 
 from shgen.coefficients import CoefficientSet, SourceFile
 from shgen.errors import ShgenError
-from shgen.frames import FRAMES, transformed
+from shgen.frames import FRAMES, in_frame, transformed
 
 MIRROR_X = FRAMES["three-cube"]
 CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")
@@ -191,5 +191,59 @@ class BabylonProfile:
         return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "cube"})
 
 
-PROFILES = {"three": ThreeProfile(), "babylon": BabylonProfile()}
+# Unity's SphericalHarmonicsL2 keeps each coefficient times the constant of Sloan's "Stupid SH
+# Tricks" SetSHEMapConstants (the basis constant times A_l / pi), so that ShadeSH9 returns E / pi.
+UNITY_SCALE = np.array([K0, 2.0 / 3.0 * K1, 2.0 / 3.0 * K1, 2.0 / 3.0 * K1, K2 / 4, K2 / 4, K20 / 4, K2 / 4, K22 / 4])
+UNITY_CONSTANTS = ("unity_SHAr", "unity_SHAg", "unity_SHAb", "unity_SHBr", "unity_SHBg", "unity_SHBb", "unity_SHC")
+
+
+@dataclass(frozen=True)
+class UnityProfile:
+    """Unity (built-in pipeline's ShadeSH9 in UnityCG.cginc, `SphericalHarmonicsL2`): for the
+    image used as Unity's panoramic skybox, whose mapping u = 0.5 - atan2(z, x) / 2 pi puts
+    shgen's direction (x, y, z) at Unity's (x, y, -z)."""
+
+    name: str = "unity"
+    order: int = 3
+
+    def frame(self, coefficients: CoefficientSet) -> str:
+        if texture_kind(coefficients) != "equirect":
+            raise ShgenError(
+                "--profile unity is for the image used as Unity's panoramic skybox (an equirect map);"
+                " Unity's cubemap import is not modelled yet"
+            )
+        return "unity"
+
+    def stored(self, coefficients: CoefficientSet) -> np.ndarray:
+        """(9, 3): SphericalHarmonicsL2's sh[rgb, i], coefficient-major here."""
+        values = in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
+        return values * UNITY_SCALE[:, None]
+
+    def export_text(self, coefficients: CoefficientSet) -> str:
+        """The seven shader constants and the 27 floats of SphericalHarmonicsL2 (r0..r8, g0..g8, b0..b8)."""
+        sh = self.stored(coefficients)
+        constants = {}
+        for channel, suffix in enumerate("rgb"):
+            c = sh[:, channel]
+            constants[f"unity_SHA{suffix}"] = [c[3], c[1], c[2], c[0] - c[6]]
+            constants[f"unity_SHB{suffix}"] = [c[4], c[5], 3.0 * c[6], c[7]]
+        constants["unity_SHC"] = [sh[8, 0], sh[8, 1], sh[8, 2], 1.0]
+        document = {
+            "generator": "shgen",
+            "texture": "equirect",
+            **{name: [float(v) for v in constants[name]] for name in UNITY_CONSTANTS},
+            "SphericalHarmonicsL2": [float(v) for v in sh.T.reshape(-1)],
+        }
+        return json.dumps(document, indent=2) + "\n"
+
+    def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
+        values = document.get("SphericalHarmonicsL2") if isinstance(document, dict) else document
+        if not isinstance(values, list) or len(values) != 27 or not _finite_numbers(values):
+            raise ShgenError(f"{where}: Unity's SphericalHarmonicsL2 is 27 finite numbers, r0..r8, g0..g8, b0..b8")
+        engine = np.array(values, dtype=np.float64).reshape(3, 9).T / UNITY_SCALE[:, None]
+        shgen = transformed(engine, FRAMES["unity"])  # back from Unity's world: M_F c
+        return CoefficientSet(3, shgen, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "equirect"})
+
+
+PROFILES = {"three": ThreeProfile(), "babylon": BabylonProfile(), "unity": UnityProfile()}
 PROFILE_NAMES = tuple(PROFILES)
