@@ -56,6 +56,29 @@ EQUIVALENT: dict[str, str] = {
     " values below 0",
     "shgen.images.xǁTexelCheckǁapply__mutmut_26": "rows with a value below 1 get the closer look too, which"
     " counts only values below 0",
+    "shgen.projection.x_evaluate__mutmut_12": "the product with the float64 band factors is float64 whatever the coefficients' type",
+    "shgen.projection.x_evaluate__mutmut_14": "the product with the float64 band factors is float64 whatever the coefficients' type",
+    "shgen.projection.x_evaluate__mutmut_23": "a shape's product is an int64 on this platform either way",
+    "shgen.projection.x_evaluate__mutmut_25": "a shape's product is an int64 on this platform either way",
+    "shgen.projection.x_evaluate__mutmut_33": "basis_matrix takes the directions to float64 itself",
+    "shgen.projection.x_evaluate__mutmut_35": "basis_matrix takes the directions to float64 itself",
+    "shgen.projection.x__basis_blocks__mutmut_1": "never remembering a basis table is only slower",
+    "shgen.projection.x__basis_blocks__mutmut_5": "evaluate hands over a reshaped view, whose base is never None: the mutant never remembers, only slower",
+    "shgen.projection.x__basis_blocks__mutmut_6": "the size limit only decides which tables are kept: only memory and time change",
+    "shgen.projection.x__basis_blocks__mutmut_7": "the size limit only decides which tables are kept: only memory and time change",
+    "shgen.projection.x__basis_blocks__mutmut_8": "the size limit only decides which tables are kept: only memory and time change",
+    "shgen.projection.x__basis_blocks__mutmut_10": "fixed sets then share one key; the identity check sends each back to computing: only slower",
+    "shgen.projection.x__basis_blocks__mutmut_11": "the key of a set that is not remembered is never read",
+    "shgen.projection.x__basis_blocks__mutmut_12": "fixed sets then share one key; the identity check sends each back to computing: only slower",
+    "shgen.projection.x__basis_blocks__mutmut_13": "the key of a set that is not remembered is never read",
+    "shgen.projection.x__basis_blocks__mutmut_17": "the check never passes, so every table is computed again: only slower",
+    "shgen.projection.x__basis_blocks__mutmut_18": "a remembered entry holds its directions, so its key cannot be reused by another set: the check never passes, only slower",
+    "shgen.projection.x__basis_blocks__mutmut_33": "the remembered tables are read and never written",
+    "shgen.projection.x__basis_blocks__mutmut_34": "the remembered tables are read and never written",
+    "shgen.windows.x_certainly_positive__mutmut_7": "at reach exactly 1 the bound divides by zero and the test that follows returns False anyway",
+    "shgen.windows.x_minimum__mutmut_162": "halving the step every time still travels 0.04 rad from the lowest dense sample, more than the 0.0376 rad covering radius: the search ends at the same minimum",
+    "shgen.images.xǁTexelCheckǁapply__mutmut_23": "rows with a value below 1 get the closer look too, which"
+    " counts only values below 0",
     "shgen.images.xǁTexelCheckǁapply__mutmut_22": "rows with a zero get the closer look too, which counts only"
     " values below 0",
     "shgen.images.xǁTexelCheckǁfinish__mutmut_9": "the lowest texel is recorded only in a strip with a value"
@@ -153,7 +176,15 @@ EQUIVALENT: dict[str, str] = {
 sys.path.insert(0, str(ROOT / "scripts"))
 from confirm_kills import CASES  # noqa: E402
 
-KILLED_SINCE = {name: test for name, _, _, _, test in CASES}
+# By name and by diff: a name from an older run may number another mutant now.
+KILLED_SINCE = {name: (old.strip(), new.strip(), test) for name, _, old, new, test in CASES}
+
+
+def _killed_since(name: str, removed: str, added: str) -> str | None:
+    case = KILLED_SINCE.get(name)
+    if case is None or (removed.strip(), added.strip()) != case[:2]:
+        return None
+    return case[2]
 
 
 # Survivors equivalent for a reason that holds for a whole function: by name prefix.
@@ -289,6 +320,7 @@ def main() -> int:
         if status == "survived":
             survivors.append(name)
     reasons = {}
+    since: dict[str, str] = {}
     for name in survivors:
         diff = _diff(name, paths[name]).splitlines()
         removed = next((line[1:] for line in diff if line.startswith("-")), "")
@@ -297,6 +329,8 @@ def main() -> int:
         reason = EQUIVALENT.get(name) or prefix or _rules(removed, added)
         if reason:
             reasons[name] = reason
+        elif _killed_since(name, removed, added):
+            since[name] = str(_killed_since(name, removed, added))
     out = ["# Mutation testing", ""]
     out += [
         "Made by `scripts/mutation.sh` (mutmut 3.10.0, the modules and tests in `[tool.mutmut]` of",
@@ -338,22 +372,22 @@ def main() -> int:
         total.update(c)
         total["equivalent"] += equivalent
     scored = total["killed"] + total["survived"] - total["equivalent"] + total["no tests"]
-    since = sum(1 for name in survivors if name in KILLED_SINCE and name not in reasons)
+    since_count = len(since)
     out += [
         "",
         f"All: {sum(v for k, v in total.items() if k != 'equivalent')} mutants, {total['killed']} killed, "
         f"{total['survived']} survived ({total['equivalent']} equivalent), {total['no tests']} reached by no test, "
         f"{total['not checked']} not yet run; score over those run {100 * total['killed'] / max(scored, 1):.1f}%;"
-        f" counting the {since} survivors killed since (scripts/confirm_kills.py),"
-        f" {100 * (total['killed'] + since) / max(scored, 1):.1f}%.",
+        f" counting the {since_count} survivors killed since (scripts/confirm_kills.py),"
+        f" {100 * (total['killed'] + since_count) / max(scored, 1):.1f}%.",
         "",
     ]
     out += ["## Survivors", ""]
     for name in survivors:  # the ones no test reaches are listed by count only
         if name in reasons:
             reason = "Equivalent: " + reasons[name]
-        elif name in KILLED_SINCE:
-            reason = f"Open in this run; killed since by {KILLED_SINCE[name]} (written after it)."
+        elif name in since:
+            reason = f"Open in this run; killed since by {since[name]} (written after it)."
         else:
             reason = "Open: no test tells it from the original yet."
         out += [f"### {name}", "", reason, "", "```diff", _diff(name, paths[name]), "```", ""]
