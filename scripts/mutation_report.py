@@ -56,27 +56,39 @@ EQUIVALENT: dict[str, str] = {
     " values below 0",
     "shgen.images.xǁTexelCheckǁapply__mutmut_26": "rows with a value below 1 get the closer look too, which"
     " counts only values below 0",
-    "shgen.projection.x_evaluate__mutmut_12": "the product with the float64 band factors is float64 whatever the coefficients' type",
-    "shgen.projection.x_evaluate__mutmut_14": "the product with the float64 band factors is float64 whatever the coefficients' type",
+    "shgen.projection.x_evaluate__mutmut_12": "the product with the float64 band factors is float64 whatever the"
+    " coefficients' type",
+    "shgen.projection.x_evaluate__mutmut_14": "the product with the float64 band factors is float64 whatever the"
+    " coefficients' type",
     "shgen.projection.x_evaluate__mutmut_23": "a shape's product is an int64 on this platform either way",
     "shgen.projection.x_evaluate__mutmut_25": "a shape's product is an int64 on this platform either way",
     "shgen.projection.x_evaluate__mutmut_33": "basis_matrix takes the directions to float64 itself",
     "shgen.projection.x_evaluate__mutmut_35": "basis_matrix takes the directions to float64 itself",
     "shgen.projection.x__basis_blocks__mutmut_1": "never remembering a basis table is only slower",
-    "shgen.projection.x__basis_blocks__mutmut_5": "evaluate hands over a reshaped view, whose base is never None: the mutant never remembers, only slower",
-    "shgen.projection.x__basis_blocks__mutmut_6": "the size limit only decides which tables are kept: only memory and time change",
-    "shgen.projection.x__basis_blocks__mutmut_7": "the size limit only decides which tables are kept: only memory and time change",
-    "shgen.projection.x__basis_blocks__mutmut_8": "the size limit only decides which tables are kept: only memory and time change",
-    "shgen.projection.x__basis_blocks__mutmut_10": "fixed sets then share one key; the identity check sends each back to computing: only slower",
+    "shgen.projection.x__basis_blocks__mutmut_5": "evaluate hands over a reshaped view, whose base is never None:"
+    " the mutant never remembers, only slower",
+    "shgen.projection.x__basis_blocks__mutmut_6": "the size limit only decides which tables are kept: only memory"
+    " and time change",
+    "shgen.projection.x__basis_blocks__mutmut_7": "the size limit only decides which tables are kept: only memory"
+    " and time change",
+    "shgen.projection.x__basis_blocks__mutmut_8": "the size limit only decides which tables are kept: only memory"
+    " and time change",
+    "shgen.projection.x__basis_blocks__mutmut_10": "fixed sets then share one key; the identity check sends each"
+    " back to computing: only slower",
     "shgen.projection.x__basis_blocks__mutmut_11": "the key of a set that is not remembered is never read",
-    "shgen.projection.x__basis_blocks__mutmut_12": "fixed sets then share one key; the identity check sends each back to computing: only slower",
+    "shgen.projection.x__basis_blocks__mutmut_12": "fixed sets then share one key; the identity check sends each"
+    " back to computing: only slower",
     "shgen.projection.x__basis_blocks__mutmut_13": "the key of a set that is not remembered is never read",
-    "shgen.projection.x__basis_blocks__mutmut_17": "the check never passes, so every table is computed again: only slower",
-    "shgen.projection.x__basis_blocks__mutmut_18": "a remembered entry holds its directions, so its key cannot be reused by another set: the check never passes, only slower",
+    "shgen.projection.x__basis_blocks__mutmut_17": "the check never passes, so every table is computed again: only"
+    " slower",
+    "shgen.projection.x__basis_blocks__mutmut_18": "a remembered entry holds its directions, so its key cannot be"
+    " reused by another set: the check never passes, only slower",
     "shgen.projection.x__basis_blocks__mutmut_33": "the remembered tables are read and never written",
     "shgen.projection.x__basis_blocks__mutmut_34": "the remembered tables are read and never written",
-    "shgen.windows.x_certainly_positive__mutmut_7": "at reach exactly 1 the bound divides by zero and the test that follows returns False anyway",
-    "shgen.windows.x_minimum__mutmut_162": "halving the step every time still travels 0.04 rad from the lowest dense sample, more than the 0.0376 rad covering radius: the search ends at the same minimum",
+    "shgen.windows.x_certainly_positive__mutmut_7": "at reach exactly 1 the bound divides by zero and the test that"
+    " follows returns False anyway",
+    "shgen.windows.x_minimum__mutmut_162": "halving the step every time still travels 0.04 rad from the lowest dense"
+    " sample, more than the 0.0376 rad covering radius: the search ends at the same minimum",
     "shgen.images.xǁTexelCheckǁapply__mutmut_23": "rows with a value below 1 get the closer look too, which"
     " counts only values below 0",
     "shgen.images.xǁTexelCheckǁapply__mutmut_22": "rows with a zero get the closer look too, which counts only"
