@@ -201,6 +201,8 @@ def _killed_since(name: str, removed: str, added: str) -> str | None:
 
 # Survivors equivalent for a reason that holds for a whole function: by name prefix.
 EQUIVALENT_FUNCTIONS = {
+    "shgen.projection.x_basis_chunk__": "the chunk size only sets how many directions one basis block holds:"
+    " every positive size gives the same values, to rounding in the last place of a sum",
     "shgen.printers.base.xǁPrinterǁ__init__": "print_function sets the function and _in_kind the kind before"
     " anything is printed: the initial values are never read",
     "shgen.printers.base.xǁPrinterǁ_print_Greater": "a comparison's operands are a dot product and a literal,"
@@ -253,6 +255,10 @@ def _rules(removed: str, added: str) -> str | None:
         return "how many rows the sRGB curve takes at a time: any step of at least one row decodes the same"
     if "step = max(1, STRIP_BYTES // (12 * self.width))" in removed or "step -= step % STRIP_ALIGNMENT" in removed:
         return "how many rows a strip holds: every strip size reads and checks the same texels"
+    if "d = np.asarray(directions, dtype=np.float64).reshape(-1, 3)" in removed and "float64" not in added:
+        return "every caller of basis_matrix hands over float64 directions (evaluate converts them first)"
+    if "return np.stack(real_sh(order, x, y, z, np.ones_like(x)), axis=-1)" in removed and "axis=+1" in added:
+        return "the stacked arrays are one-dimensional, so the last axis of the result is axis 1"
     if "for top in range(0, len(rgb), step):" in removed and added.strip() == "for top in range(0, len(rgb), ):":
         return "rows decoded one at a time: the same values, slower"
     if "if picked == list(range(picked[0], picked[0] + len(picked))):" in removed:
