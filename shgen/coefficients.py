@@ -75,10 +75,11 @@ def _light_text(light: Light) -> str:
     return f'{{"direction": [{direction}], "irradiance": [{irradiance}], "angular_radius_degrees": {radius}}}'
 
 
-def _three_finite(value: object) -> bool:
+def finite_numbers(value: object, count: int) -> bool:
+    """Whether a JSON value is a list of `count` finite numbers (true and false are not numbers)."""
     return (
         isinstance(value, list)
-        and len(value) == 3
+        and len(value) == count
         and all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in value)
     )
 
@@ -91,9 +92,9 @@ def _read_lights(entries: object, where: str) -> tuple[Light, ...]:
         raise ShgenError(f"{where}: 'lights' must be a list of {{'direction': [x, y, z], 'irradiance': [r, g, b]}}")
     lights = []
     for index, entry in enumerate(entries):
-        if not isinstance(entry, dict) or not _three_finite(entry.get("direction")):
+        if not isinstance(entry, dict) or not finite_numbers(entry.get("direction"), 3):
             raise ShgenError(f"{where}: light {index} needs 'direction': three finite numbers [x, y, z]")
-        if not _three_finite(entry.get("irradiance")) or min(entry["irradiance"]) < 0:
+        if not finite_numbers(entry.get("irradiance"), 3) or min(entry["irradiance"]) < 0:
             raise ShgenError(
                 f"{where}: light {index} needs 'irradiance': three finite numbers [r, g, b], none negative"
             )
@@ -129,7 +130,7 @@ def read_coefficient_file(path: Path, sha256: str, given_as: str) -> Coefficient
         count = len(rows) if isinstance(rows, list) else "no"
         raise ShgenError(f"{where}: order {order} needs {order * order} coefficients, found {count}")
     for index, row in enumerate(rows):
-        if not _three_finite(row):
+        if not finite_numbers(row, 3):
             raise ShgenError(f"{where}: coefficient {index} must be three finite numbers [r, g, b], got {row!r}")
     values = np.array(rows, dtype=np.float64)
     lights = _read_lights(document.get("lights"), where)

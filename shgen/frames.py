@@ -91,20 +91,21 @@ def transformed(coefficients: np.ndarray, matrix: tuple[tuple[float, ...], ...],
 
 def lights_in_frame(lights: tuple[Light, ...], frame: str) -> tuple[Light, ...]:
     """The lights' directions written in the frame: F^T d."""
-    if frame == "gl":
-        return lights
-    matrix = np.array(FRAMES[frame]).T
-    return tuple(replace(light, direction=_vector(matrix @ np.array(light.direction))) for light in lights)
+    return lights if frame == "gl" else _moved(lights, np.array(FRAMES[frame]).T)
 
 
 def turned_lights(lights: tuple[Light, ...], rotation: Rotation) -> tuple[Light, ...]:
     """The lights of the environment turned by the rotation."""
-    matrix = rotation.matrix
-    return tuple(replace(light, direction=_vector(matrix @ np.array(light.direction))) for light in lights)
+    return _moved(lights, rotation.matrix)
 
 
-def _vector(values: np.ndarray) -> tuple[float, float, float]:
-    return (float(values[0]), float(values[1]), float(values[2]))
+def _moved(lights: tuple[Light, ...], matrix: np.ndarray) -> tuple[Light, ...]:
+    """Each light's direction d taken to matrix @ d."""
+    moved = []
+    for light in lights:
+        x, y, z = (float(v) for v in matrix @ np.array(light.direction))
+        moved.append(replace(light, direction=(x, y, z)))
+    return tuple(moved)
 
 
 def project_turned(environment: object, order: int, rotation: Rotation) -> np.ndarray:

@@ -235,6 +235,13 @@ class LightChoice:
         return len(self.extraction.lights)
 
 
+def each_count(found: Extraction, order: int) -> list[tuple[Extraction, np.ndarray]]:
+    """For 0 .. all the lights found: the first that many, and the order-`order` radiance
+    coefficients of what they leave."""
+    kept = [found.keeping(count) for count in range(len(found.lights) + 1)]
+    return [(extraction, project(extraction.residual, order)) for extraction in kept]
+
+
 def choose_lights(environment: EnvironmentMap, order: int, request: int | str) -> LightChoice:
     """`request` lights, or with "auto" the count of 0 .. AUTO_MOST whose model is closest to
     the irradiance integrated from the texels (the fewest where several tie), so that taking
@@ -244,9 +251,7 @@ def choose_lights(environment: EnvironmentMap, order: int, request: int | str) -
     truth = texel_irradiance(environment, normals)
     peak = max(float(np.abs(truth).max()), np.finfo(float).tiny)
     models = []
-    for count in range(len(found.lights) + 1):
-        kept = found.keeping(count)
-        coefficients = project(kept.residual, order)
+    for kept, coefficients in each_count(found, order):
         model = evaluate(coefficients, normals, "irradiance") + light_irradiance(kept.lights, normals)
         models.append((kept, coefficients, float(np.abs(model - truth).max() / peak)))
     errors = tuple(error for _, _, error in models)

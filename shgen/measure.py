@@ -18,9 +18,9 @@ from shgen.forms.prepare import light_terms
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
 from shgen.languages import LANGUAGES
 from shgen.layouts import EnvironmentMap
-from shgen.lights import AUTO_MOST, find_lights
+from shgen.lights import AUTO_MOST, each_count, find_lights
 from shgen.model import EVALUATION_TYPES, light_values, make_function
-from shgen.projection import evaluate, project, texel_irradiance
+from shgen.projection import evaluate, texel_irradiance
 from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.table import format_table as table_lines
 from shgen.toolchain import gl
@@ -69,9 +69,6 @@ class GroundTruth:
     normals: np.ndarray
     values: np.ndarray  # (K, 3) of the quantity
     description: str
-
-
-brute_force_irradiance = texel_irradiance  # the tradeoff's ground truth, by the name its tests use
 
 
 def time_per_normal(function: Function, repeats: int = 20) -> float:
@@ -129,10 +126,9 @@ def load_for_measuring(
     environment, _ = load_environment(inputs, image)
     truth = truth_from_texels(environment, quantity)
     found = find_lights(environment, AUTO_MOST if image.lights == "auto" else int(image.lights))
-    sets = []
-    for count in range(len(found.lights) + 1):
-        kept = found.keeping(count)
-        sets.append(CoefficientSet(highest_order, project(kept.residual, highest_order), (), {}, kept.lights))
+    sets = [
+        CoefficientSet(highest_order, values, (), {}, kept.lights) for kept, values in each_count(found, highest_order)
+    ]
     return sets, truth
 
 

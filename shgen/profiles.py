@@ -19,16 +19,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shgen.coefficients import CoefficientSet, SourceFile
+from shgen.coefficients import CoefficientSet, SourceFile, finite_numbers
 from shgen.errors import ShgenError
 from shgen.frames import FRAMES, in_frame, transformed
 
 MIRROR_X = FRAMES["three-cube"]
 CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")
-
-
-def _finite_numbers(values: list[object]) -> bool:
-    return all(isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for v in values)
 
 
 def texture_kind(coefficients: CoefficientSet) -> str:
@@ -92,7 +88,7 @@ class ThreeProfile:
             array = probe.get("sh") if isinstance(probe, dict) else None
             user = probe.get("userData", {}) if isinstance(probe, dict) else {}
             stored_kind = user.get("shgen", {}).get("texture") if isinstance(user, dict) else None
-        if not isinstance(array, list) or len(array) != 27 or not _finite_numbers(array):
+        if not finite_numbers(array, 27):
             raise ShgenError(f"{where}: a three.js probe is 27 finite numbers (SphericalHarmonics3.toArray())")
         kind = texture or stored_kind or "equirect"
         values = np.array(array, dtype=np.float64).reshape(9, 3)
@@ -178,14 +174,7 @@ class BabylonProfile:
 
     def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
         rows = document.get("harmonics") if isinstance(document, dict) else document
-        if (
-            not isinstance(rows, list)
-            or len(rows) != 9
-            or not all(isinstance(row, list) and len(row) == 3 for row in rows)
-            or not all(
-                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v) for row in rows for v in row
-            )
-        ):
+        if not isinstance(rows, list) or len(rows) != 9 or not all(finite_numbers(row, 3) for row in rows):
             raise ShgenError(f"{where}: Babylon harmonics are nine [r, g, b] rows, l00 .. l22")
         values = np.array(rows, dtype=np.float64) / (LAMBERTIAN * BABYLON_SIGNS)[:, None]
         return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "cube"})
@@ -238,7 +227,7 @@ class UnityProfile:
 
     def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
         values = document.get("SphericalHarmonicsL2") if isinstance(document, dict) else document
-        if not isinstance(values, list) or len(values) != 27 or not _finite_numbers(values):
+        if not finite_numbers(values, 27):
             raise ShgenError(f"{where}: Unity's SphericalHarmonicsL2 is 27 finite numbers, r0..r8, g0..g8, b0..b8")
         engine = np.array(values, dtype=np.float64).reshape(3, 9).T / UNITY_SCALE[:, None]
         shgen = transformed(engine, FRAMES["unity"])  # back from Unity's world: M_F c

@@ -89,7 +89,7 @@ def test_cube_irradiance_matches_brute_force() -> None:
 
 
 def test_tradeoff_ground_truth_is_the_independent_brute_force() -> None:
-    from shgen.measure import brute_force_irradiance as product_brute_force
+    from shgen.projection import texel_irradiance as product_brute_force
 
     rng = np.random.default_rng(3)
     normals = fibonacci_directions(64)
