@@ -136,6 +136,16 @@ EQUIVALENT: dict[str, str] = {
     " `ceiling or 0.0` is 0.0 as well",
     "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_35": "under --nonfinite zero no ceiling is given (None), so"
     " `ceiling or 0.0` is 0.0 as well",
+    "shgen.images.xǁImageReaderǁ_inspect__mutmut_10": "OpenImageIO looks attribute names up without regard to"
+    " case (checked: an attribute set as oiio:subimagename is read back as OIIO:SUBIMAGENAME)",
+    "shgen.images.xǁImageReaderǁrows__mutmut_33": "when the read did not fail, OpenImageIO's error is the empty"
+    " string, which the original uses there",
+    "shgen.images.xǁImageReaderǁrows__mutmut_34": "the message is used only when the read fails, and OpenImageIO"
+    " reports every failed read with has_error, where the message is its own",
+    "shgen.images.xǁImageReaderǁrows__mutmut_54": "NumPy (2.x) reads any negative size in reshape as the one size"
+    " to infer, so -2 is -1",
+    "shgen.images.xǁImageReaderǁstrips__mutmut_10": "a step of exactly STRIP_ALIGNMENT is a multiple of it, so"
+    " aligning it takes nothing off",
     "shgen.images.xǁBackgroundHashǁ__init____mutmut_2": "the digest is read only after the thread has set it"
     " (or set the error)",
     # Printing.
