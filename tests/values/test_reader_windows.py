@@ -59,7 +59,8 @@ def test_a_part_is_chosen_by_its_name(tmp_path: Path) -> None:
     assert np.array_equal(read_image(path, layer="diffuse").pixels, first)
     with pytest.raises(ShgenError) as several:
         read_image(path)
-    assert str(several.value) == f"{path}: several layers have colour ('diffuse', 'specular'); choose one with --layer NAME"
+    listing = "('diffuse', 'specular')"
+    assert str(several.value) == f"{path}: several layers have colour {listing}; choose one with --layer NAME"
 
 
 def test_the_data_window_must_reach_every_edge_of_the_display_window(tmp_path: Path) -> None:
