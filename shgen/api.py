@@ -149,11 +149,12 @@ def export(
     """The coefficients as `profile`'s engine stores them, for these images; with `output`,
     also write them."""
     from shgen.commands.profiles import ExportOptions, export_text
+    from shgen.profiles import PROFILES
 
     paths = _inputs(inputs)
     chosen = _options(ExportOptions, options, settings, "shgen.export")
     if output is not None:
-        check_outputs([Output(Path(output), "-o", (".json",))], paths)
+        check_outputs([Output(Path(output), "-o", (PROFILES[str(chosen.profile)].extension,))], paths)
     text = export_text(paths, chosen)
     if output is not None:
         write_files([(Path(output), text)])

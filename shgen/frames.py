@@ -35,6 +35,11 @@ FRAMES: dict[str, tuple[tuple[float, ...], ...]] = {
 FRAME_NAMES = tuple(FRAMES)  # what --frame offers; the engine profiles add the frames below
 # three.js samples a CubeTexture made from files at (-x, y, z): its world for such a map.
 FRAMES["three-cube"] = ((-1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))
+# Filament's cmgen reads a cross's faces by the GL table and then mirrors x (--no-mirror skips it).
+FRAMES["filament-cube"] = FRAMES["three-cube"]
+# cmgen samples an equirect at u = 0.5 + atan2(x, z) / 2 pi, then mirrors x: shgen's direction
+# d is Filament's (-d.z, d.y, d.x), a quarter turn about +Y.
+FRAMES["filament-equirect"] = ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0))
 
 
 class Rotation(NamedTuple):

@@ -43,8 +43,20 @@ def texture_kind(coefficients: CoefficientSet) -> str:
     )
 
 
+class JsonFile:
+    """A profile whose files are JSON."""
+
+    extension = ".json"
+
+    def parse(self, text: str, where: str) -> object:
+        try:
+            return json.loads(text)
+        except json.JSONDecodeError as error:
+            raise ShgenError(f"{where}: not valid JSON: {error.msg} at line {error.lineno}") from None
+
+
 @dataclass(frozen=True)
-class ThreeProfile:
+class ThreeProfile(JsonFile):
     name: str = "three"
     order: int = 3
 
@@ -129,7 +141,7 @@ def babylon_polynomial(radiance: np.ndarray) -> dict[str, np.ndarray]:
 
 
 @dataclass(frozen=True)
-class BabylonProfile:
+class BabylonProfile(JsonFile):
     """Babylon.js (`CubeMapToSphericalPolynomialTools`, `SphericalHarmonics`,
     `SphericalPolynomial`): the GL face table (shgen's), the Condon-Shortley phase, and
     harmonics stored pre-convolved as Lambertian radiance, A_l / pi times the coefficient, so
@@ -180,14 +192,16 @@ class BabylonProfile:
         return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "cube"})
 
 
-# Unity's SphericalHarmonicsL2 keeps each coefficient times the constant of Sloan's "Stupid SH
-# Tricks" SetSHEMapConstants (the basis constant times A_l / pi), so that ShadeSH9 returns E / pi.
-UNITY_SCALE = np.array([K0, 2.0 / 3.0 * K1, 2.0 / 3.0 * K1, 2.0 / 3.0 * K1, K2 / 4, K2 / 4, K20 / 4, K2 / 4, K22 / 4])
+# A radiance coefficient times its basis constant and A_l / pi is the coefficient of its term of
+# E / pi written as a polynomial, 1, y, z, x, xy, yz, 3 z^2 - 1, zx, x^2 - y^2 (the constants of
+# Sloan's "Stupid SH Tricks" SetSHEMapConstants). Unity's SphericalHarmonicsL2 and Filament's
+# pre-scaled sh.txt both store these, so that ShadeSH9 and Irradiance_SphericalHarmonics are sums.
+POLYNOMIAL_SCALE = np.array([K0, K1, K1, K1, K2, K2, K20, K2, K22]) * LAMBERTIAN
 UNITY_CONSTANTS = ("unity_SHAr", "unity_SHAg", "unity_SHAb", "unity_SHBr", "unity_SHBg", "unity_SHBb", "unity_SHC")
 
 
 @dataclass(frozen=True)
-class UnityProfile:
+class UnityProfile(JsonFile):
     """Unity (built-in pipeline's ShadeSH9 in UnityCG.cginc, `SphericalHarmonicsL2`): for the
     image used as Unity's panoramic skybox, whose mapping u = 0.5 - atan2(z, x) / 2 pi puts
     shgen's direction (x, y, z) at Unity's (x, y, -z)."""
@@ -206,7 +220,7 @@ class UnityProfile:
     def stored(self, coefficients: CoefficientSet) -> np.ndarray:
         """(9, 3): SphericalHarmonicsL2's sh[rgb, i], coefficient-major here."""
         values = in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
-        return values * UNITY_SCALE[:, None]
+        return values * POLYNOMIAL_SCALE[:, None]
 
     def export_text(self, coefficients: CoefficientSet) -> str:
         """The seven shader constants and the 27 floats of SphericalHarmonicsL2 (r0..r8, g0..g8, b0..b8)."""
@@ -229,10 +243,125 @@ class UnityProfile:
         values = document.get("SphericalHarmonicsL2") if isinstance(document, dict) else document
         if not finite_numbers(values, 27):
             raise ShgenError(f"{where}: Unity's SphericalHarmonicsL2 is 27 finite numbers, r0..r8, g0..g8, b0..b8")
-        engine = np.array(values, dtype=np.float64).reshape(3, 9).T / UNITY_SCALE[:, None]
+        engine = np.array(values, dtype=np.float64).reshape(3, 9).T / POLYNOMIAL_SCALE[:, None]
         shgen = transformed(engine, FRAMES["unity"])  # back from Unity's world: M_F c
         return CoefficientSet(3, shgen, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "equirect"})
 
 
-PROFILES = {"three": ThreeProfile(), "babylon": BabylonProfile(), "unity": UnityProfile()}
+FILAMENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")
+
+
+@dataclass(frozen=True)
+class FilamentProfile:
+    """Filament (cmgen's `--sh-shader` sh.txt, read by `IndirectLight::Builder::irradiance` and
+    evaluated by `Irradiance_SphericalHarmonics` in the shaders): nine pre-scaled RGB terms of
+    E / pi, for the image given to cmgen, whose faces cmgen mirrors in x by default."""
+
+    name: str = "filament"
+    order: int = 3
+    extension = ".txt"
+
+    def frame(self, coefficients: CoefficientSet) -> str:
+        return "filament-cube" if texture_kind(coefficients) == "cube" else "filament-equirect"
+
+    def terms(self, coefficients: CoefficientSet) -> np.ndarray:
+        """(9, 3): iblSH[0..8], the factors of 1, y, z, x, xy, yz, 3 z^2 - 1, zx, x^2 - y^2."""
+        values = in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
+        return values * POLYNOMIAL_SCALE[:, None]
+
+    def export_text(self, coefficients: CoefficientSet) -> str:
+        """sh.txt exactly as cmgen writes it: `(r, g, b); // Llm, irradiance, pre-scaled base`."""
+        lines = []
+        for name, (r, g, b) in zip(FILAMENT_NAMES, self.terms(coefficients), strict=True):
+            lines.append(f"({r:18.15f}, {g:18.15f}, {b:18.15f}); // {name}, irradiance, pre-scaled base\n")
+        return "".join(lines)
+
+    def parse(self, text: str, where: str) -> object:
+        """The nine (r, g, b) of an sh.txt, each line read up to its closing parenthesis (the
+        rest is cmgen's comment); None where a line is not one."""
+        rows = []
+        for line in text.splitlines():
+            inside = line.strip()
+            if not inside:
+                continue
+            if not inside.startswith("(") or ")" not in inside:
+                return None
+            try:
+                rows.append([float(part) for part in inside[1 : inside.index(")")].split(",")])
+            except ValueError:
+                return None
+        return rows
+
+    def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
+        rows = document if isinstance(document, list) else None
+        if rows is None or len(rows) != 9 or not all(finite_numbers(row, 3) for row in rows):
+            raise ShgenError(f"{where}: Filament's sh.txt is nine lines (r, g, b); L00 .. L22")
+        kind = texture or "equirect"
+        engine = np.array(rows, dtype=np.float64) / POLYNOMIAL_SCALE[:, None]
+        frame = "filament-cube" if kind == "cube" else "filament-equirect"
+        values = transformed(engine, FRAMES[frame])  # back from Filament's world: M_F c
+        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
+
+
+@dataclass(frozen=True)
+class GltfProfile(JsonFile):
+    """glTF's EXT_lights_image_based `irradianceCoefficients`: nine [r, g, b] rows of irradiance
+    E_lm = A_l L_lm in glTF's world (right-handed, +Y up: shgen's), with the Condon-Shortley
+    phase, as Babylon.js's loader of the extension reads them (SphericalHarmonics.FromArray, then
+    convertIrradianceToLambertianRadiance)."""
+
+    name: str = "gltf"
+    order: int = 3
+
+    def frame(self, coefficients: CoefficientSet) -> str:
+        return "gl"
+
+    def irradiance(self, coefficients: CoefficientSet) -> np.ndarray:
+        values = coefficients.truncated(self.order).values
+        return values * (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
+
+    def export_text(self, coefficients: CoefficientSet) -> str:
+        """One entry of the extension's `lights` array, without its specular images."""
+        rows = [[float(v) for v in row] for row in self.irradiance(coefficients)]
+        document = {
+            "extensions": {
+                "EXT_lights_image_based": {
+                    "lights": [
+                        {
+                            "name": "shgen",
+                            "intensity": 1.0,
+                            "rotation": [0.0, 0.0, 0.0, 1.0],
+                            "irradianceCoefficients": rows,
+                        }
+                    ]
+                }
+            }
+        }
+        return json.dumps(document, indent=2) + "\n"
+
+    def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
+        rows = document
+        if isinstance(document, dict):
+            light = document
+            for key in ("extensions", "EXT_lights_image_based", "lights"):
+                light = light.get(key) if isinstance(light, dict) else None
+            if isinstance(light, list) and len(light) == 1:
+                light = light[0]
+            holder = light if isinstance(light, dict) else document
+            rows = holder.get("irradianceCoefficients")
+        if not isinstance(rows, list) or len(rows) != 9 or not all(finite_numbers(row, 3) for row in rows):
+            raise ShgenError(f"{where}: EXT_lights_image_based irradianceCoefficients are nine [r, g, b] rows")
+        values = np.array(rows, dtype=np.float64) / (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
+        return CoefficientSet(
+            3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": texture or "cube"}
+        )
+
+
+PROFILES = {
+    "three": ThreeProfile(),
+    "babylon": BabylonProfile(),
+    "unity": UnityProfile(),
+    "filament": FilamentProfile(),
+    "gltf": GltfProfile(),
+}
 PROFILE_NAMES = tuple(PROFILES)

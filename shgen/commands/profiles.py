@@ -3,7 +3,6 @@ for the image the user gives that engine, and back."""
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -46,14 +45,12 @@ def export_text(inputs: list[str], options: ExportOptions) -> str:
 def import_set(path: str, options: ImportOptions) -> CoefficientSet:
     profile = PROFILES[str(options.profile)]
     try:
-        document = json.loads(Path(path).read_text(encoding="utf-8"))
+        text = Path(path).read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ShgenError(f"{path}: no such file") from None
     except (OSError, UnicodeDecodeError) as error:
         raise ShgenError(f"{path}: cannot read: {error}") from None
-    except json.JSONDecodeError as error:
-        raise ShgenError(f"{path}: not valid JSON: {error.msg} at line {error.lineno}") from None
-    return profile.import_set(document, path, options.texture)
+    return profile.import_set(profile.parse(text, path), path, options.texture)
 
 
 def import_text(path: str, options: ImportOptions) -> str:
