@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from shgen.expr import Function
-from shgen.printers import GLSLESPrinter, GLSLPrinter, HLSLPrinter, MetalPrinter, Printer
+from shgen.printers import GLSLESPrinter, GLSLPrinter, HLSLPrinter, MetalPrinter, Printer, UnityHLSLPrinter
 from shgen.rendering import render, template_root
 from shgen.toolchain import gl
 from shgen.toolchain.runners import Harness, Runner, metal_runner, run_glsl, run_glsl_es, run_hlsl
@@ -92,6 +92,7 @@ class Language:
     includes: tuple[str, ...] = ()
     snippet_template: str = "snippet.j2"
     backend: Callable[[], str] = gl.renderer  # what the runner executes on, in words
+    profile: str | None = None  # the engine whose world the function's normals are in, if fixed
 
     def guard(self, function_name: str) -> str:
         return f"SHGEN_{function_name.upper()}_{self.name.upper().replace('-', '_')}"
@@ -152,6 +153,16 @@ LANGUAGES: dict[str, Language] = {
             False,
             (".hlsl", ".hlsli", ".fx", ".fxh", ".inc", ".h"),
             _words(_HLSL_WORDS),
+        ),
+        Language(
+            "unity-hlsl",  # a Unity include: Unity's world normals, half for medium precision
+            UnityHLSLPrinter,
+            "harness/hlsl.j2",
+            run_hlsl,
+            False,
+            (".hlsl", ".hlsli", ".cginc"),
+            _words(_HLSL_WORDS + " normalWS"),
+            profile="unity",
         ),
         Language(
             "metal",

@@ -20,6 +20,10 @@ from test_lights import HEIGHT, PLACES, SUN, SUN_SOLID_ANGLE, _angle, _equirect,
 
 from shgen.languages import LANGUAGES
 
+# The languages whose functions take normals in shgen's own frame (unity-hlsl takes Unity's,
+# and is run at Unity's directions in tests/test_profile_unity.py).
+WORLD_LANGUAGES = {name: language for name, language in LANGUAGES.items() if language.profile is None}
+
 SAMPLES = Path(__file__).resolve().parent.parent / "samples"
 VARIANTS = [(form, precision) for form in ("folded", "packed", "recurrence") for precision in ("high", "medium")]
 # The model's own error (order 3 of the sky plus the exact light) is far below this; medium
@@ -66,7 +70,7 @@ def test_the_coefficient_file_carries_the_light(sun_maps, layout: str) -> None:
 
 
 @pytest.mark.parametrize("layout", ["equirect", "faces"])
-@pytest.mark.parametrize("lang", sorted(LANGUAGES))
+@pytest.mark.parametrize("lang", sorted(WORLD_LANGUAGES))
 def test_every_language_form_and_precision_is_within_half_a_percent(
     sun_maps, tmp_path: Path, layout: str, lang: str
 ) -> None:

@@ -27,6 +27,10 @@ from conftest import write_exr
 import shgen
 from shgen.languages import LANGUAGES
 
+# The languages whose functions take normals in shgen's own frame (unity-hlsl takes Unity's,
+# and is run at Unity's directions in tests/test_profile_unity.py).
+WORLD_LANGUAGES = {name: language for name, language in LANGUAGES.items() if language.profile is None}
+
 ORDER = 4
 PRUNE = 0.01
 FORMS = ("folded", "packed", "recurrence")
@@ -101,7 +105,7 @@ def _pruned(scaled: np.ndarray) -> tuple[np.ndarray, list[int]]:
 
 Case = tuple[str, str, str, bool, bool, str, str, str]  # lang form precision normalize prune window quantity input
 CASES: list[Case] = list(
-    itertools.product(LANGUAGES, FORMS, PRECISIONS, (False, True), (False, True), WINDOWS, QUANTITIES, INPUTS)
+    itertools.product(WORLD_LANGUAGES, FORMS, PRECISIONS, (False, True), (False, True), WINDOWS, QUANTITIES, INPUTS)
 )
 
 
@@ -238,12 +242,14 @@ def executed(files, tmp_path_factory) -> dict[Case, tuple[np.ndarray, str]]:
     # would inherit this process's GL context.
     folder = tmp_path_factory.mktemp("snippets")
     with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
-        parts = pool.map(_run_language, LANGUAGES, [files] * len(LANGUAGES), [folder] * len(LANGUAGES))
+        parts = pool.map(
+            _run_language, WORLD_LANGUAGES, [files] * len(WORLD_LANGUAGES), [folder] * len(WORLD_LANGUAGES)
+        )
         return {case: value for part in parts for case, value in part.items()}
 
 
 @pytest.mark.parametrize("source", INPUTS)
-@pytest.mark.parametrize("lang", LANGUAGES)
+@pytest.mark.parametrize("lang", WORLD_LANGUAGES)
 def test_every_variant_matches_the_reference(executed, expected_coefficients, lang: str, source: str) -> None:
     failures = []
     for case in (c for c in CASES if c[0] == lang and c[-1] == source):
@@ -265,7 +271,7 @@ def test_the_matrix_is_complete() -> None:
 def test_each_language_form_and_precision_quickly(files, expected_coefficients, tmp_path) -> None:
     """A slice of the matrix in one process (radiance, no window, no pruning, from the equirect),
     with and without --normalize: the quick check mutation testing runs."""
-    for lang in LANGUAGES:
+    for lang in WORLD_LANGUAGES:
         chosen = [c for c in CASES if c[0] == lang and c[4:] == (False, "none", "radiance", "equirect")]
         results = _run_language(lang, files, tmp_path, chosen)
         for case in chosen:

@@ -19,6 +19,10 @@ from conftest import baked, run_cli, write_exr
 
 from shgen.languages import LANGUAGES
 
+# The languages whose functions take normals in shgen's own frame (unity-hlsl takes Unity's,
+# and is run at Unity's directions in tests/test_profile_unity.py).
+WORLD_LANGUAGES = {name: language for name, language in LANGUAGES.items() if language.profile is None}
+
 ORDER = 3
 RADIUS = math.radians(4.0)
 RADIANCE = 1000.0
@@ -97,7 +101,7 @@ def executed(tmp_path_factory) -> dict[tuple[str, str], tuple[np.ndarray, np.nda
     normals = {key: _normals(centre) for key, (centre, _) in inputs.items()}
     everything = np.concatenate(list(normals.values()))
     results: dict[tuple[str, str], dict[str, np.ndarray]] = {key: {} for key in inputs}
-    for lang, language in LANGUAGES.items():
+    for lang, language in WORLD_LANGUAGES.items():
         batch = []
         for number, (key, (_, files)) in enumerate(inputs.items()):
             snippet = folder / f"disc{number}-{lang}{language.extensions[0]}"

@@ -90,3 +90,55 @@ def test_a_cube_map_is_not_guessed(tmp_path: Path) -> None:
     faces = [write_exr(tmp_path / f"f{k}.exr", np.ones((8, 8, 3), np.float32)) for k in range(6)]
     result = run_cli("export", *faces, "--profile", "unity", "-o", tmp_path / "u.json")
     assert result.code == 2 and "panoramic skybox" in result.stderr
+
+
+def test_a_unity_include_takes_unity_normals_in_every_form_and_precision(tmp_path: Path) -> None:
+    """--lang unity-hlsl: Unity's world normals (normalWS), half for medium precision, compiled
+    by glslang's HLSL front end and run like the HLSL target, at Unity's world directions."""
+    from shgen.languages import LANGUAGES
+
+    pixels = np.random.default_rng(10).uniform(0.0, 2.0, (48, 96, 3)).astype(np.float32)
+    pixels[8:16, 40:52] += 15.0
+    image = write_exr(tmp_path / "sky.exr", pixels)
+    normals = reference.check_normals(256)  # Unity's world
+    coefficients = reference.project(pixels, 3)
+    batch = []
+    for form in ("folded", "packed", "recurrence"):
+        for precision in ("high", "medium"):
+            for quantity in ("radiance", "irradiance"):
+                name = f"sh_{form}_{precision}_{quantity}"
+                snippet = tmp_path / f"{name}.hlsl"
+                result = run_cli(
+                    "emit", image, "--lang", "unity-hlsl", "--form", form, "--precision", precision,
+                    "--quantity", quantity, "--name", name, "-o", snippet,
+                )  # fmt: skip
+                assert result.code == 0, result.stderr
+                text = snippet.read_text()
+                assert f"float3 {name}(float3 normalWS)" in text and "Unity's world" in text
+                assert ("half3" in text) == (precision == "medium") and "min16float" not in text
+                constants = None
+                if form == "packed":
+                    constants = np.array(
+                        [v["value"] for v in json.loads(Path(f"{snippet}.json").read_text())["vectors"]]
+                    )
+                batch.append((name, quantity, precision, text, constants))
+    outputs = LANGUAGES["unity-hlsl"].run_batch([(text, name, c) for name, _, _, text, c in batch], normals)
+    for (name, quantity, precision, _, _), output in zip(batch, outputs, strict=True):
+        expected = reference.evaluate(coefficients, normals * [1.0, 1.0, -1.0], quantity)
+        tolerance = 1e-5 if precision == "high" else 2e-3  # medium: the half body's rounding bound
+        assert np.abs(output - expected).max() <= tolerance * np.abs(expected).max(), name
+
+
+def test_a_unity_include_refuses_another_world(tmp_path: Path) -> None:
+    image = write_exr(tmp_path / "sky.exr", np.ones((8, 16, 3), np.float32))
+    other = run_cli("emit", image, "--lang", "unity-hlsl", "--profile", "three", "-o", tmp_path / "a.hlsl")
+    assert other.code == 2
+    assert other.stderr.strip() == (
+        "shgen: error: --lang unity-hlsl takes normals in the world of --profile unity: --profile three cannot apply"
+    )
+    framed = run_cli("emit", image, "--lang", "unity-hlsl", "--frame", "blender", "-o", tmp_path / "b.hlsl")
+    assert framed.code == 2 and "give --frame or --lang unity-hlsl, not both" in framed.stderr
+    faces = [write_exr(tmp_path / f"f{k}.exr", np.ones((8, 8, 3), np.float32)) for k in range(6)]
+    cube = run_cli("emit", *faces, "--lang", "unity-hlsl", "-o", tmp_path / "c.hlsl")
+    assert cube.code == 2 and "panoramic skybox" in cube.stderr
+    assert not any((tmp_path / name).exists() for name in ("a.hlsl", "b.hlsl", "c.hlsl"))

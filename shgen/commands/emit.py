@@ -125,12 +125,21 @@ class EmitOptions(OptionSet):
     )
 
     def variant_for(self, coefficients: CoefficientSet) -> Variant:
-        """The variant, its frame the engine profile's for these coefficients where one is named."""
-        if self.profile is None:
+        """The variant, its frame the engine profile's for these coefficients where one is named
+        (or where the language is one engine's)."""
+        fixed = LANGUAGES[str(self.lang)].profile
+        if fixed is not None and self.profile not in (None, fixed):
+            raise ShgenError(
+                f"--lang {self.lang} takes normals in the world of --profile {fixed}:"
+                f" --profile {self.profile} cannot apply"
+            )
+        profile = self.profile or fixed
+        if profile is None:
             return self.variant
         if self.frame != "gl":
-            raise ShgenError("--profile sets the world of the normals itself: give --frame or --profile, not both")
-        return replace(self.variant, frame=PROFILES[self.profile].frame(coefficients))
+            setting = f"--lang {self.lang}" if self.profile is None else "--profile"
+            raise ShgenError(f"{setting} sets the world of the normals itself: give --frame or {setting}, not both")
+        return replace(self.variant, frame=PROFILES[profile].frame(coefficients))
 
     @property
     def variant(self) -> Variant:
@@ -225,13 +234,14 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         lines.append(f"Chosen by: {request.chosen_by}")
     lines.append("")
     lines.append(f"Returns {_RETURNS[options.quantity]}, linear RGB,")
-    lines.append(f"for a unit world-space normal n ({FRAME_WORDS[built.variant.frame]}).")
+    normal = LANGUAGES[str(options.lang)].printer.parameter
+    lines.append(f"for a unit world-space normal {normal} ({FRAME_WORDS[built.variant.frame]}).")
     lines.append(f"Form: {_FORMS[options.form]}, SH order {prepared.order}, {options.precision} precision.")
     lines += [f"The arrangement {note}." for note in shaped.function.notes]
     if options.normalize:
         lines.append("The normal is normalized on entry; a zero or NaN normal returns the band-0 value.")
     else:
-        lines.append("n must have unit length (nothing normalizes it; --normalize would).")
+        lines.append(f"{normal} must have unit length (nothing normalizes it; --normalize would).")
     if any(shaped.offset):
         lines.append("The band-0 term (the average) is added at full precision after the medium body.")
     if shaped.scale != 1.0:

@@ -2,7 +2,7 @@
 
 from shgen.printers.base import Printer
 from shgen.printers.glsl import GLSLESPrinter, GLSLPrinter
-from shgen.printers.hlsl import HLSLPrinter
+from shgen.printers.hlsl import HLSLPrinter, UnityHLSLPrinter
 from shgen.printers.metal import MetalPrinter
 
-__all__ = ["GLSLESPrinter", "GLSLPrinter", "HLSLPrinter", "MetalPrinter", "Printer"]
+__all__ = ["GLSLESPrinter", "GLSLPrinter", "HLSLPrinter", "MetalPrinter", "Printer", "UnityHLSLPrinter"]

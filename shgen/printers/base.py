@@ -85,6 +85,7 @@ class Printer:
     select = "mix({fallback}, {value}, bvec{width}({condition}))"
     function_qualifier = ""
     uniform_array = "{name}_packed"  # the name an engine uploads the packed vec4s to
+    parameter = "n"  # the normal's name
     uniform_elements = ByKind.same("{name}_packed[{index}]")
 
     def __init__(self, name: str) -> None:
@@ -104,7 +105,7 @@ class Printer:
         return self.uniform_array.format(name=self.name)
 
     def parameters(self, function: Function) -> str:
-        return f"{self.declared_type(3, FULL)} n"
+        return f"{self.declared_type(3, FULL)} {self.parameter}"
 
     def uniform_declarations(self, count: int) -> list[str]:
         return [f"uniform {self.declared_type(4, self._function.precision)} {self.uniform_name()}[{count}];"]
@@ -160,7 +161,7 @@ class Printer:
         return f"max({self.expression(node.value)}, {self.expression(node.floor)})"
 
     def _print_Parameter(self, node: Parameter, context: int) -> str:
-        return "n"
+        return self.parameter
 
     def _print_Const(self, node: Const, context: int) -> str:
         if len(node.values) == 1:

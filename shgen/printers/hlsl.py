@@ -21,3 +21,14 @@ class HLSLPrinter(Printer):
 
     def uniform_declarations(self, count: int) -> list[str]:
         return [f"cbuffer {self.name}_constants", "{", f"    float4 {self.uniform_name()}[{count}];", "};"]
+
+
+class UnityHLSLPrinter(HLSLPrinter):
+    """Unity's HLSL include style: `half` for medium precision (Unity compiles it to a 16-bit
+    type where the platform has one, as its own shader library does), the normal named as
+    Unity's world-space normals are (`normalWS`)."""
+
+    scalar_types, vector_types = float_n_types(medium="half")
+    scalar_literals = ByKind.with_medium("{}", "half({})")
+    uniform_elements = ByKind.with_medium("{name}_packed[{index}]", "(half4){name}_packed[{index}]")
+    parameter = "normalWS"
