@@ -145,38 +145,31 @@ class BabylonProfile(JsonFile):
     """Babylon.js (`CubeMapToSphericalPolynomialTools`, `SphericalHarmonics`,
     `SphericalPolynomial`): the GL face table (shgen's), the Condon-Shortley phase, and
     harmonics stored pre-convolved as Lambertian radiance, A_l / pi times the coefficient, so
-    that its shader's sum of pre-scaled harmonics returns E / pi."""
+    that its shader's sum of pre-scaled harmonics returns E / pi. An equirect given to
+    HDRCubeTexture is first resampled into faces by PanoramaToCubeMapTools, which puts shgen's
+    texel at d in Babylon's (d.z, d.y, d.x)."""
 
     name: str = "babylon"
     order: int = 3
 
     def frame(self, coefficients: CoefficientSet) -> str:
-        """The world Babylon shows this map in: its face table is CONVENTIONS'."""
-        self._check_cube(coefficients)
-        return "gl"
-
-    def _check_cube(self, coefficients: CoefficientSet) -> None:
-        if texture_kind(coefficients) != "cube":
-            raise ShgenError(
-                "--profile babylon is for the six faces Babylon is given as a cube texture; an equirect"
-                " texture is resampled by Babylon's PanoramaToCubeMapTools first: export its faces"
-            )
+        """The world Babylon shows this map in."""
+        return "gl" if texture_kind(coefficients) == "cube" else "babylon-equirect"
 
     def harmonics(self, coefficients: CoefficientSet) -> np.ndarray:
-        self._check_cube(coefficients)
-        values = coefficients.truncated(self.order).values
+        values = in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
         return values * (LAMBERTIAN * BABYLON_SIGNS)[:, None]
 
     def export_text(self, coefficients: CoefficientSet) -> str:
         """SphericalHarmonics.FromArray's and SphericalPolynomial.FromArray's arrays, and the
         same by name."""
         harmonics = self.harmonics(coefficients)
-        polynomial = babylon_polynomial(coefficients.truncated(self.order).values)
+        polynomial = babylon_polynomial(in_frame(coefficients.truncated(self.order).values, self.frame(coefficients)))
         rows = [[float(v) for v in row] for row in harmonics]
         terms = [[float(v) for v in polynomial[name]] for name in BABYLON_POLYNOMIAL]
         document = {
             "generator": "shgen",
-            "texture": "cube",
+            "texture": texture_kind(coefficients),
             "harmonics": rows,
             "polynomial": terms,
             "harmonicsByName": dict(zip(BABYLON_HARMONICS, rows, strict=True)),
@@ -188,8 +181,11 @@ class BabylonProfile(JsonFile):
         rows = document.get("harmonics") if isinstance(document, dict) else document
         if not isinstance(rows, list) or len(rows) != 9 or not all(finite_numbers(row, 3) for row in rows):
             raise ShgenError(f"{where}: Babylon harmonics are nine [r, g, b] rows, l00 .. l22")
-        values = np.array(rows, dtype=np.float64) / (LAMBERTIAN * BABYLON_SIGNS)[:, None]
-        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "cube"})
+        stored = document.get("texture") if isinstance(document, dict) else None
+        kind = texture or (stored if stored in ("equirect", "cube") else "cube")
+        engine = np.array(rows, dtype=np.float64) / (LAMBERTIAN * BABYLON_SIGNS)[:, None]
+        values = engine if kind == "cube" else transformed(engine, FRAMES["babylon-equirect"])
+        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
 
 
 # A radiance coefficient times its basis constant and A_l / pi is the coefficient of its term of

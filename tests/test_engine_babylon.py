@@ -94,10 +94,56 @@ def test_import_of_the_export_is_the_coefficients(babylon, tmp_path: Path) -> No
     assert np.abs(values - babylon["coefficients"]).max() <= 1e-12 * np.abs(babylon["coefficients"]).max()
 
 
-def test_an_equirect_is_refused_with_what_to_do(tmp_path: Path) -> None:
-    image = write_exr(tmp_path / "e.exr", np.ones((16, 32, 3), np.float32))
-    result = run_cli("export", image, "--profile", "babylon", "-o", tmp_path / "b.json")
-    assert result.code == 2 and "PanoramaToCubeMapTools" in result.stderr
+def _babylon_panorama(hdr: Path, size: int) -> np.ndarray:
+    payload = {"hdr": base64.b64encode(hdr.read_bytes()).decode(), "size": size}
+    completed = subprocess.run(
+        ["node", str(ENGINES / "babylon_panorama.mjs")], input=json.dumps(payload).encode(), capture_output=True
+    )
+    assert completed.returncode == 0, completed.stderr.decode()
+    return np.array(json.loads(completed.stdout)["harmonics"])
+
+
+def _write_hdr(path: Path, pixels: np.ndarray) -> Path:
+    import OpenImageIO as oiio
+
+    out = oiio.ImageOutput.create(str(path))
+    assert out.open(str(path), oiio.ImageSpec(pixels.shape[1], pixels.shape[0], 3, oiio.FLOAT))
+    assert out.write_image(np.ascontiguousarray(pixels, dtype=np.float32))
+    out.close()
+    return path
+
+
+def test_an_equirect_through_babylons_own_hdr_cube_texture_path(tmp_path: Path) -> None:
+    """The .hdr as HDRCubeTexture reads it (RGBE_ReadPixels, PanoramaToCubeMapTools, the
+    polynomial tools on the faces): shgen's export of the same file agrees up to Babylon's own
+    nearest-texel resampling, which halves when the resolution doubles; the unprofiled
+    numbers are wrong by far more."""
+    deviations, unframed = [], []
+    for height in (128, 256):
+        d = reference.equirect_directions(height, 2 * height)
+        sky = 0.5 + 0.4 * np.clip(d, 0, None) + 0.2 * np.clip(-d[..., [2, 0, 1]], 0, None) ** 2
+        pixels = sky + 0.3 * np.clip(d[..., 1:2] * 0.3 + d[..., 0:1] * 0.9, 0, None) ** 4
+        hdr = _write_hdr(tmp_path / f"sky{height}.hdr", pixels)
+        exported = tmp_path / f"babylon{height}.json"
+        result = run_cli("export", hdr, "--profile", "babylon", "-o", exported)
+        assert result.code == 0, result.stderr
+        document = json.loads(exported.read_text())
+        assert document["texture"] == "equirect"
+        babylon = _babylon_panorama(hdr, height)
+        deviations.append(_peak_deviation(document["harmonics"], babylon))
+        plain = tmp_path / f"plain{height}.json"
+        assert run_cli("bake", hdr, "-o", plain).code == 0
+        signs = np.array([1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0, -1.0, 1.0])
+        lambertian = np.array([1.0, 2 / 3, 2 / 3, 2 / 3, 0.25, 0.25, 0.25, 0.25, 0.25])
+        as_is = np.array(json.loads(plain.read_text())["coefficients"])[:9] * (signs * lambertian)[:, None]
+        unframed.append(_peak_deviation(as_is, babylon))
+    assert deviations[0] <= 6e-3 and 1.6 <= deviations[0] / deviations[1] <= 2.5, deviations
+    assert min(unframed) > 0.05, unframed
+    back = tmp_path / "back.json"
+    assert run_cli("import", exported, "--profile", "babylon", "-o", back).code == 0
+    values = np.array(json.loads(back.read_text())["coefficients"])
+    baked = np.array(json.loads(plain.read_text())["coefficients"])[:9]
+    assert np.abs(values - baked).max() <= 1e-12 * np.abs(baked).max()
 
 
 def test_a_function_emitted_for_babylon_is_babylons_shader(babylon, tmp_path: Path) -> None:

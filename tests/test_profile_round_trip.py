@@ -15,7 +15,7 @@ from shgen.profiles import PROFILE_NAMES
 
 TAKES = {  # the kinds of texture each engine's profile is for
     "three": ("equirect", "cube"),
-    "babylon": ("cube",),
+    "babylon": ("equirect", "cube"),
     "unity": ("equirect",),
     "filament": ("equirect", "cube"),
     "gltf": ("equirect", "cube"),
