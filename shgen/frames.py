@@ -40,6 +40,9 @@ FRAMES["filament-cube"] = FRAMES["three-cube"]
 # cmgen samples an equirect at u = 0.5 + atan2(x, z) / 2 pi, then mirrors x: shgen's direction
 # d is Filament's (-d.z, d.y, d.x), a quarter turn about +Y.
 FRAMES["filament-equirect"] = ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (-1.0, 0.0, 0.0))
+# Unity's own cube-face table (SRP Core's CUBEMAP_FACE_BASIS_MAPPING) is the GL table written in
+# Unity's axes: a cubemap's texel has the same coordinates in Unity's world as in shgen's.
+FRAMES["unity-cube"] = FRAMES["gl"]
 # Babylon's PanoramaToCubeMapTools reads cube direction v at u = 0.5 + atan2(v.z, v.x) / 2 pi, from
 # the bottom row up (invertY), into faces its polynomial tools read by the GL table: shgen's
 # direction d is Babylon's (d.z, d.y, d.x).

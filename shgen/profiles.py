@@ -200,18 +200,15 @@ UNITY_CONSTANTS = ("unity_SHAr", "unity_SHAg", "unity_SHAb", "unity_SHBr", "unit
 class UnityProfile(JsonFile):
     """Unity (built-in pipeline's ShadeSH9 in UnityCG.cginc, `SphericalHarmonicsL2`): for the
     image used as Unity's panoramic skybox, whose mapping u = 0.5 - atan2(z, x) / 2 pi puts
-    shgen's direction (x, y, z) at Unity's (x, y, -z)."""
+    shgen's direction (x, y, z) at Unity's (x, y, -z); for faces made into a Unity cubemap,
+    whose face table is the GL one in Unity's axes, at Unity's (x, y, z)."""
 
     name: str = "unity"
     order: int = 3
 
     def frame(self, coefficients: CoefficientSet) -> str:
-        if texture_kind(coefficients) != "equirect":
-            raise ShgenError(
-                "--profile unity is for the image used as Unity's panoramic skybox (an equirect map);"
-                " Unity's cubemap import is not modelled yet"
-            )
-        return "unity"
+        """Unity's world for this map: the panoramic skybox's, or a cubemap's."""
+        return "unity" if texture_kind(coefficients) == "equirect" else "unity-cube"
 
     def stored(self, coefficients: CoefficientSet) -> np.ndarray:
         """(9, 3): SphericalHarmonicsL2's sh[rgb, i], coefficient-major here."""
@@ -229,7 +226,7 @@ class UnityProfile(JsonFile):
         constants["unity_SHC"] = [sh[8, 0], sh[8, 1], sh[8, 2], 1.0]
         document = {
             "generator": "shgen",
-            "texture": "equirect",
+            "texture": texture_kind(coefficients),
             **{name: [float(v) for v in constants[name]] for name in UNITY_CONSTANTS},
             "SphericalHarmonicsL2": [float(v) for v in sh.T.reshape(-1)],
         }
@@ -239,9 +236,12 @@ class UnityProfile(JsonFile):
         values = document.get("SphericalHarmonicsL2") if isinstance(document, dict) else document
         if not finite_numbers(values, 27):
             raise ShgenError(f"{where}: Unity's SphericalHarmonicsL2 is 27 finite numbers, r0..r8, g0..g8, b0..b8")
+        stored = document.get("texture") if isinstance(document, dict) else None
+        kind = texture or (stored if stored in ("equirect", "cube") else "equirect")
         engine = np.array(values, dtype=np.float64).reshape(3, 9).T / POLYNOMIAL_SCALE[:, None]
-        shgen = transformed(engine, FRAMES["unity"])  # back from Unity's world: M_F c
-        return CoefficientSet(3, shgen, (SourceFile(where, ""),), {"layout": "coefficients", "texture": "equirect"})
+        frame = "unity" if kind == "equirect" else "unity-cube"
+        shgen = transformed(engine, FRAMES[frame])  # back from Unity's world: M_F c
+        return CoefficientSet(3, shgen, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
 
 
 FILAMENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")

@@ -16,7 +16,7 @@ from shgen.profiles import PROFILE_NAMES
 TAKES = {  # the kinds of texture each engine's profile is for
     "three": ("equirect", "cube"),
     "babylon": ("equirect", "cube"),
-    "unity": ("equirect",),
+    "unity": ("equirect", "cube"),
     "filament": ("equirect", "cube"),
     "gltf": ("equirect", "cube"),
 }

@@ -86,10 +86,47 @@ def test_an_emitted_function_for_unity_takes_unity_normals(tmp_path: Path) -> No
     assert np.abs(output - expected).max() <= 1e-5 * np.abs(expected).max()
 
 
-def test_a_cube_map_is_not_guessed(tmp_path: Path) -> None:
-    faces = [write_exr(tmp_path / f"f{k}.exr", np.ones((8, 8, 3), np.float32)) for k in range(6)]
-    result = run_cli("export", *faces, "--profile", "unity", "-o", tmp_path / "u.json")
-    assert result.code == 2 and "panoramic skybox" in result.stderr
+# SRP Core's CUBEMAP_FACE_BASIS_MAPPING (Unity-Technologies/Graphics, Packages/com.unity.render-
+# pipelines.core/ShaderLibrary/Sampling/Sampling.hlsl): per face +X -X +Y -Y +Z -Z, the world
+# vectors of the face's x (columns, left to right), y (rows, top to bottom) and its centre.
+UNITY_FACE_BASIS = [
+    ((0, 0, -1), (0, -1, 0), (1, 0, 0)),
+    ((0, 0, 1), (0, -1, 0), (-1, 0, 0)),
+    ((1, 0, 0), (0, 0, 1), (0, 1, 0)),
+    ((1, 0, 0), (0, 0, -1), (0, -1, 0)),
+    ((1, 0, 0), (0, -1, 0), (0, 0, 1)),
+    ((-1, 0, 0), (0, -1, 0), (0, 0, -1)),
+]
+
+
+def test_a_unity_cubemap_texel_has_shgens_coordinates_in_unitys_world() -> None:
+    size = 8
+    nvc = (np.arange(size) + 0.5) * 2 / size - 1
+    y, x = np.meshgrid(nvc, nvc, indexing="ij")
+    for face, (along_x, along_y, centre) in enumerate(UNITY_FACE_BASIS):
+        unity = x[..., None] * along_x + y[..., None] * along_y + np.array(centre)
+        unity /= np.linalg.norm(unity, axis=-1, keepdims=True)
+        assert np.allclose(unity, reference.face_directions(size, face), atol=1e-12)
+
+
+def test_shade_sh9_on_the_export_of_cube_faces_is_shgens_function(tmp_path: Path) -> None:
+    faces = []
+    for face in range(6):
+        d = reference.face_directions(16, face)
+        faces.append((0.5 + np.clip(d[..., [0, 1, 2]] + 0.5 * d[..., [2, 0, 1]], 0, None) ** 2).astype(np.float32))
+    files = [write_exr(tmp_path / f"f{k}.exr", face) for k, face in enumerate(faces)]
+    exported = tmp_path / "unity.json"
+    result = run_cli("export", *files, "--profile", "unity", "-o", exported)
+    assert result.code == 0, result.stderr
+    document = json.loads(exported.read_text())
+    assert document["texture"] == "cube"
+    normals = reference.check_normals(512)  # Unity's world
+    expected = reference.evaluate(reference.project(faces, 3), normals, "radiance")
+    assert np.abs(_shade_sh9(document, normals) - expected).max() <= 1e-9 * np.abs(expected).max()
+    back = tmp_path / "back.json"
+    assert run_cli("import", exported, "--profile", "unity", "-o", back).code == 0
+    values = np.array(json.loads(back.read_text())["coefficients"])
+    assert np.abs(values - reference.project(faces, 3)).max() <= 1e-9 * np.abs(values).max()
 
 
 def test_a_unity_include_takes_unity_normals_in_every_form_and_precision(tmp_path: Path) -> None:
@@ -138,7 +175,4 @@ def test_a_unity_include_refuses_another_world(tmp_path: Path) -> None:
     )
     framed = run_cli("emit", image, "--lang", "unity-hlsl", "--frame", "blender", "-o", tmp_path / "b.hlsl")
     assert framed.code == 2 and "give --frame or --lang unity-hlsl, not both" in framed.stderr
-    faces = [write_exr(tmp_path / f"f{k}.exr", np.ones((8, 8, 3), np.float32)) for k in range(6)]
-    cube = run_cli("emit", *faces, "--lang", "unity-hlsl", "-o", tmp_path / "c.hlsl")
-    assert cube.code == 2 and "panoramic skybox" in cube.stderr
-    assert not any((tmp_path / name).exists() for name in ("a.hlsl", "b.hlsl", "c.hlsl"))
+    assert not any((tmp_path / name).exists() for name in ("a.hlsl", "b.hlsl"))

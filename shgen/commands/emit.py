@@ -175,6 +175,8 @@ FRAME_WORDS = {
     "blender": "Blender's world: right-handed, +Z up, +Y forward; shgen's direction is (x, z, -y)",
     "three-cube": "three.js's world for a CubeTexture of these files, which three samples at (-x, y, z);"
     " shgen's direction is (-x, y, z)",
+    "unity-cube": "Unity's world for a cubemap of these faces, whose face table is CONVENTIONS' in Unity's"
+    " left-handed axes; shgen's direction is (x, y, z)",
     "babylon-equirect": "Babylon.js's world for this equirect as HDRCubeTexture resamples it (PanoramaToCubeMapTools);"
     " shgen's direction is (z, y, x)",
     "filament-cube": "Filament's world for this cross as cmgen reads it (GL faces, then mirrored in x);"
