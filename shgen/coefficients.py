@@ -50,6 +50,20 @@ def _format_number(value: float) -> str:
     return repr(float(value))  # shortest text that reads back as the same double
 
 
+CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")
+
+
+def texture_of(details: dict[str, object]) -> str | None:
+    """Whether the map was an equirect or a cube texture, from the layout it was read in (or
+    a coefficient file's record of it); None where nothing says."""
+    layout, texture = details.get("layout"), details.get("texture")
+    if layout == "equirect":
+        return "equirect"
+    if layout in CUBE_LAYOUTS:
+        return "cube"
+    return str(texture) if texture in ("equirect", "cube") else None
+
+
 def coefficient_file_text(coefficients: CoefficientSet) -> str:
     """Deterministic JSON, one coefficient per line, every double written exactly."""
     header = {
@@ -134,7 +148,10 @@ def read_coefficient_file(path: Path, sha256: str, given_as: str) -> Coefficient
             raise ShgenError(f"{where}: coefficient {index} must be three finite numbers [r, g, b], got {row!r}")
     values = np.array(rows, dtype=np.float64)
     lights = _read_lights(document.get("lights"), where)
-    details = {"layout": "coefficients"}
+    details: dict[str, object] = {"layout": "coefficients"}
+    texture = texture_of(document)
+    if texture is not None:
+        details["texture"] = texture  # what an engine was given, for the profiles
     search = document.get("light_search")
     if lights and isinstance(search, dict):
         details["light_search"] = search  # how the lights were chosen, for the banner

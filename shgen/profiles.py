@@ -19,28 +19,22 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shgen.coefficients import CoefficientSet, SourceFile, finite_numbers
+from shgen.coefficients import CoefficientSet, SourceFile, finite_numbers, texture_of
 from shgen.errors import ShgenError
 from shgen.frames import FRAMES, in_frame, transformed
 
 MIRROR_X = FRAMES["three-cube"]
-CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")
 
 
 def texture_kind(coefficients: CoefficientSet) -> str:
     """How the engine is given the map: an equirect texture, or a cube texture of six faces."""
-    layout = coefficients.details.get("layout")
-    if layout == "equirect":
-        return "equirect"
-    if layout in CUBE_LAYOUTS:
-        return "cube"
-    texture = coefficients.details.get("texture")
-    if texture in ("equirect", "cube"):
-        return str(texture)
-    raise ShgenError(
-        "the coefficients do not say whether the engine gets an equirect or a cube texture;"
-        " export from the image itself"
-    )
+    kind = texture_of(coefficients.details)
+    if kind is None:
+        raise ShgenError(
+            "the coefficients do not say whether the engine gets an equirect or a cube texture;"
+            " export from the image itself"
+        )
+    return kind
 
 
 class JsonFile:

@@ -52,3 +52,21 @@ def test_import_of_export_is_the_baked_coefficients(tmp_path: Path, profile: str
     values = np.array(json.loads(back.read_text())["coefficients"])
     expected = np.array(json.loads(baked.read_text())["coefficients"])[:9]
     assert np.abs(values - expected).max() <= 1e-6 * np.abs(expected).max()
+
+
+def test_a_baked_file_remembers_what_the_engine_was_given(tmp_path: Path) -> None:
+    """A coefficient file baked from faces exports as the cube texture it came from."""
+    inputs = _inputs(tmp_path, "cube")
+    baked = tmp_path / "baked.json"
+    assert run_cli("bake", *inputs, "-o", baked).code == 0
+    from_file, from_faces = tmp_path / "a.json", tmp_path / "b.json"
+    assert run_cli("export", baked, "--profile", "three", "-o", from_file).code == 0
+    assert run_cli("export", *inputs, "--profile", "three", "-o", from_faces).code == 0
+    file_probe = json.loads(from_file.read_text())["object"]
+    faces_probe = json.loads(from_faces.read_text())["object"]
+    assert file_probe["userData"]["shgen"]["texture"] == "cube"
+    assert file_probe["sh"] == faces_probe["sh"]
+    bare = tmp_path / "bare.json"
+    bare.write_text(json.dumps({"order": 3, "coefficients": [[1.0, 1.0, 1.0]] + [[0.0, 0.0, 0.0]] * 8}))
+    refused = run_cli("export", bare, "--profile", "three", "-o", tmp_path / "c.json")
+    assert refused.code == 2 and "export from the image itself" in refused.stderr

@@ -159,6 +159,10 @@ def test_a_unity_include_takes_unity_normals_in_every_form_and_precision(tmp_pat
                         [v["value"] for v in json.loads(Path(f"{snippet}.json").read_text())["vectors"]]
                     )
                 batch.append((name, quantity, precision, text, constants))
+    checked = run_cli(
+        "validate", tmp_path / "sh_folded_high_radiance.hlsl", tmp_path / "sh_packed_medium_irradiance.hlsl"
+    )
+    assert checked.code == 0 and checked.stdout.count(" ok") == 2, checked.stdout + checked.stderr
     outputs = LANGUAGES["unity-hlsl"].run_batch([(text, name, c) for name, _, _, text, c in batch], normals)
     for (name, quantity, precision, _, _), output in zip(batch, outputs, strict=True):
         expected = reference.evaluate(coefficients, normals * [1.0, 1.0, -1.0], quantity)
