@@ -10,10 +10,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from shgen.expr import Function
-from shgen.printers import GLSLESPrinter, GLSLPrinter, HLSLPrinter, MetalPrinter, Printer, UnityHLSLPrinter
+from shgen.printers import GLSLESPrinter, GLSLPrinter, HLSLPrinter, MetalPrinter, Printer, UnityHLSLPrinter, WGSLPrinter
 from shgen.rendering import render, template_root
-from shgen.toolchain import gl
-from shgen.toolchain.runners import Harness, Runner, metal_runner, run_glsl, run_glsl_es, run_hlsl
+from shgen.toolchain import gl, webgpu
+from shgen.toolchain.runners import Harness, Runner, metal_runner, run_glsl, run_glsl_es, run_hlsl, run_wgsl
 
 # Reserved words and built-in names, from the GLSL ES 3.00 and GLSL 3.30 specifications
 # (keywords, reserved keywords, built-in types and functions), the HLSL reference (keywords,
@@ -71,6 +71,27 @@ float3 float4 float2x2 float3x3 float4x4 int2 int3 int4 uint uint2 uint3 uint4 b
 packed_float3 packed_half3 texture2d texturecube sampler select rsqrt dot sqrt abs min max clamp
 mix normalize length fma saturate main
 """
+_WGSL_WORDS = """
+alias break case const const_assert continue continuing default diagnostic discard else enable
+false fn for if let loop override requires return struct switch true var while NULL Self abstract
+active alignas alignof as asm asm_fragment async attribute auto await become cast catch class
+co_await co_return co_yield coherent column_major common compile compile_fragment concept const_cast
+consteval constexpr constinit crate debugger decltype delete demote demote_to_helper do dynamic_cast
+enum explicit export extends extern external fallthrough filter final finally friend from fxgroup
+get goto groupshared highp impl implements import inline instanceof interface layout lowp macro
+macro_rules match mediump meta mod module move mut mutable namespace new nil noexcept noinline
+nointerpolation non_coherent noncoherent noperspective null nullptr of operator package packoffset
+partition pass patch pixelfragment precise precision premerge priv protected pub public readonly ref
+regardless register reinterpret_cast require resource restrict self set shared sizeof smooth snorm
+static static_assert static_cast std subroutine super target template this thread_local throw trait
+try type typedef typeid typename typeof union unless unorm unsafe unsized use using varying virtual
+volatile wgsl where with writeonly yield bool f16 f32 i32 u32 vec2 vec3 vec4 mat2x2 mat2x3 mat2x4
+mat3x2 mat3x3 mat3x4 mat4x2 mat4x3 mat4x4 array atomic ptr sampler sampler_comparison texture_2d
+texture_cube abs acos acosh all any arrayLength asin asinh atan atan2 atanh ceil clamp cos cosh cross
+degrees determinant distance dot exp exp2 faceForward floor fma fract frexp inverseSqrt ldexp length
+log log2 max min mix modf normalize pow radians reflect refract round saturate select sign sin sinh
+smoothstep sqrt step tan tanh transpose trunc main shgen_main shgen_normals shgen_colours
+"""
 _GLSL_FILES = (".glsl", ".glslinc", ".frag", ".fs", ".fsh", ".vert", ".vs", ".vsh", ".comp", ".inc", ".h")
 # Names the snippet itself uses inside the function, and the harness's entry point.
 _SNIPPET_NAMES = "n u m len2 result constants"
@@ -104,6 +125,7 @@ class Language:
             banner=banner,
             guard=self.guard(function_name),
             includes=self.includes,
+            precision=function.precision,
             code=self.printer(function_name).print_function(function),
         )
 
@@ -174,6 +196,17 @@ LANGUAGES: dict[str, Language] = {
             _words(_METAL_WORDS),
             includes=("#include <metal_stdlib>", "using namespace metal;"),
             backend=_cpu,
+        ),
+        Language(
+            "wgsl",
+            WGSLPrinter,
+            "harness/wgsl.j2",
+            run_wgsl,
+            True,  # lavapipe evaluates f16 as IEEE binary16
+            (".wgsl",),
+            _words(_WGSL_WORDS),
+            snippet_template="snippet_wgsl.j2",
+            backend=webgpu.adapter_name,
         ),
     )
 }

@@ -44,7 +44,7 @@ HALF_UNIT = 2.0**-11  # unit roundoff of IEEE binary16
 BATCH = 48  # functions per program
 # llvmpipe's shader compiler slows down more than linearly with each packed function's uniform
 # array in one program, so on GL each packed snippet runs in a program of its own.
-PACKED_BATCH = {"glsl": 1, "glsl-es": 1, "hlsl": 1, "metal": BATCH}
+PACKED_BATCH = {"glsl": 1, "glsl-es": 1, "hlsl": 1, "metal": BATCH, "wgsl": 12}  # wgsl: 12 uniform buffers
 
 UNIT_NORMALS = reference.check_normals(256)
 ODD_LENGTHS = (1e-6, 1e15)  # very short and very long normals, still normalizable in float32
@@ -199,7 +199,7 @@ def _run_language(
     batch = []
     for number, case in enumerate(case for case in cases or CASES if case[0] == lang):
         _, form, precision, normalize, prune, window, quantity, source = case
-        name = f"f{number}"
+        name = f"variant{number}"
         output = folder / f"{lang}-{name}{LANGUAGES[lang].extensions[0]}"
         shgen.emit(
             files[source],
@@ -265,7 +265,7 @@ def test_every_variant_matches_the_reference(executed, expected_coefficients, la
 
 
 def test_the_matrix_is_complete() -> None:
-    assert len(CASES) == 4 * 3 * 2 * 2 * 2 * 2 * 3 * 2 == 1152
+    assert len(CASES) == 5 * 3 * 2 * 2 * 2 * 2 * 3 * 2 == 1440
 
 
 def test_each_language_form_and_precision_quickly(files, expected_coefficients, tmp_path) -> None:

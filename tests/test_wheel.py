@@ -33,7 +33,13 @@ def test_the_wheel_carries_everything_it_needs(tmp_path) -> None:
     )
     (wheel,) = (tmp_path / "dist").glob("shgen-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())
-    for needed in ("shgen/templates/snippet.j2", "shgen/templates/harness/metal_stdlib", "shgen/toolchain/gl.py"):
+    for needed in (
+        "shgen/templates/snippet.j2",
+        "shgen/templates/snippet_wgsl.j2",
+        "shgen/templates/harness/wgsl.j2",
+        "shgen/templates/harness/metal_stdlib",
+        "shgen/toolchain/gl.py",
+    ):
         assert needed in names, needed
     site = tmp_path / "site"
     subprocess.run(
@@ -57,10 +63,12 @@ def test_the_wheel_carries_everything_it_needs(tmp_path) -> None:
     assert Path(where.stdout.strip()).is_relative_to(site), where.stdout  # the wheel, not the checkout
     assert shgen("bake", "studio.exr", "-o", "studio.json").returncode == 0
     snippets = []
-    for lang, name in (("glsl", "s.glsl"), ("glsl-es", "s_es.glsl"), ("hlsl", "s.hlsl"), ("metal", "s.metal")):
+    languages = (("glsl", "s.glsl"), ("glsl-es", "s_es.glsl"), ("hlsl", "s.hlsl"), ("metal", "s.metal"))
+    languages += (("unity-hlsl", "s_unity.hlsl"), ("wgsl", "s.wgsl"))
+    for lang, name in languages:
         result = shgen("emit", "studio.json", "--lang", lang, "-o", name)
         assert result.returncode == 0, result.stderr
         snippets.append(name)
     result = shgen("validate", *snippets)
     assert result.returncode == 0, result.stdout + result.stderr
-    assert result.stdout.count(" ok") == 4
+    assert result.stdout.count(" ok") == len(languages)

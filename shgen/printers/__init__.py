@@ -4,5 +4,6 @@ from shgen.printers.base import Printer
 from shgen.printers.glsl import GLSLESPrinter, GLSLPrinter
 from shgen.printers.hlsl import HLSLPrinter, UnityHLSLPrinter
 from shgen.printers.metal import MetalPrinter
+from shgen.printers.wgsl import WGSLPrinter
 
-__all__ = ["GLSLESPrinter", "GLSLPrinter", "HLSLPrinter", "MetalPrinter", "Printer", "UnityHLSLPrinter"]
+__all__ = ["GLSLESPrinter", "GLSLPrinter", "HLSLPrinter", "MetalPrinter", "Printer", "UnityHLSLPrinter", "WGSLPrinter"]

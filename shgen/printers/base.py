@@ -84,6 +84,10 @@ class Printer:
     rsqrt = "inversesqrt({})"
     select = "mix({fallback}, {value}, bvec{width}({condition}))"
     function_qualifier = ""
+    # Declarations: the function, its parameter and each temporary.
+    signature = "{qualifier}{type} {name}({parameters})"
+    parameter_declaration = "{type} {name}"
+    declaration = "{type} {name} = {value};"
     uniform_array = "{name}_packed"  # the name an engine uploads the packed vec4s to
     parameter = "n"  # the normal's name
     uniform_elements = ByKind.same("{name}_packed[{index}]")
@@ -105,7 +109,7 @@ class Printer:
         return self.uniform_array.format(name=self.name)
 
     def parameters(self, function: Function) -> str:
-        return f"{self.declared_type(3, FULL)} {self.parameter}"
+        return self.parameter_declaration.format(type=self.declared_type(3, FULL), name=self.parameter)
 
     def uniform_declarations(self, count: int) -> list[str]:
         return [f"uniform {self.declared_type(4, self._function.precision)} {self.uniform_name()}[{count}];"]
@@ -124,7 +128,12 @@ class Printer:
         lines: list[str] = []
         if function.uniforms:
             lines += [*self.uniform_declarations(len(function.uniforms)), ""]
-        signature = f"{self.function_qualifier}{self.declared_type(3, FULL)} {self.name}({self.parameters(function)})"
+        signature = self.signature.format(
+            qualifier=self.function_qualifier,
+            type=self.declared_type(3, FULL),
+            name=self.name,
+            parameters=self.parameters(function),
+        )
         lines += [signature, "{"]
         lines += [INDENT + self._statement(let) for let in function.lets]
         result_kind = FULL if function.medium else function.precision
@@ -138,7 +147,7 @@ class Printer:
     def _statement(self, let: Let) -> str:
         kind = FULL if let.full else self._function.precision
         value = self._in_kind(let.value, kind)
-        return f"{self.declared_type(width(let.value), kind)} {let.name} = {value};"
+        return self.declaration.format(type=self.declared_type(width(let.value), kind), name=let.name, value=value)
 
     def _in_kind(self, node: Node, kind: str, context: int = 0) -> str:
         outer, self._kind = self._kind, kind

@@ -7,6 +7,7 @@ returns RGB per normal for each function: a batch compiles once and runs once.
 - GLSL / GLSL ES: glslangValidator (after #version 330 / 300 es), then moderngl.
 - HLSL: glslangValidator's HLSL front end to SPIR-V, spirv-cross to GLSL 330, then moderngl.
 - Metal: g++ -std=c++17 against the project's metal_stdlib stand-in, run on the CPU.
+- WGSL: naga inside wgpu-py, then a compute shader on lavapipe (Vulkan).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from shgen.toolchain import cpp, gl, spirv
+from shgen.toolchain import cpp, gl, spirv, webgpu
 
 Harness = Callable[[str], str]  # the harness source, given the #version it starts with
 Runner = Callable[[Harness, np.ndarray, list[gl.Upload]], list[np.ndarray]]
@@ -37,6 +38,10 @@ def run_glsl_es(harness: Harness, normals: np.ndarray, uploads: list[gl.Upload])
 
 def run_hlsl(harness: Harness, normals: np.ndarray, uploads: list[gl.Upload]) -> list[np.ndarray]:
     return gl.run_fragment_shader(spirv.hlsl_to_glsl(harness("")), normals, uploads)
+
+
+def run_wgsl(harness: Harness, normals: np.ndarray, uploads: list[gl.Upload]) -> list[np.ndarray]:
+    return webgpu.run_compute(harness(""), normals, uploads)
 
 
 def metal_runner(standin: Path) -> Runner:

@@ -1,0 +1,118 @@
+"""WGSL through wgpu-py: naga compiles it, and a compute shader runs it on Mesa's software
+Vulkan driver lavapipe (the Vulkan adapter is chosen explicitly; wgpu also offers llvmpipe
+through OpenGL, which has no shader-f16).
+
+The harness reads the normals from a storage buffer and writes one vec4 per normal per
+function; each function's packed constants are a uniform buffer of its own."""
+
+from __future__ import annotations
+
+import functools
+import os
+import re
+from typing import Any
+
+import numpy as np
+
+from shgen.errors import ShgenError
+
+INSTALL = "pip install wgpu (and apt-get install mesa-vulkan-drivers for lavapipe)"
+WORKGROUP = 64
+
+
+@functools.cache
+def _adapter() -> Any:
+    os.environ.setdefault("XDG_RUNTIME_DIR", "/tmp")  # Mesa's Vulkan WSI asks for one
+    try:
+        import wgpu
+    except ImportError as error:
+        raise ShgenError(f"wgpu is not installed ({INSTALL}): {error}") from None
+    adapters = [a for a in wgpu.gpu.enumerate_adapters_sync() if a.info.get("backend_type") == "Vulkan"]
+    if not adapters:
+        raise ShgenError(f"no Vulkan adapter for WebGPU ({INSTALL})")
+    return adapters[0]
+
+
+def adapter_name() -> str:
+    info = _adapter().info
+    return f"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})"
+
+
+def has_half() -> bool:
+    return "shader-f16" in _adapter().features
+
+
+@functools.cache
+def _device(half: bool) -> Any:
+    return _adapter().request_device_sync(required_features=["shader-f16"] if half else [])
+
+
+def arranged(source: str) -> str:
+    """A batch of snippets as one module: every `enable` directive first, once."""
+    lines = source.splitlines()
+    enables = list(dict.fromkeys(line.strip() for line in lines if line.strip().startswith("enable ")))
+    rest = [line for line in lines if not line.strip().startswith("enable ")]
+    return "\n".join([*enables, *rest]) + "\n"
+
+
+def run_compute(source: str, normals: np.ndarray, uploads: list[tuple[str, np.ndarray | None]]) -> list[np.ndarray]:
+    """Compile and run the harness once per normal; RGB per normal for each function."""
+    import wgpu
+
+    module_text = arranged(source)
+    half = "enable f16;" in module_text
+    if half and not has_half():
+        raise ShgenError(f"the WebGPU adapter ({adapter_name()}) does not offer shader-f16")
+    constants = [(name, values) for name, values in uploads if values is not None]
+    for binding, (name, _) in enumerate(constants):  # each function's uniforms get a binding of their own
+        module_text = module_text.replace(
+            f"@group(0) @binding(0) var<uniform> {name}_packed:",
+            f"@group(0) @binding({binding}) var<uniform> {name}_packed:",
+        )
+    device = _device(half)
+    try:
+        module = device.create_shader_module(code=module_text)
+        pipeline = device.create_compute_pipeline(
+            layout="auto", compute={"module": module, "entry_point": "shgen_main"}
+        )
+    except wgpu.GPUError as error:
+        raise ShgenError(f"naga: {_first_lines(str(error))}") from None
+    count, functions = len(normals), max(len(uploads), 1)
+    padded = np.zeros((count, 4), np.float32)
+    padded[:, :3] = normals
+    usage = wgpu.BufferUsage
+    inputs = device.create_buffer_with_data(data=padded.tobytes(), usage=usage.STORAGE)
+    outputs = device.create_buffer(size=16 * count * functions, usage=usage.STORAGE | usage.COPY_SRC)
+    groups = [
+        device.create_bind_group(
+            layout=pipeline.get_bind_group_layout(1),
+            entries=[{"binding": 0, "resource": {"buffer": inputs}}, {"binding": 1, "resource": {"buffer": outputs}}],
+        )
+    ]
+    if constants:
+        entries = []
+        for binding, (_, values) in enumerate(constants):
+            data = np.ascontiguousarray(values, dtype=np.float32).reshape(-1, 4)
+            buffer = device.create_buffer_with_data(data=data.tobytes(), usage=usage.UNIFORM)
+            entries.append({"binding": binding, "resource": {"buffer": buffer}})
+        groups.insert(0, device.create_bind_group(layout=pipeline.get_bind_group_layout(0), entries=entries))
+    encoder = device.create_command_encoder()
+    compute = encoder.begin_compute_pass()
+    compute.set_pipeline(pipeline)
+    for index, group in enumerate(groups if constants else [None, *groups]):
+        if group is not None:
+            compute.set_bind_group(index, group)
+    compute.dispatch_workgroups(-(-count // WORKGROUP))
+    compute.end()
+    device.queue.submit([encoder.finish()])
+    values = np.frombuffer(device.queue.read_buffer(outputs), dtype=np.float32).reshape(functions, count, 4)
+    return [block[:, :3].astype(np.float64) for block in values]
+
+
+def _first_lines(message: str) -> str:
+    """naga's own error and where it is (line:column of the module), without wgpu's wrapping."""
+    lines = [line.strip() for line in message.splitlines() if line.strip()]
+    error = next((line for line in lines if " error: " in line or line.startswith("error")), lines[-1] if lines else "")
+    error = re.sub(r"^Shader '[^']*' ", "", error)
+    where = next((line.split("─", 1)[1].strip() for line in lines if line.startswith("┌─")), None)
+    return f"{error} (at {where})" if where else error

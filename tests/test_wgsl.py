@@ -1,0 +1,87 @@
+"""WGSL: the function's signature, f16 for medium precision, the banner's note on pasting,
+naga's own words for invalid WGSL, and execution on lavapipe's Vulkan adapter, where f16 is
+real binary16 (the medium snippet matches the float16 emulation, not float32)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import reference
+from conftest import run_cli, write_exr
+
+
+@pytest.fixture(scope="module")
+def sky(tmp_path_factory) -> tuple[Path, np.ndarray]:
+    folder = tmp_path_factory.mktemp("wgsl")
+    pixels = np.random.default_rng(31).uniform(0.2, 2.0, (32, 64, 3)).astype(np.float32)
+    pixels[4:10, 20:30] += 25.0
+    return write_exr(folder / "sky.exr", pixels), pixels
+
+
+def test_the_function_and_its_module(sky, tmp_path: Path) -> None:
+    image, _ = sky
+    high, medium = tmp_path / "high.wgsl", tmp_path / "medium.wgsl"
+    assert run_cli("emit", image, "--lang", "wgsl", "-o", high).code == 0
+    assert run_cli("emit", image, "--lang", "wgsl", "--precision", "medium", "-o", medium).code == 0
+    high_text, medium_text = high.read_text(), medium.read_text()
+    assert "fn shRadiance(n: vec3<f32>) -> vec3<f32>" in high_text
+    assert "enable f16;" not in high_text and "f16" not in high_text
+    assert medium_text.startswith("enable f16;\n")  # above every declaration, as WGSL requires
+    assert "vec3<f16>" in medium_text
+    assert not [line for line in medium_text.splitlines() if line.startswith("#")]  # no preprocessor lines
+    assert "paste this text into your module, or concatenate the" in medium_text
+
+
+def test_invalid_wgsl_fails_with_nagas_own_message(sky, tmp_path: Path) -> None:
+    image, _ = sky
+    snippet = tmp_path / "bad.wgsl"
+    assert run_cli("emit", image, "--lang", "wgsl", "-o", snippet).code == 0
+    snippet.write_text(snippet.read_text().replace("return ", "return +", 1))
+    result = run_cli("validate", snippet)
+    assert result.code == 2
+    line = result.stderr.strip()
+    assert line.startswith("shgen: error: naga: parsing error: expected expression, found ")
+    assert "(at wgsl:" in line and "\n" not in line
+
+
+def test_it_runs_on_lavapipe_and_matches_the_reference(sky, tmp_path: Path) -> None:
+    image, pixels = sky
+    snippet = tmp_path / "sky.wgsl"
+    assert run_cli("emit", image, "--lang", "wgsl", "--quantity", "irradiance", "-o", snippet).code == 0
+    result = run_cli("validate", "--format", "json", snippet)
+    assert result.code == 0, result.stderr
+    report = json.loads(result.stdout)["snippets"][0]
+    assert "llvmpipe" in report["ran_on"] and "Vulkan" in report["ran_on"]
+    from shgen.languages import LANGUAGES
+
+    normals = reference.check_normals(512)
+    output = LANGUAGES["wgsl"].run(snippet.read_text(), "shIrradiance", normals, None)
+    expected = reference.evaluate(reference.project(pixels, 3), normals, "irradiance")
+    assert np.abs(output - expected).max() <= 1e-5 * np.abs(expected).max()
+
+
+def test_medium_precision_is_real_half(sky, tmp_path: Path) -> None:
+    image, _ = sky
+    from shgen.languages import LANGUAGES
+
+    normals = reference.check_normals(512)
+    outputs = {}
+    for precision in ("high", "medium"):
+        snippet = tmp_path / f"{precision}.wgsl"
+        assert run_cli("emit", image, "--lang", "wgsl", "--precision", precision, "-o", snippet).code == 0
+        outputs[precision] = LANGUAGES["wgsl"].run(snippet.read_text(), "shRadiance", normals, None)
+        if precision == "medium":
+            report = json.loads(run_cli("validate", "--format", "json", snippet).stdout)["snippets"][0]
+            assert report["compared_with"] == "float16" and report["ok"], report
+    peak = np.abs(outputs["high"]).max()
+    difference = np.abs(outputs["medium"] - outputs["high"]).max() / peak
+    assert 1e-5 < difference < 2e-3  # half's rounding shows; float32 would agree to 1e-7
+
+
+def test_a_wgsl_word_is_not_a_function_name(sky, tmp_path: Path) -> None:
+    image, _ = sky
+    result = run_cli("emit", image, "--lang", "glsl", "--name", "f16", "-o", tmp_path / "a.glsl")
+    assert result.code == 2 and "reserved or built-in name in wgsl" in result.stderr
