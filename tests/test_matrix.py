@@ -1,5 +1,5 @@
 """Every language x form x precision x --normalize x --prune x --window x quantity, from an
-equirect and from a cube map: 1152 snippets emitted from image files, compiled and executed
+equirect and from a cube map: 1440 snippets emitted from image files, compiled and executed
 (one program per language and batch), each compared with tests/reference.py, which projects
 the same texels with its own basis, applies its own Lambert factors, its own Lanczos factors
 and the pruning rule as the help text states it.

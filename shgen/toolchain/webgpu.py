@@ -3,14 +3,23 @@ Vulkan driver lavapipe (the Vulkan adapter is chosen explicitly; wgpu also offer
 through OpenGL, which has no shader-f16).
 
 The harness reads the normals from a storage buffer and writes one vec4 per normal per
-function; each function's packed constants are a uniform buffer of its own."""
+function; each function's packed constants are a uniform buffer of its own.
+
+The device lives in a worker process of its own (shgen.toolchain.webgpu_worker): a Vulkan
+device on lavapipe in the same process as the GL context on llvmpipe makes later GL programs
+fail to link, so the two drivers never share a process."""
 
 from __future__ import annotations
 
+import atexit
 import functools
 import os
+import pickle
 import re
-from typing import Any
+import struct
+import subprocess
+import sys
+from typing import Any, BinaryIO
 
 import numpy as np
 
@@ -33,13 +42,11 @@ def _adapter() -> Any:
     return adapters[0]
 
 
-def adapter_name() -> str:
-    info = _adapter().info
-    return f"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})"
-
-
-def has_half() -> bool:
-    return "shader-f16" in _adapter().features
+def describe_adapter() -> tuple[str, bool]:
+    """In the worker: the adapter in words, and whether it offers shader-f16."""
+    adapter = _adapter()
+    info = adapter.info
+    return f"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})", "shader-f16" in adapter.features
 
 
 @functools.cache
@@ -55,14 +62,76 @@ def arranged(source: str) -> str:
     return "\n".join([*enables, *rest]) + "\n"
 
 
+def adapter_name() -> str:
+    return str(_worker().ask(("describe",))[0])
+
+
+def has_half() -> bool:
+    return bool(_worker().ask(("describe",))[1])
+
+
 def run_compute(source: str, normals: np.ndarray, uploads: list[tuple[str, np.ndarray | None]]) -> list[np.ndarray]:
-    """Compile and run the harness once per normal; RGB per normal for each function."""
+    """Compile and run the harness once per normal, in the worker; RGB per normal per function."""
+    return list(_worker().ask(("run", source, np.asarray(normals, dtype=np.float32), uploads)))
+
+
+class _Worker:
+    """The worker process, started on first use and kept for the rest of this one."""
+
+    def __init__(self) -> None:
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "shgen.toolchain.webgpu_worker"],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+        )
+        atexit.register(self.close)
+
+    def ask(self, request: tuple[object, ...]) -> Any:
+        assert self.process.stdin is not None and self.process.stdout is not None
+        try:
+            send(self.process.stdin, request)
+            status, value = receive(self.process.stdout)
+        except (BrokenPipeError, EOFError, ConnectionError):
+            raise ShgenError(f"the WebGPU worker stopped (exit status {self.process.poll()})") from None
+        if status == "error":
+            raise ShgenError(str(value))
+        return value
+
+    def close(self) -> None:
+        if self.process.poll() is None:
+            self.process.kill()
+            self.process.wait()
+
+
+@functools.cache
+def _worker() -> _Worker:
+    return _Worker()
+
+
+def send(stream: BinaryIO, message: object) -> None:
+    data = pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL)
+    stream.write(struct.pack("<Q", len(data)) + data)
+    stream.flush()
+
+
+def receive(stream: BinaryIO) -> Any:
+    header = stream.read(8)
+    if len(header) < 8:
+        raise EOFError
+    (size,) = struct.unpack("<Q", header)
+    return pickle.loads(stream.read(size))  # only ever our own worker and its parent
+
+
+def run_here(source: str, normals: np.ndarray, uploads: list[tuple[str, np.ndarray | None]]) -> list[np.ndarray]:
+    """In the worker: compile and run the harness on the device."""
     import wgpu
 
     module_text = arranged(source)
     half = "enable f16;" in module_text
-    if half and not has_half():
-        raise ShgenError(f"the WebGPU adapter ({adapter_name()}) does not offer shader-f16")
+    name, offers_half = describe_adapter()
+    if half and not offers_half:
+        raise ShgenError(f"the WebGPU adapter ({name}) does not offer shader-f16")
     constants = [(name, values) for name, values in uploads if values is not None]
     for binding, (name, _) in enumerate(constants):  # each function's uniforms get a binding of their own
         module_text = module_text.replace(
