@@ -107,13 +107,18 @@ class Language:
     printer: type[Printer]
     harness_template: str
     runner: Runner
-    evaluates_medium_in_half: bool  # whether the runner here really evaluates a medium body in half
+    # Whether the runner here really evaluates a medium body in half (or how to ask the device).
+    evaluates_medium_in_half: bool | Callable[[], bool]
     extensions: tuple[str, ...]  # what a snippet file may end in, the usual one first
     reserved: frozenset[str]
     includes: tuple[str, ...] = ()
     snippet_template: str = "snippet.j2"
     backend: Callable[[], str] = gl.renderer  # what the runner executes on, in words
     profile: str | None = None  # the engine whose world the function's normals are in, if fixed
+
+    def medium_in_half(self) -> bool:
+        known = self.evaluates_medium_in_half
+        return known if isinstance(known, bool) else known()
 
     def guard(self, function_name: str) -> str:
         return f"SHGEN_{function_name.upper()}_{self.name.upper().replace('-', '_')}"
@@ -202,7 +207,7 @@ LANGUAGES: dict[str, Language] = {
             WGSLPrinter,
             "harness/wgsl.j2",
             run_wgsl,
-            True,  # lavapipe evaluates f16 as IEEE binary16
+            webgpu.has_half,  # lavapipe evaluates f16 as IEEE binary16, where it offers shader-f16
             (".wgsl",),
             _words(_WGSL_WORDS),
             snippet_template="snippet_wgsl.j2",

@@ -233,7 +233,7 @@ def _run_language(
 
 def _in_half(case: Case) -> bool:
     """Whether the runner here evaluates this case's body in real binary16 (Metal's half)."""
-    return case[2] == "medium" and LANGUAGES[case[0]].evaluates_medium_in_half
+    return case[2] == "medium" and LANGUAGES[case[0]].medium_in_half()
 
 
 @pytest.fixture(scope="module")

@@ -5,6 +5,9 @@ real binary16 (the medium snippet matches the float16 emulation, not float32).""
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -39,12 +42,29 @@ def test_invalid_wgsl_fails_with_nagas_own_message(sky, tmp_path: Path) -> None:
     image, _ = sky
     snippet = tmp_path / "bad.wgsl"
     assert run_cli("emit", image, "--lang", "wgsl", "-o", snippet).code == 0
-    snippet.write_text(snippet.read_text().replace("return ", "return +", 1))
-    result = run_cli("validate", snippet)
-    assert result.code == 2
-    line = result.stderr.strip()
-    assert line.startswith("shgen: error: naga: parsing error: expected expression, found ")
-    assert "(at wgsl:" in line and "\n" not in line
+    snippet.write_text(snippet.read_text().replace("return ", "return ,", 1))
+    result = run_cli("validate", "--format", "json", snippet)
+    assert result.code == 1  # a snippet that fails validation, as for every language
+    report = json.loads(result.stdout)["snippets"][0]
+    assert not report["ok"] and report["max_deviation"] is None
+    assert report["problem"].startswith('naga: parsing error: expected expression, found "," (at wgsl:')
+
+
+def test_without_shader_f16_medium_runs_at_f32_and_says_so(sky, tmp_path: Path) -> None:
+    image, _ = sky
+    snippet = tmp_path / "medium.wgsl"
+    assert (
+        run_cli("emit", image, "--lang", "wgsl", "--precision", "medium", "--form", "packed", "-o", snippet).code == 0
+    )
+    shgen = Path(sys.executable).with_name("shgen")
+    env = {**os.environ, "SHGEN_WEBGPU_WITHOUT_F16": "1"}
+    checked = subprocess.run(
+        [shgen, "validate", "--format", "json", snippet], env=env, capture_output=True, text=True, check=False
+    )
+    assert checked.returncode == 0, checked.stdout + checked.stderr
+    report = json.loads(checked.stdout)["snippets"][0]
+    assert report["ran_on"].endswith("no shader-f16: medium runs at f32, half measured by emulation")
+    assert report["compared_with"] == "float64" and report["max_deviation"] <= 1e-5
 
 
 def test_it_runs_on_lavapipe_and_matches_the_reference(sky, tmp_path: Path) -> None:

@@ -133,7 +133,7 @@ def check_snippet(path: Path) -> Outcome:
     reference = evaluate(built.target, normals, options.quantity) + light_values(built.prepared.lights, normals)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
-    if language.evaluates_medium_in_half and options.precision == "medium":
+    if options.precision == "medium" and language.medium_in_half():
         reference = interpret(built.function, normals, np.float16)
         compared_with = "float16"
     backend = language.backend()

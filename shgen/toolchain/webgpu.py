@@ -24,6 +24,7 @@ from typing import Any, BinaryIO
 import numpy as np
 
 from shgen.errors import ShgenError
+from shgen.toolchain.tools import ToolFailure
 
 INSTALL = "pip install wgpu (and apt-get install mesa-vulkan-drivers for lavapipe)"
 WORKGROUP = 64
@@ -42,11 +43,26 @@ def _adapter() -> Any:
     return adapters[0]
 
 
+WITHOUT_F16 = "SHGEN_WEBGPU_WITHOUT_F16"  # set to 1: behave as on an adapter without shader-f16
+
+
 def describe_adapter() -> tuple[str, bool]:
-    """In the worker: the adapter in words, and whether it offers shader-f16."""
+    """In the worker: the adapter in words, and whether medium precision runs in f16 on it."""
     adapter = _adapter()
     info = adapter.info
-    return f"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})", "shader-f16" in adapter.features
+    name = f"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})"
+    if "shader-f16" not in adapter.features or os.environ.get(WITHOUT_F16) == "1":
+        return f"{name}; no shader-f16: medium runs at f32, half measured by emulation", False
+    return name, True
+
+
+def as_f32(module_text: str) -> str:
+    """A module for an adapter without shader-f16: f16 types and h literals become f32."""
+    lines = [line for line in module_text.splitlines() if line.strip() != "enable f16;"]
+    text = "\n".join(lines) + "\n"
+    text = text.replace("<f16>", "<f32>")
+    text = re.sub(r"\bf16\b", "f32", text)
+    return re.sub(r"(\d(?:\.\d*)?(?:[eE][+-]?\d+)?)h\b", r"\1", text)
 
 
 @functools.cache
@@ -96,6 +112,8 @@ class _Worker:
             raise ShgenError(f"the WebGPU worker stopped (exit status {self.process.poll()})") from None
         if status == "error":
             raise ShgenError(str(value))
+        if status == "failure":
+            raise ToolFailure(str(value))
         return value
 
     def close(self) -> None:
@@ -129,9 +147,8 @@ def run_here(source: str, normals: np.ndarray, uploads: list[tuple[str, np.ndarr
 
     module_text = arranged(source)
     half = "enable f16;" in module_text
-    name, offers_half = describe_adapter()
-    if half and not offers_half:
-        raise ShgenError(f"the WebGPU adapter ({name}) does not offer shader-f16")
+    if half and not describe_adapter()[1]:
+        module_text, half = as_f32(module_text), False  # the same expression, at f32
     constants = [(name, values) for name, values in uploads if values is not None]
     for binding, (name, _) in enumerate(constants):  # each function's uniforms get a binding of their own
         module_text = module_text.replace(
@@ -145,7 +162,7 @@ def run_here(source: str, normals: np.ndarray, uploads: list[tuple[str, np.ndarr
             layout="auto", compute={"module": module, "entry_point": "shgen_main"}
         )
     except wgpu.GPUError as error:
-        raise ShgenError(f"naga: {_first_lines(str(error))}") from None
+        raise ToolFailure(f"naga: {_first_lines(str(error))}") from None
     count, functions = len(normals), max(len(uploads), 1)
     padded = np.zeros((count, 4), np.float32)
     padded[:, :3] = normals

@@ -2,7 +2,8 @@
 
 Requests come on stdin and replies go to stdout, each a length-prefixed pickle: ("describe",)
 answers (adapter in words, offers shader-f16); ("run", source, normals, uploads) answers the
-RGB blocks. A failure answers ("error", its one line)."""
+RGB blocks. naga rejecting the module answers ("failure", its message); any other failure
+("error", its one line)."""
 
 from __future__ import annotations
 
@@ -10,6 +11,7 @@ import sys
 
 from shgen.errors import ShgenError
 from shgen.toolchain import webgpu
+from shgen.toolchain.tools import ToolFailure
 
 
 def main() -> int:
@@ -26,6 +28,8 @@ def main() -> int:
             else:
                 answer = webgpu.run_here(*request[1:])
             webgpu.send(replies, ("ok", answer))
+        except ToolFailure as failure:  # naga rejected the module: a validation failure
+            webgpu.send(replies, ("failure", str(failure)))
         except ShgenError as error:
             webgpu.send(replies, ("error", str(error)))
 
