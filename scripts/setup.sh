@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-debian_packages=(glslang-tools spirv-tools spirv-cross libegl1 libegl-mesa0 libgl1-mesa-dri mesa-vulkan-drivers g++ nodejs)
+debian_packages=(glslang-tools spirv-tools spirv-cross libegl1 libegl-mesa0 libgl1-mesa-dri mesa-vulkan-drivers chromium chromium-driver g++ nodejs)
 missing=()
 for package in "${debian_packages[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
@@ -30,7 +30,7 @@ if [ ! -x .venv/bin/python ]; then
     "$python" -m venv .venv
 fi
 # pip's own chatter goes to a log, shown only when the install fails.
-if ! .venv/bin/python -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[test,plot,dask,wgsl]" \
+if ! .venv/bin/python -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[test,plot,dask,wgsl,browser]" \
     >.venv/pip.log 2>&1; then
     cat .venv/pip.log >&2
     exit 1

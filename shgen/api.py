@@ -177,15 +177,16 @@ def import_coefficients(
     return Coefficients(loaded.order, np.array(loaded.values), loaded.sources, loaded.lights)
 
 
-def validate(path: PathLike) -> Outcome:
-    """Compile, run and compare one snippet: `.ok`, `.max_deviation`, `.backend`, `.problem`."""
-    return validate_all([path])[0]
+def validate(path: PathLike, *, browser: bool = False) -> Outcome:
+    """Compile, run and compare one snippet: `.ok`, `.max_deviation`, `.backend`, `.problem`;
+    `browser` runs GLSL ES in WebGL2 in headless Chromium."""
+    return validate_all([path], browser=browser)[0]
 
 
-def validate_all(paths: Sequence[PathLike]) -> list[Outcome]:
+def validate_all(paths: Sequence[PathLike], *, browser: bool = False) -> list[Outcome]:
     from shgen.commands.validate import validate_paths
 
-    return validate_paths([os.fspath(path) for path in paths])
+    return validate_paths([os.fspath(path) for path in paths], browser)
 
 
 def tradeoff(

@@ -125,6 +125,9 @@ def _run_tradeoff(arguments: argparse.Namespace) -> int:
 
 def _validate_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE")
+    parser.add_argument(
+        "--browser", action="store_true", help="run GLSL ES snippets in WebGL2 in headless Chromium (selenium)"
+    )
     _formats(parser)
 
 
@@ -132,7 +135,7 @@ def _run_validate(arguments: argparse.Namespace) -> int:
     from shgen import api
     from shgen.commands.validate import report
 
-    outcomes = api.validate_all(arguments.files)
+    outcomes = api.validate_all(arguments.files, browser=arguments.browser)
     sys.stdout.write(report(outcomes, arguments.format))
     return 0 if all(outcome.ok for outcome in outcomes) else 1
 
@@ -248,6 +251,9 @@ def run() -> None:
     stderr are flushed by then, so the interpreter's teardown of its modules (tens of ms that
     a pipeline pays per call) is skipped; the exit code is main()'s."""
     code = main()
+    from shgen.toolchain.tools import close_all
+
+    close_all()  # the browser and the WebGPU worker, which os._exit would leave running
     try:
         sys.stdout.flush()
         sys.stderr.flush()

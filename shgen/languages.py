@@ -12,8 +12,17 @@ import numpy as np
 from shgen.expr import Function
 from shgen.printers import GLSLESPrinter, GLSLPrinter, HLSLPrinter, MetalPrinter, Printer, UnityHLSLPrinter, WGSLPrinter
 from shgen.rendering import render, template_root
-from shgen.toolchain import gl, webgpu
-from shgen.toolchain.runners import Harness, Runner, metal_runner, run_glsl, run_glsl_es, run_hlsl, run_wgsl
+from shgen.toolchain import browser, gl, webgpu
+from shgen.toolchain.runners import (
+    Harness,
+    Runner,
+    metal_runner,
+    run_glsl,
+    run_glsl_es,
+    run_glsl_es_in_browser,
+    run_hlsl,
+    run_wgsl,
+)
 
 # Reserved words and built-in names, from the GLSL ES 3.00 and GLSL 3.30 specifications
 # (keywords, reserved keywords, built-in types and functions), the HLSL reference (keywords,
@@ -115,6 +124,7 @@ class Language:
     snippet_template: str = "snippet.j2"
     backend: Callable[[], str] = gl.renderer  # what the runner executes on, in words
     profile: str | None = None  # the engine whose world the function's normals are in, if fixed
+    browser: tuple[Runner, Callable[[], str]] | None = None  # validate --browser: runner, backend
 
     def medium_in_half(self) -> bool:
         known = self.evaluates_medium_in_half
@@ -145,17 +155,31 @@ class Language:
 
         return source
 
-    def run(self, snippet: str, function_name: str, normals: np.ndarray, constants: np.ndarray | None) -> np.ndarray:
+    def run(
+        self,
+        snippet: str,
+        function_name: str,
+        normals: np.ndarray,
+        constants: np.ndarray | None,
+        in_browser: bool = False,
+    ) -> np.ndarray:
         """Compile and run the snippet once per normal; `constants` feed the packed form."""
-        return self.run_batch([(snippet, function_name, constants)], normals)[0]
+        return self.run_batch([(snippet, function_name, constants)], normals, in_browser)[0]
 
-    def run_batch(self, batch: list[tuple[str, str, np.ndarray | None]], normals: np.ndarray) -> list[np.ndarray]:
+    def backend_for(self, in_browser: bool) -> str:
+        return self.browser[1]() if in_browser and self.browser else self.backend()
+
+    def run_batch(
+        self, batch: list[tuple[str, str, np.ndarray | None]], normals: np.ndarray, in_browser: bool = False
+    ) -> list[np.ndarray]:
         """Several snippets (distinct function names) compiled into one program and run over the
-        same normals: (snippet, function name, packed constants) in, RGB per normal out, each."""
+        same normals: (snippet, function name, packed constants) in, RGB per normal out, each.
+        `in_browser` runs them the browser's way where the language has one."""
         snippets = "\n".join(snippet for snippet, _, _ in batch)
         names = [name for _, name, _ in batch]
         uploads = [(name, constants) for _, name, constants in batch]
-        return self.runner(self.harness(snippets, names, len(normals)), normals, uploads)
+        runner = self.browser[0] if in_browser and self.browser else self.runner
+        return runner(self.harness(snippets, names, len(normals)), normals, uploads)
 
     def standalone_harness(self, function: Function, function_name: str = "shgen_function") -> Harness:
         """A function printed without a banner inside the harness: what cost counting and GPU
@@ -171,7 +195,16 @@ LANGUAGES: dict[str, Language] = {
     language.name: language
     for language in (
         Language("glsl", GLSLPrinter, "harness/glsl.j2", run_glsl, False, _GLSL_FILES, _words(_GLSL_WORDS)),
-        Language("glsl-es", GLSLESPrinter, "harness/glsl.j2", run_glsl_es, False, _GLSL_FILES, _words(_GLSL_WORDS)),
+        Language(
+            "glsl-es",
+            GLSLESPrinter,
+            "harness/glsl.j2",
+            run_glsl_es,
+            False,
+            _GLSL_FILES,
+            _words(_GLSL_WORDS),
+            browser=(run_glsl_es_in_browser, browser.describe),
+        ),
         Language(
             "hlsl",
             HLSLPrinter,

@@ -120,7 +120,8 @@ def read_constants(path: Path | None) -> np.ndarray | None:
         raise ShgenError(f"{path}: not a shgen constants file: {error}") from None
 
 
-def check_snippet(path: Path) -> Outcome:
+def check_snippet(path: Path, in_browser: bool = False) -> Outcome:
+    """`in_browser`: GLSL ES runs in WebGL2 in headless Chromium instead of desktop GL."""
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as error:
@@ -136,9 +137,9 @@ def check_snippet(path: Path) -> Outcome:
     if options.precision == "medium" and language.medium_in_half():
         reference = interpret(built.function, normals, np.float16)
         compared_with = "float16"
-    backend = language.backend()
+    backend = language.backend_for(in_browser)
     try:
-        result = language.run(text, str(options.name), normals, read_constants(recipe.constants))
+        result = language.run(text, str(options.name), normals, read_constants(recipe.constants), in_browser)
     except ToolFailure as failure:
         return Outcome(path, recipe, backend, None, None, " ".join(str(failure).split())[:300])
     deviation = np.abs(result - reference) / scale
@@ -187,7 +188,16 @@ def format_table(outcomes: list[Outcome]) -> str:
         f" the reference is the float64 SH sum (tolerance {HIGH_PRECISION_TOLERANCE:g}), or the float16 emulation"
         f" of the emitted expression where the backend evaluates in half (tolerance {HALF_TOLERANCE:g})"
     )
-    return "\n".join([*lines, note]) + "\n"
+    notes = [note]
+    if any("SwiftShader" in outcome.backend for outcome in outcomes):
+        notes.append(BROWSER_NOTE)
+    return "\n".join([*lines, *notes]) + "\n"
+
+
+BROWSER_NOTE = (
+    "GLSL ES ran in WebGL2 in headless Chromium; SwiftShader computes mediump at float32, so what"
+    " medium precision loses is measured by the float16 emulation (the snippet's banner), not by this run"
+)
 
 
 def as_dict(outcome: Outcome) -> dict[str, object]:
@@ -209,13 +219,15 @@ def as_dict(outcome: Outcome) -> dict[str, object]:
     }
 
 
-def validate_paths(files: list[str]) -> list[Outcome]:
+def validate_paths(files: list[str], in_browser: bool = False) -> list[Outcome]:
     with silenced():
-        return [check_snippet(Path(file)) for file in files]
+        return [check_snippet(Path(file), in_browser) for file in files]
 
 
 def report(outcomes: list[Outcome], output_format: str = "text") -> str:
     if output_format == "json":
-        document = {"snippets": [as_dict(o) for o in outcomes], "ok": all(o.ok for o in outcomes)}
+        document: dict[str, object] = {"snippets": [as_dict(o) for o in outcomes], "ok": all(o.ok for o in outcomes)}
+        if any("SwiftShader" in o.backend for o in outcomes):
+            document["note"] = BROWSER_NOTE
         return json.dumps(document, indent=2) + "\n"
     return format_table(outcomes)

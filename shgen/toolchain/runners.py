@@ -8,6 +8,8 @@ returns RGB per normal for each function: a batch compiles once and runs once.
 - HLSL: glslangValidator's HLSL front end to SPIR-V, spirv-cross to GLSL 330, then moderngl.
 - Metal: g++ -std=c++17 against the project's metal_stdlib stand-in, run on the CPU.
 - WGSL: naga inside wgpu-py, then a compute shader on lavapipe (Vulkan).
+- GLSL ES in a browser (validate --browser): glslangValidator as ES 3.00, then WebGL2 in
+  headless Chromium, the harness verbatim after #version 300 es.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from shgen.toolchain import cpp, gl, spirv, webgpu
+from shgen.toolchain import browser, cpp, gl, spirv, webgpu
 
 Harness = Callable[[str], str]  # the harness source, given the #version it starts with
 Runner = Callable[[Harness, np.ndarray, list[gl.Upload]], list[np.ndarray]]
@@ -34,6 +36,11 @@ def run_glsl_es(harness: Harness, normals: np.ndarray, uploads: list[gl.Upload])
     # are accepted and have no effect (float32 throughout).
     spirv.check_with_glslang(harness("300 es"), ".frag", [])
     return gl.run_fragment_shader(harness("330"), normals, uploads)
+
+
+def run_glsl_es_in_browser(harness: Harness, normals: np.ndarray, uploads: list[gl.Upload]) -> list[np.ndarray]:
+    spirv.check_with_glslang(harness("300 es"), ".frag", [])
+    return browser.run_fragment_shader(harness("300 es"), normals, uploads)
 
 
 def run_hlsl(harness: Harness, normals: np.ndarray, uploads: list[gl.Upload]) -> list[np.ndarray]:

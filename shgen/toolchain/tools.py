@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import atexit
+import contextlib
 import shutil
 import subprocess
+from collections.abc import Callable
 from pathlib import Path
 
 from shgen.errors import ShgenError
@@ -35,3 +38,21 @@ def run_tool(arguments: list[str], *, stdin: bytes | None = None) -> bytes:
         message = (completed.stdout + completed.stderr).decode(errors="replace").strip()
         raise ToolFailure(f"{Path(arguments[0]).name} failed: {message}")
     return completed.stdout
+
+
+_closers: list[Callable[[], None]] = []
+
+
+def close_at_exit(close: Callable[[], None]) -> None:
+    """A helper process to end when shgen does: at interpreter exit, and in `close_all`, which
+    the command line calls before its fast exit (os._exit runs no atexit handlers)."""
+    _closers.append(close)
+    atexit.register(close)
+
+
+def close_all() -> None:
+    while _closers:
+        close = _closers.pop()
+        atexit.unregister(close)
+        with contextlib.suppress(Exception):  # a helper that is already gone needs no closing
+            close()

@@ -11,7 +11,6 @@ fail to link, so the two drivers never share a process."""
 
 from __future__ import annotations
 
-import atexit
 import functools
 import os
 import pickle
@@ -24,7 +23,7 @@ from typing import Any, BinaryIO
 import numpy as np
 
 from shgen.errors import ShgenError
-from shgen.toolchain.tools import ToolFailure
+from shgen.toolchain.tools import ToolFailure, close_at_exit
 
 INSTALL = "pip install wgpu (and apt-get install mesa-vulkan-drivers for lavapipe)"
 WORKGROUP = 64
@@ -101,7 +100,7 @@ class _Worker:
             stdout=subprocess.PIPE,
             stderr=subprocess.DEVNULL,
         )
-        atexit.register(self.close)
+        close_at_exit(self.close)
 
     def ask(self, request: tuple[object, ...]) -> Any:
         assert self.process.stdin is not None and self.process.stdout is not None
