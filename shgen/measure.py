@@ -15,7 +15,8 @@ from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
 from shgen.forms import ALL_FORMS, FORM_ORDERS, PRECISIONS, form_coefficients, prepare
 from shgen.forms.prepare import light_terms
-from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment
+from shgen.frames import Rotation
+from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment, turned
 from shgen.languages import LANGUAGES
 from shgen.layouts import EnvironmentMap
 from shgen.lights import AUTO_MOST, each_count, find_lights
@@ -101,12 +102,15 @@ def ground_truth(paths: list[str], options: ImageOptions, quantity: str) -> Grou
             normals, values, f"the coefficient file's own order-{stored.order} SH sum (no texels to integrate)"
         )
     environment, _ = load_environment(paths, options)
-    return truth_from_texels(environment, quantity)
+    return truth_from_texels(environment, quantity, options.rotate)
 
 
-def truth_from_texels(environment: EnvironmentMap, quantity: str) -> GroundTruth:
+def truth_from_texels(environment: EnvironmentMap, quantity: str, rotation: Rotation | None = None) -> GroundTruth:
+    """The texels' irradiance at the accuracy normals; of the map turned by `rotation`, which
+    shows at n what the map shows at R^T n."""
     normals = check_normals(ACCURACY_NORMALS)
-    irradiance = texel_irradiance(environment, normals)
+    looked_up = normals if rotation is None else normals @ rotation.matrix  # row n^T R = (R^T n)^T
+    irradiance = texel_irradiance(environment, looked_up)
     values = irradiance / math.pi if quantity == "radiance" else irradiance
     return GroundTruth(normals, values, f"brute-force integration over every texel at {len(normals)} normals")
 
@@ -124,11 +128,13 @@ def load_for_measuring(
         return [load_coefficients(inputs, highest_order, image)], ground_truth(inputs, image, quantity)
     _check_quantity(quantity)
     environment, _ = load_environment(inputs, image)
-    truth = truth_from_texels(environment, quantity)
+    truth = truth_from_texels(environment, quantity, image.rotate)
     found = find_lights(environment, AUTO_MOST if image.lights == "auto" else int(image.lights))
     sets = [
         CoefficientSet(highest_order, values, (), {}, kept.lights) for kept, values in each_count(found, highest_order)
     ]
+    if image.rotate is not None:  # the lights and the rest turn with the map
+        sets = [turned(coefficients, image.rotate) for coefficients in sets]
     return sets, truth
 
 

@@ -140,3 +140,22 @@ def test_a_bad_rotation_is_refused(tmp_path: Path, words: list[str], message: st
     image = write_exr(tmp_path / "m.exr", np.ones((8, 16, 3), np.float32))
     result = run_cli("bake", image, *words, "-o", tmp_path / "o.json")
     assert result.code == 2 and message in result.stderr and len(result.stderr.splitlines()) == 1
+
+
+@pytest.mark.parametrize("lights", ["0", "1"])
+def test_a_turned_map_measures_as_accurately_as_the_map(tmp_path: Path, lights: str) -> None:
+    """tradeoff measures a turned map against its turned texels: the errors are the unturned
+    map's (up to where the accuracy normals fall), not those of a map compared with another."""
+    pixels = np.random.default_rng(14).uniform(0.2, 1.0, (48, 96, 3)).astype(np.float32)
+    pixels[6:9, 60:63] += 400.0  # a small bright source, for the light
+    image = write_exr(tmp_path / "sun.exr", pixels)
+    errors = []
+    for turn in ([], ["--rotate", "90,30,10"]):
+        table = tmp_path / "t.json"
+        words = ["--orders", "2,3", "--forms", "folded", "--precisions", "high", "--lights", lights]
+        assert run_cli("tradeoff", image, *words, *turn, "--json", table).code == 0
+        variants = json.loads(table.read_text())["variants"]
+        errors.append({(v["order"], v["lights"]): v["max_error"] for v in variants})
+    assert errors[0].keys() == errors[1].keys()
+    for key, plain in errors[0].items():
+        assert abs(errors[1][key] - plain) <= 0.25 * plain, (key, plain, errors[1][key])  # a 7x gap, unfixed
