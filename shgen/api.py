@@ -31,6 +31,7 @@ from shgen.optionset import OptionSet
 
 if TYPE_CHECKING:
     from shgen.commands.emit import EmitOptions
+    from shgen.commands.preview import PreviewOptions
     from shgen.commands.profiles import ExportOptions, ImportOptions
     from shgen.commands.tradeoff import TradeoffOptions, TradeoffResult
     from shgen.commands.validate import Outcome
@@ -187,6 +188,27 @@ def validate_all(paths: Sequence[PathLike], *, browser: bool = False) -> list[Ou
     from shgen.commands.validate import validate_paths
 
     return validate_paths([os.fspath(path) for path in paths], browser)
+
+
+def preview(
+    inputs: PathLike | Sequence[PathLike],
+    *,
+    output: PathLike | None = None,
+    options: PreviewOptions | None = None,
+    **settings: object,
+) -> str:
+    """The self-contained HTML page of the map's variants (lit sphere, reference, error); with
+    `output`, also write it."""
+    from shgen.commands.preview import PreviewOptions, preview_text
+
+    paths = _inputs(inputs)
+    chosen = _options(PreviewOptions, options, settings, "shgen.preview")
+    if output is not None:
+        check_outputs([Output(Path(output), "-o", (".html",))], paths)
+    text = preview_text(paths, chosen)
+    if output is not None:
+        write_files([(Path(output), text)])
+    return text
 
 
 def tradeoff(

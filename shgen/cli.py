@@ -123,6 +123,21 @@ def _run_tradeoff(arguments: argparse.Namespace) -> int:
     return 0
 
 
+def _preview_arguments(parser: argparse.ArgumentParser) -> None:
+    from shgen.commands.preview import PreviewOptions
+    from shgen.options import add_command_arguments
+
+    add_command_arguments(parser, PreviewOptions, output=True)
+
+
+def _run_preview(arguments: argparse.Namespace) -> int:
+    from shgen import api
+    from shgen.commands.preview import PreviewOptions
+
+    api.preview(arguments.inputs, output=arguments.output, options=PreviewOptions.from_values(vars(arguments)))
+    return 0
+
+
 def _validate_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("files", nargs="+", metavar="FILE")
     parser.add_argument(
@@ -179,6 +194,9 @@ COMMANDS = (
         "tradeoff", "measure the cost and the accuracy of every variant on this map", _tradeoff_arguments, _run_tradeoff
     ),
     Command("validate", "compile, run and check emitted snippets", _validate_arguments, _run_validate),
+    Command(
+        "preview", "write an HTML page that shows each variant's lit sphere and error", _preview_arguments, _run_preview
+    ),
     Command("build", "write every output of a project config", _build_arguments, _run_build),
     Command(
         "check", "compare a project's files with what it would build, byte for byte", _config_arguments, _run_check

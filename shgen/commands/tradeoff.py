@@ -41,17 +41,18 @@ def _choice_list(choices: tuple[str, ...]) -> Callable[[str], tuple[str, ...]]:
     return parse
 
 
+ORDERS = Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
+FORMS = Option("--forms", "forms to measure (default all)", parse=_choice_list(ALL_FORMS), metavar="LIST")
+PRECISION_LIST = Option(
+    "--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST"
+)
+
+
 @dataclass(frozen=True)
 class TradeoffOptions(OptionSet):
-    orders: tuple[int, ...] | None = option(
-        Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
-    )
-    forms: tuple[str, ...] | None = option(
-        Option("--forms", "forms to measure (default all)", parse=_choice_list(ALL_FORMS), metavar="LIST")
-    )
-    precisions: tuple[str, ...] | None = option(
-        Option("--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST")
-    )
+    orders: tuple[int, ...] | None = option(ORDERS)
+    forms: tuple[str, ...] | None = option(FORMS)
+    precisions: tuple[str, ...] | None = option(PRECISION_LIST)
     quantity: str = option(QUANTITY)
     window: str = option(WINDOW)
     prune: float = option(PRUNE)

@@ -11,6 +11,8 @@ import base64
 import functools
 import shutil
 import tempfile
+import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -49,6 +51,7 @@ def _driver() -> Any:
     profile = tempfile.TemporaryDirectory(prefix="shgen-chromium-")
     for flag in (*FLAGS, f"--user-data-dir={profile.name}"):
         options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})  # the page's console, for checks
     try:
         browser = webdriver.Chrome(service=Service(driver), options=options)
     except Exception as error:  # selenium's WebDriverException and OS errors alike
@@ -99,3 +102,26 @@ def run_fragment_shader(source: str, normals: np.ndarray, uploads: list[gl.Uploa
     pixels = np.frombuffer(base64.b64decode(answer["pixels"]), dtype=np.float32)
     blocks = pixels.reshape(functions, -1, 4)
     return [block[:count, :3].astype(np.float64) for block in blocks]
+
+
+def open_page(path: Path, ready: str, timeout: float = 30.0) -> list[str]:
+    """Load a local page and wait until the script expression `ready` is true; the console's
+    warnings and errors on the way (every message for which the page would look broken)."""
+    browser = _driver()
+    browser.get(path.resolve().as_uri())
+    deadline = time.monotonic() + timeout
+    while not browser.execute_script(f"return Boolean({ready});"):
+        if time.monotonic() > deadline:
+            raise ShgenError(f"{path}: the page did not get ready in {timeout:g} s")
+        time.sleep(0.05)
+    return [entry["message"] for entry in browser.get_log("browser") if entry["level"] in ("WARNING", "SEVERE")]
+
+
+def run_script(script: str) -> Any:
+    return _driver().execute_script(script)
+
+
+def screenshot(path: Path, width: int, height: int) -> None:
+    browser = _driver()
+    browser.set_window_size(width, height)
+    browser.save_screenshot(str(path))

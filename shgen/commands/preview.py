@@ -1,0 +1,182 @@
+"""`shgen preview`: one self-contained HTML page to look at the trade: the environment map, a
+sphere lit by each variant's GLSL ES snippet (run by the browser's own WebGL2), the same sphere
+lit by the brute-force reference, and the error between them, with a picker over the trade-off
+table's variants showing each one's cost and measured error. Nothing in the page reaches the
+network: the snippets, the reference and the map are in it."""
+
+from __future__ import annotations
+
+import base64
+import json
+import math
+import struct
+import zlib
+from dataclasses import dataclass
+
+import numpy as np
+
+from shgen import measure
+from shgen.commands.emit import PRUNE, WINDOW
+from shgen.commands.tradeoff import FORMS, ORDERS, PRECISION_LIST
+from shgen.errors import ShgenError
+from shgen.forms import ALL_FORMS, PRECISIONS
+from shgen.frames import Rotation
+from shgen.inputs import ImageOptions, is_coefficient_file, load_environment
+from shgen.languages import LANGUAGES
+from shgen.layouts import EnvironmentMap, Equirect
+from shgen.model import Variant, build
+from shgen.optionset import OptionSet, nested, option
+from shgen.projection import texel_irradiance
+from shgen.rendering import render, template_root
+
+SIZE = 96  # pixels across each of the two views of the sphere
+PREVIEW_ORDERS = (1, 2, 3, 4, 5, 6)  # the default: the orders a diffuse probe is usually baked at
+FUNCTION = "shPreview"
+ERROR_SCALE = 0.1  # of the peak: where the heat map turns white
+THUMBNAIL_WIDTH = 512
+
+
+@dataclass(frozen=True)
+class PreviewOptions(OptionSet):
+    orders: tuple[int, ...] | None = option(ORDERS)
+    forms: tuple[str, ...] | None = option(FORMS)
+    precisions: tuple[str, ...] | None = option(PRECISION_LIST)
+    window: str = option(WINDOW)
+    prune: float = option(PRUNE)
+    image: ImageOptions = nested(ImageOptions)
+
+
+def sphere_normals(size: int = SIZE) -> np.ndarray:
+    """(size, 2 size, 4) float32, row 0 at the bottom as GL counts rows: the left view looks at
+    the sphere along -Z (normals facing +Z), the right along +Z; w is 1 on the sphere, else 0."""
+    centres = (np.arange(size) + 0.5) / size * 2.0 - 1.0
+    y, x = np.meshgrid(centres, centres, indexing="ij")
+    inside = x * x + y * y < 1.0
+    z = np.sqrt(np.clip(1.0 - x * x - y * y, 0.0, None))
+    front = np.stack([x, y, z, inside], axis=-1)
+    back = np.stack([-x, y, -z, inside], axis=-1)
+    normals = np.concatenate([front, back], axis=1).astype(np.float32)
+    normals[..., :3] *= normals[..., 3:4]
+    return normals
+
+
+def display(values: np.ndarray, exposure: float) -> np.ndarray:
+    """The page's tone mapping, in [0, 1]: exposure, clamp, then the sRGB curve (IEC 61966-2-1)."""
+    c = np.clip(values * exposure, 0.0, 1.0)
+    return np.where(c >= 0.0031308, 1.055 * np.power(c, 1.0 / 2.4) - 0.055, 12.92 * c)
+
+
+def _png(rgb: np.ndarray) -> bytes:
+    """An 8-bit RGB PNG (top row first)."""
+    height, width, _ = rgb.shape
+    raw = b"".join(b"\x00" + rgb[row].tobytes() for row in range(height))
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+
+    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b"")
+
+
+def _shrunk(pixels: np.ndarray, width: int) -> np.ndarray:
+    """Box-filtered to at most `width` columns (an integer factor)."""
+    factor = max(1, math.ceil(pixels.shape[1] / width))
+    height, columns = pixels.shape[0] // factor * factor, pixels.shape[1] // factor * factor
+    blocks = pixels[:height, :columns].reshape(height // factor, factor, columns // factor, factor, 3)
+    return blocks.mean(axis=(1, 3))
+
+
+def _thumbnail(environment: EnvironmentMap, exposure: float) -> np.ndarray:
+    """The map as the user gave it: an equirect, or the faces laid out as a horizontal cross."""
+    if isinstance(environment, Equirect):
+        image = _shrunk(environment.pixels, THUMBNAIL_WIDTH)
+    else:
+        faces = [_shrunk(face, THUMBNAIL_WIDTH // 4) for face in environment.faces]
+        size = faces[0].shape[0]
+        image = np.zeros((3 * size, 4 * size, 3))
+        for face, (row, column) in zip(faces, ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3)), strict=True):
+            image[row * size : (row + 1) * size, column * size : (column + 1) * size] = face
+    return np.round(display(image, exposure) * 255.0).astype(np.uint8)
+
+
+def _encoded(array: np.ndarray) -> str:
+    return base64.b64encode(np.ascontiguousarray(array, dtype=np.float32).tobytes()).decode("ascii")
+
+
+def reference_values(environment: EnvironmentMap, normals: np.ndarray, rotation: Rotation | None) -> np.ndarray:
+    """E / pi from every texel at the sphere's normals (of the map turned, where asked)."""
+    directions = normals[..., :3].reshape(-1, 3).astype(np.float64)
+    looked_up = directions if rotation is None else directions @ rotation.matrix
+    values = texel_irradiance(environment, looked_up) / math.pi
+    return values.reshape(*normals.shape[:2], 3) * normals[..., 3:4]
+
+
+def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, object]:
+    """Everything the page shows, as the data its script reads."""
+    if is_coefficient_file(inputs[0]):
+        raise ShgenError("shgen preview shows the map and integrates its texels: give the image, not coefficients")
+    orders = options.orders or PREVIEW_ORDERS
+    sets, truth = measure.load_for_measuring(inputs, options.image, "radiance", max(orders))
+    measured = measure.measure(
+        sets,
+        truth,
+        "radiance",
+        orders,
+        options.forms or ALL_FORMS,
+        options.precisions or PRECISIONS,
+        options.prune,
+        options.window,
+    )
+    environment, _ = load_environment(inputs, options.image)
+    normals = sphere_normals()
+    reference = reference_values(environment, normals, options.image.rotate)
+    peak = float(np.abs(reference).max()) or 1.0
+    exposure = 0.8 / float(np.percentile(reference[normals[..., 3] > 0], 99)) if peak > 0 else 1.0
+    by_lights = {len(coefficients.lights): coefficients for coefficients in sets}
+    language = LANGUAGES["glsl-es"]
+    variants = []
+    for entry in measured:
+        coefficients = by_lights[entry.lights]
+        variant = Variant("radiance", entry.form, entry.precision, options.prune, options.window)
+        built = build(coefficients.values[: entry.order * entry.order], variant, coefficients.lights)
+        function = built.shaped.function
+        variants.append(
+            {
+                "label": f"{entry.label}, {entry.form}, {entry.precision}",
+                "order": entry.order,
+                "lights": entry.lights,
+                "form": entry.form,
+                "precision": entry.precision,
+                "ops": entry.cost.scalar_ops,
+                "max_error": entry.max_error,
+                "rms_error": entry.rms_error,
+                "pareto": entry.pareto,
+                "snippet": language.snippet([], FUNCTION, function),
+                "uniforms": _encoded(np.array(function.uniforms)) if function.uniforms else None,
+            }
+        )
+    initial = next(
+        (k for k, v in enumerate(variants) if (v["order"], v["form"], v["precision"]) == (3, "folded", "high")), 0
+    )
+    return {
+        "inputs": inputs,
+        "function": FUNCTION,
+        "size": SIZE,
+        "normals": _encoded(normals),
+        "reference": _encoded(np.concatenate([reference, normals[..., 3:4]], axis=-1)),
+        "peak": peak,
+        "exposure": exposure,
+        "error_scale": ERROR_SCALE,
+        "truth": truth.description,
+        "environment": "data:image/png;base64,"
+        + base64.b64encode(_png(_thumbnail(environment, exposure))).decode("ascii"),
+        "variants": variants,
+        "initial": initial,
+    }
+
+
+def preview_text(inputs: list[str], options: PreviewOptions) -> str:
+    document = preview_document(inputs, options)
+    script = (template_root() / "preview.js").read_text(encoding="utf-8")
+    data = json.dumps(document, separators=(",", ":")).replace("</", "<\\/")  # never ends the script early
+    return render("preview.html.j2", title=" ".join(inputs), data=data, script=script, document=document)

@@ -1,0 +1,87 @@
+"""`shgen preview`: a self-contained page, loaded in headless Chromium with no console error,
+whose lit sphere's pixels are the snippet's own values at the page's normals, tone-mapped as
+the page says, to 1/255; and the picker redraws with another variant (packed, medium)."""
+
+from __future__ import annotations
+
+import base64
+import json
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import reference
+from conftest import run_cli, write_exr
+
+from shgen.commands.preview import display, sphere_normals
+from shgen.languages import LANGUAGES
+from shgen.toolchain import browser
+
+
+def _srgb_encode(c: np.ndarray) -> np.ndarray:  # IEC 61966-2-1, written here on its own
+    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * c ** (1 / 2.4) - 0.055)
+
+
+@pytest.fixture(scope="module")
+def page(tmp_path_factory) -> tuple[Path, dict]:
+    folder = tmp_path_factory.mktemp("preview")
+    d = reference.equirect_directions(32, 64)
+    pixels = (0.3 + 0.6 * np.clip(d, 0, None) + 0.4 * np.clip(-d[..., [1, 2, 0]], 0, None) ** 2).astype(np.float32)
+    image = write_exr(folder / "sky.exr", pixels)
+    output = folder / "preview.html"
+    words = ["--orders", "1-3", "--forms", "folded,packed", "-o", output]
+    result = run_cli("preview", image, *words)
+    assert result.code == 0, result.stderr
+    text = output.read_text()
+    data = json.loads(re.search(r"const SHGEN = (.*);\n", text).group(1))
+    return output, data
+
+
+def test_the_page_reaches_nothing_outside_itself(page) -> None:
+    output, data = page
+    text = output.read_text()
+    assert "http://" not in text and "https://" not in text and 'src="//' not in text
+    assert data["environment"].startswith("data:image/png;base64,")
+    assert len(data["variants"]) == 3 * 2 * 2  # orders 1-3 x folded, packed x high, medium
+
+
+def test_the_tone_mapping_is_srgb_of_the_exposed_value() -> None:
+    values = np.array([0.0, 0.001, 0.01, 0.2, 0.5, 2.0])
+    assert np.allclose(display(values, 1.5), _srgb_encode(np.clip(values * 1.5, 0, 1)), atol=1e-12)
+
+
+def test_the_lit_sphere_is_the_snippets_values(page) -> None:
+    output, data = page
+    errors = browser.open_page(output, "window.shgenPreview && window.shgenPreview.ready")
+    assert errors == [], errors
+    normals = sphere_normals(data["size"])
+    inside = normals[..., 3] > 0.5
+    for index in (data["initial"], _index(data, 2, "packed", "medium")):
+        browser.run_script(f"window.shgenPreview.show({index});")
+        variant = data["variants"][index]
+        assert browser.run_script("return window.shgenPreview.shown;") == index
+        shown = np.frombuffer(base64.b64decode(browser.run_script("return window.shgenPreview.litPixels();")), np.uint8)
+        shown = shown.reshape(*normals.shape[:2], 4)[..., :3].astype(float)
+        constants = None
+        if variant["uniforms"]:
+            constants = np.frombuffer(base64.b64decode(variant["uniforms"]), np.float32).reshape(-1, 4)
+        values = LANGUAGES["glsl-es"].run(variant["snippet"], data["function"], normals[inside][:, :3], constants)
+        expected = _srgb_encode(np.clip(values * data["exposure"], 0, 1)) * 255.0
+        assert np.abs(shown[inside] - expected).max() <= 1.0, variant["label"]
+
+
+def _index(data: dict, order: int, form: str, precision: str) -> int:
+    return next(
+        k
+        for k, v in enumerate(data["variants"])
+        if (v["order"], v["form"], v["precision"], v["lights"]) == (order, form, precision, 0)
+    )
+
+
+def test_coefficients_are_refused_with_what_to_give(tmp_path: Path) -> None:
+    coefficients = tmp_path / "c.json"
+    coefficients.write_text(json.dumps({"order": 1, "coefficients": [[1.0, 1.0, 1.0]]}))
+    result = run_cli("preview", coefficients, "-o", tmp_path / "p.html")
+    assert result.code == 2 and "give the image, not coefficients" in result.stderr
+    assert not (tmp_path / "p.html").exists()
