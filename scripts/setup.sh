@@ -30,7 +30,7 @@ if [ ! -x .venv/bin/python ]; then
     "$python" -m venv .venv
 fi
 # pip's own chatter goes to a log, shown only when the install fails.
-if ! .venv/bin/python -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[test,plot,dask,wgsl,browser]" \
+if ! .venv/bin/python -m pip install -q --disable-pip-version-check -c constraints.txt -e ".[test,plot,dask,wgsl,browser,docs]" \
     >.venv/pip.log 2>&1; then
     cat .venv/pip.log >&2
     exit 1

@@ -7,7 +7,7 @@ from shgen.errors import ShgenError
 from shgen.version import __version__
 
 _API = ("Coefficients", "TradeoffResult", "Outcome", "BakeOptions", "EmitOptions", "TradeoffOptions")
-_API += ("bake", "build", "check", "emit", "tradeoff", "validate")
+_API += ("bake", "build", "check", "emit", "export", "import_coefficients", "preview", "tradeoff", "validate")
 __all__ = ["ShgenError", "__version__", *_API, "validate_all"]
 
 
