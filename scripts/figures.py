@@ -123,10 +123,16 @@ def engine_frames(path: Path) -> None:
     from shgen.frames import FRAME_NAMES, FRAMES
 
     plt = _plt()
-    figure, grid = plt.subplots(1, len(FRAME_NAMES), figsize=(2.2 * len(FRAME_NAMES), 2.4))
+    profiles = [name for name in FRAMES if name not in FRAME_NAMES]  # the worlds of a profile's image
+    columns_count = max(len(FRAME_NAMES), len(profiles))
+    figure, grid = plt.subplots(2, columns_count, figsize=(2.2 * columns_count, 4.8))
+    for ax in grid.flat:
+        ax.axis("off")
     # an oblique view of shgen's axes: x right, y up, z out of the page, drawn down-left
     project = np.array([[1.0, 0.0, -0.45], [0.0, 1.0, -0.35]])
-    for ax, name in zip(grid, FRAME_NAMES, strict=True):
+    placed = [(grid[0, k], name, "--frame ") for k, name in enumerate(FRAME_NAMES)]
+    placed += [(grid[1, k], name, "") for k, name in enumerate(profiles)]
+    for ax, name, prefix in placed:
         columns = np.array(FRAMES[name]).T  # the engine's x, y, z axes in shgen's frame
         for axis, colour, label in zip(columns, ("C3", "C2", "C0"), "xyz", strict=True):
             tip = project @ axis
@@ -135,9 +141,11 @@ def engine_frames(path: Path) -> None:
         ax.set_xlim(-1.4, 1.4)
         ax.set_ylim(-1.4, 1.4)
         ax.set_aspect("equal")
-        ax.axis("off")
-        ax.set_title(f"--frame {name}", fontsize=9)
-    figure.suptitle("Each engine's axes in shgen's world (+Y up, +X right, +Z toward you)")
+        ax.set_title(f"{prefix}{name}", fontsize=9)
+    figure.suptitle(
+        "Each engine's axes in shgen's world (+Y up, +X right, +Z toward you); below, the worlds in which"
+        " the engines show an image (profiles)"
+    )
     figure.savefig(path, bbox_inches="tight")
     plt.close(figure)
 
@@ -188,6 +196,9 @@ def preview_screenshot(path: Path) -> None:
 def main() -> int:
     (ROOT / "docs" / "cli.md").write_text(command_reference(), encoding="utf-8")
     if sys.argv[1:] == ["--cli"]:
+        return 0
+    if sys.argv[1:] == ["--frames"]:
+        engine_frames(FIGURES / "frames.png")
         return 0
     FIGURES.mkdir(exist_ok=True)
     cube_faces(FIGURES / "cube-faces.png")

@@ -105,3 +105,30 @@ def test_a_wgsl_word_is_not_a_function_name(sky, tmp_path: Path) -> None:
     image, _ = sky
     result = run_cli("emit", image, "--lang", "glsl", "--name", "f16", "-o", tmp_path / "a.glsl")
     assert result.code == 2 and "reserved or built-in name in wgsl" in result.stderr
+
+
+def test_every_order_runs(sky, tmp_path: Path) -> None:
+    """Orders 1 to 9 folded and packed, and recurrence up to 16, in one compute program each."""
+    image, pixels = sky
+    from shgen.languages import LANGUAGES
+
+    normals = reference.check_normals(256)
+    cases = [(order, form) for order in range(1, 10) for form in ("folded", "packed")]
+    cases += [(order, "recurrence") for order in (2, 6, 11, 16)]
+    batch, expected = [], []
+    for order, form in cases:
+        name = f"sh_{form}_{order}"
+        snippet = tmp_path / f"{name}.wgsl"
+        words = ["--lang", "wgsl", "--order", str(order), "--form", form, "--quantity", "sky", "--name", name]
+        assert run_cli("emit", image, *words, "-o", snippet).code == 0
+        constants = None
+        if form == "packed":
+            document = json.loads(Path(f"{snippet}.json").read_text())
+            constants = np.array([vector["value"] for vector in document["vectors"]])
+        batch.append((snippet.read_text(), name, constants))
+        expected.append(reference.evaluate(reference.project(pixels, order), normals, "sky"))
+    for start in range(0, len(batch), 10):  # a compute stage takes at most 12 uniform buffers
+        part = batch[start : start + 10]
+        outputs = LANGUAGES["wgsl"].run_batch(part, normals)
+        for (_, name, _), output, truth in zip(part, outputs, expected[start : start + 10], strict=True):
+            assert np.abs(output - truth).max() <= 1e-5 * np.abs(truth).max(), name
