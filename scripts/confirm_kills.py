@@ -190,6 +190,13 @@ CASES = [
         DETAILS,
     ),
     (
+        "shgen.images.xǁImageReaderǁrows__mutmut_79",
+        "shgen/images.py",
+        "rgb = pixels[:, columns, picked]",
+        "rgb = None",
+        "tests/values/test_reader_windows.py",
+    ),
+    (
         "shgen.basis.x_check_order__mutmut_6",
         "shgen/basis.py",
         "(degree {MAX_ORDER - 1})",

@@ -122,6 +122,7 @@ EQUIVALENT: dict[str, str] = {
     " (r - p)): every cross product with p is orthogonal to p",
     "shgen.sphere.x__triangle_solid_angle__mutmut_15": "p . ((q - p) x (r + p)) = p . (q x r) = p . ((q - p) x"
     " (r - p)): every cross product with p is orthogonal to p",
+    "shgen.projection.x_texel_irradiance__mutmut_7": "astype(None) is float64, the type asked for",
     # Reading.
     "shgen.images.xǁImageReaderǁ_integer_encoding__mutmut_14": "an unset colour space read as 'xxxx' is no linear"
     " name either, as the empty string is not",
@@ -161,6 +162,10 @@ EQUIVALENT: dict[str, str] = {
     " nothing is printed after it in the kind it would leave behind",
     "shgen.printers.base.xǁPrinterǁexpression__mutmut_1": "context 1 parenthesizes only a conditional (binding 0),"
     " and a conditional is only ever a statement's whole value, printed through _in_kind at context 0",
+    "shgen.printers.base.xǁPrinterǁ_print_Normal__mutmut_2": "the source is the parameter or a temporary: a name,"
+    " which ignores its context",
+    "shgen.printers.base.xǁPrinterǁ_print_Normal__mutmut_4": "the source is the parameter or a temporary: a name,"
+    " which ignores its context",
     "shgen.printers.base.xǁPrinterǁ_print_Input__mutmut_2": "the source is the parameter or a temporary: a name,"
     " which ignores its context",
     "shgen.printers.base.xǁPrinterǁ_print_Input__mutmut_4": "the source is the parameter or a temporary: a name,"

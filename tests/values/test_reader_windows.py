@@ -132,10 +132,12 @@ def test_closing_releases_the_file_and_may_be_repeated(tmp_path: Path) -> None:
 class _Spec:
     """What a decoder reports for a 2D float RGB image with these windows."""
 
-    def __init__(self, data: tuple[int, int, int, int], full: tuple[int, int, int, int]) -> None:
+    def __init__(
+        self, data: tuple[int, int, int, int], full: tuple[int, int, int, int], names: tuple[str, ...] = ("R", "G", "B")
+    ) -> None:
         self.x, self.y, self.width, self.height = data
         self.full_x, self.full_y, self.full_width, self.full_height = full
-        self.channelnames = ("R", "G", "B")
+        self.channelnames = names
 
     def getattribute(self, _name: str) -> None:
         return None
@@ -159,16 +161,23 @@ class _Input:
         return ""
 
     def read_scanlines(self, _s: int, _m: int, top: int, bottom: int, _z: int, first: int, last: int, _f: str):
+        """Channel c of row r, column x holds 1000 c + 100 r + x."""
         columns = np.arange(self._spec.width, dtype=np.float32)[None, :, None]
         rows = np.arange(top, bottom, dtype=np.float32)[:, None, None]
-        return np.broadcast_to(100 * rows + columns, (bottom - top, self._spec.width, last - first)).copy()
+        channels = np.arange(first, last, dtype=np.float32)[None, None, :]
+        return (1000 * channels + 100 * rows + columns).astype(np.float32)
 
     def close(self) -> None:
         pass
 
 
-def _decoder_reporting(monkeypatch: pytest.MonkeyPatch, data: tuple[int, ...], full: tuple[int, ...]) -> None:
-    spec = _Spec(data, full)  # type: ignore[arg-type]
+def _decoder_reporting(
+    monkeypatch: pytest.MonkeyPatch,
+    data: tuple[int, ...],
+    full: tuple[int, ...],
+    names: tuple[str, ...] = ("R", "G", "B"),
+) -> None:
+    spec = _Spec(data, full, names)  # type: ignore[arg-type]
     fake = SimpleNamespace(
         ImageInput=SimpleNamespace(open=lambda _path: _Input(spec)),
         FLOAT="float",
@@ -199,7 +208,7 @@ def test_a_display_window_of_zero_size_means_the_data_window(
         assert (reader.width, reader.height) == size
         rows = reader.rows(0, reader.height)
     x, y = (full[0], full[1]) if full[2] > 0 and full[3] > 0 else (0, 0)
-    assert rows[0, 0, 0] == 100 * y + x
+    assert rows[0, 0, 0] == 100 * y + x  # channel 0: R
 
 
 @pytest.mark.parametrize("data", [(0, 0, 0, 5), (0, 0, 5, 0), (0, 0, 0, 0)])
@@ -212,3 +221,18 @@ def test_an_image_with_no_pixels_is_refused(
     with pytest.raises(ShgenError) as refused:
         ImageReader(path)
     assert str(refused.value) == f"{path}: image has no pixels ({data[2]}x{data[3]})"
+
+
+def test_channels_a_decoder_keeps_out_of_order_are_picked_by_name(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """OpenEXR and TIFF hand channels over as R, G, B, A whatever order they were written in;
+    a decoder that keeps the file's order (here B, A, G, R) is read by name all the same."""
+    path = tmp_path / "bagr.exr"
+    path.write_bytes(b"")
+    _decoder_reporting(monkeypatch, (0, 0, 4, 2), (0, 0, 4, 2), ("B", "A", "G", "R"))
+    with ImageReader(path) as reader:
+        assert reader.picked.channels == (3, 2, 0)
+        rows = reader.rows(0, 2)
+    assert rows.shape == (2, 4, 3)
+    assert np.array_equal(rows[1, 2], [3000 + 102, 2000 + 102, 0 + 102])  # R, G, B of row 1, column 2
