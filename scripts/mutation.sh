@@ -23,9 +23,10 @@ elif [ -d "$records" ] && [ ! -d mutants ]; then
     cp -r "$records"/. mutants/
 fi
 save() {
+    # Only mutmut's own records: mutants/ also holds copies of docs/ (and so of these records).
     rm -rf "$records"
-    (cd mutants && find . \( -name '*.meta' -o -name 'mutmut-stats.json' \) -print0 |
-        xargs -0 -I{} install -D -m 644 {} "../$records/{}")
+    (cd mutants && find shgen -name '*.meta' -print0 | xargs -0 -I{} install -D -m 644 {} "../$records/{}")
+    install -m 644 mutants/mutmut-stats.json "$records/mutmut-stats.json"
 }
 trap save EXIT
 .venv/bin/mutmut run --max-children "$(nproc)" "$@"
