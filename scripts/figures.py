@@ -2,6 +2,10 @@
 
     .venv/bin/python scripts/figures.py          # all of them (the preview screenshot needs Chromium)
     .venv/bin/python scripts/figures.py --cli    # only docs/cli.md
+    .venv/bin/python scripts/figures.py --frames # only the conventions' figures
+
+All of them includes the trade-off page and its plots (benchmarks/tradeoff_report.py, which
+measures every variant of every sample: most of the run's time).
 
 Writes docs/figures/*.png and docs/cli.md. `mkdocs build --strict` fails where a page names a
 figure that is missing; tests/test_docs.py fails where docs/cli.md differs from the parser."""
@@ -10,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -92,28 +97,34 @@ def cube_faces(path: Path) -> None:
 
 
 def basis_bands(path: Path) -> None:
-    """Y_lm for l = 0..2 over the equirect (u across, elevation up), shgen's basis."""
+    """Y_lm for l = 0..2 on the sphere, seen from (1, 1, 1) (+Y up), shgen's basis."""
     from shgen.projection import basis_matrix
 
     plt = _plt()
-    height, width = 90, 180
-    rows, columns = np.mgrid[0:height, 0:width]
-    elevation = np.pi * (0.5 - (rows + 0.5) / height)
-    azimuth = 2 * np.pi * ((columns + 0.5) / width - 0.5)
-    directions = np.stack(
-        [np.cos(elevation) * np.cos(azimuth), np.sin(elevation), np.cos(elevation) * np.sin(azimuth)], -1
-    )
-    values = basis_matrix(3, directions.reshape(-1, 3)).reshape(height, width, 9)
-    figure, grid = plt.subplots(3, 5, figsize=(10, 4.2))
-    labels = [(l, m) for l in range(3) for m in range(-l, l + 1)]
+    size = 121
+    centres = (np.arange(size) + 0.5) / size * 2.0 - 1.0
+    v, u = np.meshgrid(-centres, centres, indexing="ij")  # image rows top down
+    inside = u * u + v * v < 1.0
+    w = np.sqrt(np.clip(1.0 - u * u - v * v, 0.0, None))
+    forward = np.array([1.0, 1.0, 1.0]) / np.sqrt(3.0)  # from the viewer to the centre is -forward
+    right = np.cross([0.0, 1.0, 0.0], forward)
+    right /= np.linalg.norm(right)
+    up = np.cross(forward, right)
+    directions = u[..., None] * right + v[..., None] * up + w[..., None] * forward
+    values = basis_matrix(3, directions.reshape(-1, 3)).reshape(size, size, 9)
+    figure, grid = plt.subplots(3, 5, figsize=(8.5, 5.4))
     for ax in grid.flat:
         ax.axis("off")
+    labels = [(l, m) for l in range(3) for m in range(-l, l + 1)]
     for index, (l, m) in enumerate(labels):
         ax = grid[l, m + 2]
         peak = float(np.abs(values[..., index]).max())
-        ax.imshow(values[..., index], cmap="RdBu_r", vmin=-peak, vmax=peak, extent=(0, 1, -90, 90), aspect=1 / 360)
+        shown = np.where(inside, values[..., index], np.nan)
+        ax.imshow(shown, cmap="RdBu_r", vmin=-peak, vmax=peak)
         ax.set_title(f"l={l}, m={m}", fontsize=8)
-    figure.suptitle("The first three bands of shgen's real SH (no Condon-Shortley phase) over the equirect: red > 0")
+    figure.suptitle(
+        "shgen's real SH, bands 0-2 (no Condon-Shortley phase) on the sphere seen from (1, 1, 1), +Y up: red > 0"
+    )
     figure.savefig(path, bbox_inches="tight")
     plt.close(figure)
 
@@ -199,6 +210,8 @@ def main() -> int:
         return 0
     if sys.argv[1:] == ["--frames"]:
         engine_frames(FIGURES / "frames.png")
+        basis_bands(FIGURES / "basis.png")
+        cube_faces(FIGURES / "cube-faces.png")
         return 0
     FIGURES.mkdir(exist_ok=True)
     cube_faces(FIGURES / "cube-faces.png")
@@ -207,7 +220,8 @@ def main() -> int:
     for sample in SAMPLES:
         error_maps(sample, FIGURES / f"errors-{sample}.png")
     preview_screenshot(FIGURES / "preview.png")
-    return 0
+    trade = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "tradeoff_report.py")], check=False)
+    return trade.returncode
 
 
 if __name__ == "__main__":
