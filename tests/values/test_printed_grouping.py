@@ -127,7 +127,13 @@ def _expressions(code: str) -> list[str]:
     return found
 
 
+def _plain(expression: str) -> str:
+    """WGSL's generic type names (vec3<f32>) as one word (vec3_f32): type syntax, not grouping."""
+    return re.sub(r"\b(vec\d)<(f16|f32)>", r"\1_\2", expression)
+
+
 def redundant_groups(expression: str) -> list[str]:
+    expression = _plain(expression)
     tokens = TOKEN.findall(expression)
     assert "".join(tokens) == expression.replace(" ", ""), expression
     tree, groups = _parse(tokens)
@@ -159,7 +165,7 @@ def _number(token: str) -> float:
 
 def evaluate(code: str, normals: np.ndarray, uniforms: np.ndarray) -> np.ndarray:
     """Run the function's statements on (K, 3) normals: every value a (K, width) array."""
-    env: dict[str, np.ndarray] = {"n": normals}
+    env: dict[str, np.ndarray] = {"n": normals, "normalWS": normals}  # the Unity include's name for it
     start = code.index("{", code.index("("))
     body = code[start + 1 : code.index("\n}", start)]
     for statement in body.split(";"):
@@ -167,9 +173,10 @@ def evaluate(code: str, normals: np.ndarray, uniforms: np.ndarray) -> np.ndarray
         if not statement:
             continue
         if statement.startswith("return "):
-            return value_of(_parse(TOKEN.findall(statement[len("return ") :]))[0], env, uniforms)
+            return value_of(_parse(TOKEN.findall(_plain(statement[len("return ") :])))[0], env, uniforms)
         left, right = statement.split(" = ", 1)
-        env[left.split()[-1]] = value_of(_parse(TOKEN.findall(right))[0], env, uniforms)
+        name = left.split()[1].rstrip(":") if left.startswith("let ") else left.split()[-1]  # WGSL: let name: type
+        env[name] = value_of(_parse(TOKEN.findall(_plain(right)))[0], env, uniforms)
     raise AssertionError("no return")
 
 
@@ -205,13 +212,19 @@ def value_of(tree: object, env: dict[str, np.ndarray], uniforms: np.ndarray) -> 
         values = [of(a) for a in arguments]
         if name == "dot":
             return np.sum(values[0] * values[1], axis=1, keepdims=True)
-        if name in ("inversesqrt", "rsqrt"):
+        if name in ("inversesqrt", "rsqrt", "inverseSqrt"):
             return 1.0 / np.sqrt(values[0])
         if name == "mix":  # mix(fallback, value, condition)
             return np.where(values[2], values[1], values[0])
         if name == "select":  # select(fallback, value, condition)
             return np.where(values[2], values[1], values[0])
-        width = int(name[-1]) if name[-1].isdigit() else 1  # a constructor
+        generic = re.fullmatch(r"vec(\d)_f(16|32)", name)  # WGSL's vecN<fM>, made one word above
+        if generic:
+            width = int(generic.group(1))
+        elif name in ("f16", "f32"):
+            width = 1
+        else:
+            width = int(name[-1]) if name[-1].isdigit() else 1  # a constructor
         joined = np.concatenate([np.broadcast_to(v, (count, v.shape[1])) for v in values], axis=1)
         return np.broadcast_to(joined, (count, width)) if joined.shape[1] == 1 else joined
 
