@@ -114,3 +114,11 @@ def run_snippet(
     from shgen.languages import LANGUAGES
 
     return LANGUAGES[lang].run(snippet, name, normals, constants)
+
+
+def world_languages() -> list[str]:
+    """The languages whose functions take normals in shgen's own frame (unity-hlsl takes
+    Unity's, and is run at Unity's directions in tests/test_profile_unity.py)."""
+    from shgen.languages import LANGUAGES
+
+    return [name for name, language in LANGUAGES.items() if language.profile is None]

@@ -79,7 +79,7 @@ def test_a_failed_run_leaves_the_old_output_untouched(folder) -> None:
 
 
 def test_usage_errors_are_one_line(folder) -> None:
-    _assert_refused(run_cli("emit", str(SAMPLES / "studio.exr"), "--lang", "wgsl", "-o", "x"), "invalid choice")
+    _assert_refused(run_cli("emit", str(SAMPLES / "studio.exr"), "--lang", "cuda", "-o", "x"), "invalid choice")
     _assert_refused(run_cli("emit", str(SAMPLES / "studio.exr"), "-o", "x"), "--lang")
     _assert_refused(run_cli("emit", str(SAMPLES / "studio.exr"), "--lang", "glsl", "--name", "1bad", "-o", "x"))
     _assert_refused(

@@ -121,7 +121,7 @@ def test_two_probes_writing_one_file_are_refused_before_work(project) -> None:
             ("probe 1", "'window'"),
         ),
         ("[[probe]]\ninputs = ['a.exr']\noutputs = [{lang='glsl', pth='a.glsl'}]", ("output 1", "'path'")),
-        ("[[probe]]\ninputs = ['a.exr']\noutputs = [{lang='wgsl', path='a.glsl'}]", ("lang", "'wgsl'")),
+        ("[[probe]]\ninputs = ['a.exr']\noutputs = [{lang='cuda', path='a.glsl'}]", ("lang", "'cuda'")),
         ("[[probe]]\ninputs = ['a.exr']\noutputs = [{path='a.glsl'}]", ("no 'lang'",)),
         ("[default]\norder = 3", ("'default'", "'defaults'")),
         ("[[probe]]\ninputs = ['a.exr']\norder = 'three'\noutputs = [{lang='glsl', path='a.glsl'}]", ("order",)),

@@ -15,14 +15,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 import reference
-from conftest import run_cli, write_exr
+from conftest import run_cli, world_languages, write_exr
 from test_lights import HEIGHT, PLACES, SUN, SUN_SOLID_ANGLE, _angle, _equirect, _faces, _sky
 
 from shgen.languages import LANGUAGES
 
-# The languages whose functions take normals in shgen's own frame (unity-hlsl takes Unity's,
-# and is run at Unity's directions in tests/test_profile_unity.py).
-WORLD_LANGUAGES = {name: language for name, language in LANGUAGES.items() if language.profile is None}
+WORLD_LANGUAGES = {name: LANGUAGES[name] for name in world_languages()}
 
 SAMPLES = Path(__file__).resolve().parent.parent / "samples"
 VARIANTS = [(form, precision) for form in ("folded", "packed", "recurrence") for precision in ("high", "medium")]

@@ -22,14 +22,12 @@ from typing import NamedTuple
 import numpy as np
 import pytest
 import reference
-from conftest import write_exr
+from conftest import world_languages, write_exr
 
 import shgen
 from shgen.languages import LANGUAGES
 
-# The languages whose functions take normals in shgen's own frame (unity-hlsl takes Unity's,
-# and is run at Unity's directions in tests/test_profile_unity.py).
-WORLD_LANGUAGES = {name: language for name, language in LANGUAGES.items() if language.profile is None}
+WORLD_LANGUAGES = {name: LANGUAGES[name] for name in world_languages()}
 
 ORDER = 4
 PRUNE = 0.01

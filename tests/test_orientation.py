@@ -15,13 +15,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 import reference
-from conftest import baked, run_cli, write_exr
+from conftest import baked, run_cli, world_languages, write_exr
 
 from shgen.languages import LANGUAGES
 
-# The languages whose functions take normals in shgen's own frame (unity-hlsl takes Unity's,
-# and is run at Unity's directions in tests/test_profile_unity.py).
-WORLD_LANGUAGES = {name: language for name, language in LANGUAGES.items() if language.profile is None}
+WORLD_LANGUAGES = {name: LANGUAGES[name] for name in world_languages()}
 
 ORDER = 3
 RADIUS = math.radians(4.0)

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import reference
-from conftest import run_cli, write_exr
+from conftest import run_cli, world_languages, write_exr
 from test_lights import PLACES, SUN, _equirect
 
 from shgen.languages import LANGUAGES
@@ -48,7 +48,7 @@ def forest_coefficients() -> np.ndarray:
 
 
 @pytest.mark.parametrize("form", ["zh3", "zh3-hallucinated"])
-@pytest.mark.parametrize("lang", sorted(LANGUAGES))
+@pytest.mark.parametrize("lang", sorted(world_languages()))
 def test_zh3_in_every_language_is_the_papers_formula(tmp_path, forest_coefficients, lang: str, form: str) -> None:
     order = 3 if form == "zh3" else 2
     snippet = tmp_path / f"zh3{LANGUAGES[lang].extensions[0]}"
