@@ -108,6 +108,7 @@ def open_page(path: Path, ready: str, timeout: float = 30.0) -> list[str]:
     """Load a local page and wait until the script expression `ready` is true; the console's
     warnings and errors on the way (every message for which the page would look broken)."""
     browser = _driver()
+    browser.get_log("browser")  # what earlier pages said is theirs, not this page's
     browser.get(path.resolve().as_uri())
     deadline = time.monotonic() + timeout
     while not browser.execute_script(f"return Boolean({ready});"):
