@@ -88,7 +88,7 @@ BUGS = (
     Bug(
         "the templates' package data emptied",
         "pyproject.toml",
-        '"shgen.templates" = ["*.j2"]\n"shgen.templates.harness" = ["*.j2", "metal_stdlib"]',
+        '"shgen.templates" = ["*.j2", "*.js"]\n"shgen.templates.harness" = ["*.j2", "*.js", "metal_stdlib"]',
         '"shgen.templates" = []\n"shgen.templates.harness" = []',
         ("tests/test_wheel.py",),
     ),
