@@ -85,3 +85,27 @@ def test_coefficients_are_refused_with_what_to_give(tmp_path: Path) -> None:
     result = run_cli("preview", coefficients, "-o", tmp_path / "p.html")
     assert result.code == 2 and "give the image, not coefficients" in result.stderr
     assert not (tmp_path / "p.html").exists()
+
+
+def test_the_reference_is_every_texel_and_gathers_blocks_of_a_large_map() -> None:
+    """Below the texel budget the page's reference is the brute-force irradiance itself; above
+    it, blocks keep their flux and flux-weighted direction, which stays close on a map with a
+    small, bright source."""
+    from shgen.commands.preview import gathered_texels, reference_values
+    from shgen.layouts import Equirect
+
+    d = reference.equirect_directions(64, 128)
+    pixels = (0.3 + 0.5 * np.clip(d, 0, None)).astype(np.float32)
+    pixels[10:12, 40:42] += 500.0
+    normals = sphere_normals(24)
+    inside = normals[..., 3] > 0.5
+    truth = reference.brute_force_irradiance(pixels, normals[inside][:, :3].astype(float)) / np.pi
+    exact = reference_values(Equirect(pixels), normals, None)
+    assert np.abs(exact[inside] - truth).max() <= 1e-10 * np.abs(truth).max()
+    directions, flux = gathered_texels(Equirect(pixels), budget=64 * 128 // 16)  # 4 x 4 blocks
+    assert len(directions) == 16 * 32
+    assert np.allclose(
+        flux.sum(axis=0), (pixels.reshape(-1, 3) * reference.equirect_solid_angles(64, 128).reshape(-1, 1)).sum(axis=0)
+    )
+    gathered = np.maximum(normals[inside][:, :3] @ directions.T, 0.0) @ flux / np.pi
+    assert np.abs(gathered - truth).max() <= 5e-3 * np.abs(truth).max()

@@ -26,14 +26,15 @@ from shgen.languages import LANGUAGES
 from shgen.layouts import EnvironmentMap, Equirect
 from shgen.model import Variant, build
 from shgen.optionset import OptionSet, nested, option
-from shgen.projection import texel_irradiance
 from shgen.rendering import render, template_root
+from shgen.sphere import Grid, texel_blocks
 
 SIZE = 96  # pixels across each of the two views of the sphere
 PREVIEW_ORDERS = (1, 2, 3, 4, 5, 6)  # the default: the orders a diffuse probe is usually baked at
 FUNCTION = "shPreview"
 ERROR_SCALE = 0.1  # of the peak: where the heat map turns white
 THUMBNAIL_WIDTH = 512
+REFERENCE_TEXELS = 1 << 17  # above this many texels, the reference gathers blocks of them
 
 
 @dataclass(frozen=True)
@@ -103,12 +104,47 @@ def _encoded(array: np.ndarray) -> str:
     return base64.b64encode(np.ascontiguousarray(array, dtype=np.float32).tobytes()).decode("ascii")
 
 
+def _block_sums(values: np.ndarray, factor: int) -> np.ndarray:
+    """Sums over factor x factor blocks of a (rows, columns, ...) array (the last ones smaller)."""
+    rows = np.add.reduceat(values, np.arange(0, values.shape[0], factor), axis=0)
+    return np.add.reduceat(rows, np.arange(0, values.shape[1], factor), axis=1)
+
+
+def gathered_texels(environment: EnvironmentMap, budget: int = REFERENCE_TEXELS) -> tuple[np.ndarray, np.ndarray]:
+    """(directions (K, 3), flux (K, 3)) of the map's texels, blocks of them gathered where the
+    map has more than `budget`: a block's flux (radiance times exact solid angle, summed) sits
+    at its flux-weighted mean direction, so every block's total and first moment are exact."""
+    grid = Grid.of(environment)
+    factor = max(1, math.ceil(math.sqrt(grid.texels / budget)))
+    shape = (grid.height, grid.width) if not grid.size else (grid.size, grid.size)
+    directions, fluxes = [], []
+    for texel_directions, weights, radiance in texel_blocks(environment):
+        flux = radiance.astype(np.float64) * weights[:, None]
+        if factor == 1:
+            directions.append(texel_directions)
+            fluxes.append(flux)
+            continue
+        strength = np.abs(flux).sum(axis=1) + weights * 1e-12  # where a block is dark, its centre
+        pulled = _block_sums((texel_directions * strength[:, None]).reshape(*shape, 3), factor).reshape(-1, 3)
+        directions.append(pulled / np.linalg.norm(pulled, axis=1, keepdims=True))
+        fluxes.append(_block_sums(flux.reshape(*shape, 3), factor).reshape(-1, 3))
+    return np.concatenate(directions), np.concatenate(fluxes)
+
+
 def reference_values(environment: EnvironmentMap, normals: np.ndarray, rotation: Rotation | None) -> np.ndarray:
-    """E / pi from every texel at the sphere's normals (of the map turned, where asked)."""
-    directions = normals[..., :3].reshape(-1, 3).astype(np.float64)
-    looked_up = directions if rotation is None else directions @ rotation.matrix
-    values = texel_irradiance(environment, looked_up) / math.pi
-    return values.reshape(*normals.shape[:2], 3) * normals[..., 3:4]
+    """E / pi from the texels at the sphere's normals (of the map turned, where asked)."""
+    inside = normals[..., 3] > 0.5
+    looked_up = normals[inside][:, :3].astype(np.float64)
+    if rotation is not None:
+        looked_up = looked_up @ rotation.matrix
+    directions, flux = gathered_texels(environment)
+    values = np.zeros((len(looked_up), 3))
+    for start in range(0, len(directions), 1 << 14):
+        part = slice(start, start + (1 << 14))
+        values += np.maximum(looked_up @ directions[part].T, 0.0) @ flux[part]
+    result = np.zeros((*normals.shape[:2], 3))
+    result[inside] = values / math.pi
+    return result
 
 
 def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, object]:
