@@ -65,7 +65,7 @@ def _plt():
 
 def cube_faces(path: Path) -> None:
     """The horizontal cross, each face with the world axes of its columns (right) and rows (down)."""
-    from shgen.layouts import _HCROSS_CELLS
+    from shgen.layouts import HCROSS_CELLS
 
     plt = _plt()
     names = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
@@ -78,7 +78,7 @@ def cube_faces(path: Path) -> None:
         "-Z": ("-X", "-Y"),
     }
     figure, ax = plt.subplots(figsize=(6.4, 4.8))
-    for face, (row, column) in enumerate(_HCROSS_CELLS):
+    for face, (row, column) in enumerate(HCROSS_CELLS):
         ax.add_patch(plt.Rectangle((column, 2 - row), 1, 1, fill=True, color=f"C{face}", alpha=0.25))
         ax.add_patch(plt.Rectangle((column, 2 - row), 1, 1, fill=False, color="black"))
         right, down = axes_of[names[face]]

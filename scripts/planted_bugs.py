@@ -53,8 +53,8 @@ BUGS = (
     Bug(
         "+Z and -Z swapped in the horizontal cross",
         "shgen/layouts.py",
-        "_HCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3))",
-        "_HCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 3), (1, 1))",
+        "HCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3))",
+        "HCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 3), (1, 1))",
         ("tests/test_orientation.py::test_cube_disc",),
     ),
     Bug(

@@ -11,6 +11,7 @@ import numpy as np
 
 from shgen.basis import MAX_ORDER
 from shgen.errors import ShgenError
+from shgen.layouts import CUBE_LAYOUTS
 from shgen.lights import Light
 from shgen.version import __version__
 
@@ -48,9 +49,6 @@ class CoefficientSet:
 
 def _format_number(value: float) -> str:
     return repr(float(value))  # shortest text that reads back as the same double
-
-
-CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")
 
 
 def texture_of(details: dict[str, object]) -> str | None:

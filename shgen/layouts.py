@@ -15,10 +15,11 @@ from shgen.errors import ShgenError
 
 FACE_NAMES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
 LAYOUTS = ("auto", "equirect", "faces", "hcross", "vcross", "hstrip", "vstrip")
+CUBE_LAYOUTS = ("faces", "hcross", "vcross", "hstrip", "vstrip")  # what an engine gets as a cube texture
 
 # (row, column) of each face, in face order, in units of the face size.
-_HCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3))
-_VCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (3, 1))
+HCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3))
+VCROSS_CELLS = ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (3, 1))
 
 
 @dataclass(frozen=True)
@@ -94,7 +95,7 @@ def plan_single_image(height: int, width: int, layout: str) -> Plan:
     if layout in ("hstrip", "vstrip"):
         cells = tuple(FaceCell(k, 0, k * size) if layout == "hstrip" else FaceCell(k, k * size, 0) for k in range(6))
     else:
-        places = _HCROSS_CELLS if layout == "hcross" else _VCROSS_CELLS
+        places = HCROSS_CELLS if layout == "hcross" else VCROSS_CELLS
         cells = tuple(
             # -Z hangs below -Y in a vertical cross, turned 180 degrees
             FaceCell(face, row * size, column * size, turned=layout == "vcross" and face == 5)

@@ -23,7 +23,7 @@ from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, is_coefficient_file, load_environment
 from shgen.languages import LANGUAGES
-from shgen.layouts import EnvironmentMap, Equirect
+from shgen.layouts import HCROSS_CELLS, EnvironmentMap, Equirect
 from shgen.model import Variant, build
 from shgen.optionset import OptionSet, nested, option
 from shgen.rendering import render, template_root
@@ -95,7 +95,7 @@ def _thumbnail(environment: EnvironmentMap, exposure: float) -> np.ndarray:
         faces = [_shrunk(face, THUMBNAIL_WIDTH // 4) for face in environment.faces]
         size = faces[0].shape[0]
         image = np.zeros((3 * size, 4 * size, 3))
-        for face, (row, column) in zip(faces, ((1, 2), (1, 0), (0, 1), (2, 1), (1, 1), (1, 3)), strict=True):
+        for face, (row, column) in zip(faces, HCROSS_CELLS, strict=True):
             image[row * size : (row + 1) * size, column * size : (column + 1) * size] = face
     return np.round(display(image, exposure) * 255.0).astype(np.uint8)
 
