@@ -64,6 +64,11 @@ class Rotation(NamedTuple):
     def matrix(self) -> np.ndarray:
         return _about(1, self.yaw) @ _about(0, self.pitch) @ _about(2, self.roll)
 
+    def seen_from(self, directions: np.ndarray) -> np.ndarray:
+        """Where the unturned map shows what the turned one shows at each (K, 3) direction n:
+        R^T n, as rows (n^T R)."""
+        return directions @ self.matrix
+
 
 def _about(axis: int, degrees: float) -> np.ndarray:
     """The right-hand rotation about a coordinate axis; quarter turns are exact."""

@@ -109,7 +109,7 @@ def truth_from_texels(environment: EnvironmentMap, quantity: str, rotation: Rota
     """The texels' irradiance at the accuracy normals; of the map turned by `rotation`, which
     shows at n what the map shows at R^T n."""
     normals = check_normals(ACCURACY_NORMALS)
-    looked_up = normals if rotation is None else normals @ rotation.matrix  # row n^T R = (R^T n)^T
+    looked_up = normals if rotation is None else rotation.seen_from(normals)
     irradiance = texel_irradiance(environment, looked_up)
     values = irradiance / math.pi if quantity == "radiance" else irradiance
     return GroundTruth(normals, values, f"brute-force integration over every texel at {len(normals)} normals")

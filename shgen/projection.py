@@ -120,10 +120,16 @@ def texel_irradiance(environment: EnvironmentMap, normals: np.ndarray) -> np.nda
     truth every SH sum is measured against. (K, 3)."""
     total = np.zeros((len(normals), 3))
     for directions, weights, radiance in sphere.texel_blocks(environment):
-        weighted = radiance.astype(np.float64) * weights[:, None]
-        for start in range(0, len(directions), 1 << 15):
-            part = slice(start, start + (1 << 15))
-            total += np.maximum(normals @ directions[part].T, 0.0) @ weighted[part]
+        total += point_irradiance(normals, directions, radiance.astype(np.float64) * weights[:, None])
+    return total
+
+
+def point_irradiance(normals: np.ndarray, directions: np.ndarray, flux: np.ndarray) -> np.ndarray:
+    """E(n) = sum of flux max(0, n . d) over point sources (texels, or blocks of them). (K, 3)."""
+    total = np.zeros((len(normals), 3))
+    for start in range(0, len(directions), 1 << 15):
+        part = slice(start, start + (1 << 15))
+        total += np.maximum(normals @ directions[part].T, 0.0) @ flux[part]
     return total
 
 

@@ -26,6 +26,7 @@ from shgen.languages import LANGUAGES
 from shgen.layouts import HCROSS_CELLS, EnvironmentMap, Equirect
 from shgen.model import Variant, build
 from shgen.optionset import OptionSet, nested, option
+from shgen.projection import point_irradiance
 from shgen.rendering import render, template_root
 from shgen.sphere import Grid, texel_blocks
 
@@ -136,14 +137,9 @@ def reference_values(environment: EnvironmentMap, normals: np.ndarray, rotation:
     inside = normals[..., 3] > 0.5
     looked_up = normals[inside][:, :3].astype(np.float64)
     if rotation is not None:
-        looked_up = looked_up @ rotation.matrix
-    directions, flux = gathered_texels(environment)
-    values = np.zeros((len(looked_up), 3))
-    for start in range(0, len(directions), 1 << 14):
-        part = slice(start, start + (1 << 14))
-        values += np.maximum(looked_up @ directions[part].T, 0.0) @ flux[part]
+        looked_up = rotation.seen_from(looked_up)
     result = np.zeros((*normals.shape[:2], 3))
-    result[inside] = values / math.pi
+    result[inside] = point_irradiance(looked_up, *gathered_texels(environment)) / math.pi
     return result
 
 
