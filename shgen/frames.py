@@ -100,6 +100,13 @@ def in_frame(coefficients: np.ndarray, frame: str) -> np.ndarray:
     return transformed(coefficients, FRAMES[frame], transpose=True)
 
 
+def out_of_frame(coefficients: np.ndarray, frame: str) -> np.ndarray:
+    """Coefficients of a function of frame normals written for shgen's: M_F c (undoes in_frame)."""
+    if frame == "gl":
+        return coefficients
+    return transformed(coefficients, FRAMES[frame])
+
+
 def transformed(coefficients: np.ndarray, matrix: tuple[tuple[float, ...], ...], transpose: bool = False) -> np.ndarray:
     """M c (or M^T c) for the per-band matrix of Y(P d) = M Y(d), P orthogonal."""
     band_matrix = orthogonal_transform_matrix(order_of(len(coefficients)), matrix)

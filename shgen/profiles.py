@@ -16,14 +16,13 @@ import json
 import math
 import uuid
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from shgen.coefficients import CoefficientSet, SourceFile, finite_numbers, texture_of
 from shgen.errors import ShgenError
-from shgen.frames import FRAMES, in_frame, transformed
-
-MIRROR_X = FRAMES["three-cube"]
+from shgen.frames import in_frame, out_of_frame
 
 
 def texture_kind(coefficients: CoefficientSet) -> str:
@@ -37,7 +36,37 @@ def texture_kind(coefficients: CoefficientSet) -> str:
     return kind
 
 
-class JsonFile:
+def nine_rows(rows: object) -> bool:
+    """Whether a JSON value is nine [r, g, b] rows of finite numbers."""
+    return isinstance(rows, list) and len(rows) == 9 and all(finite_numbers(row, 3) for row in rows)
+
+
+class EngineProfile:
+    """What every profile shares: the world its engine shows each kind of texture in
+    (`frames`, texture kind to a frame of shgen.frames), and what a file that does not say
+    was given (`default_texture`)."""
+
+    frames: ClassVar[dict[str, str]]
+    default_texture: ClassVar[str]
+    order = 3
+
+    def frame(self, coefficients: CoefficientSet) -> str:
+        """The world the engine shows this map in."""
+        return self.frames[texture_kind(coefficients)]
+
+    def engine_values(self, coefficients: CoefficientSet) -> np.ndarray:
+        """(9, 3): the radiance coefficients of the world the engine shows for this map."""
+        return in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
+
+    def imported(self, engine: np.ndarray, where: str, texture: str | None, stored: object = None) -> CoefficientSet:
+        """Radiance coefficients of the engine's world taken back to shgen's, for the texture
+        asked for (`--texture`), else the one the file records, else the profile's default."""
+        kind = texture or (str(stored) if stored in ("equirect", "cube") else self.default_texture)
+        values = out_of_frame(engine, self.frames[kind])
+        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
+
+
+class JsonFile(EngineProfile):
     """A profile whose files are JSON."""
 
     extension = ".json"
@@ -52,20 +81,12 @@ class JsonFile:
 @dataclass(frozen=True)
 class ThreeProfile(JsonFile):
     name: str = "three"
-    order: int = 3
-
-    def frame(self, coefficients: CoefficientSet) -> str:
-        """The world three.js shows this map in (shgen.frames)."""
-        return "three-cube" if texture_kind(coefficients) == "cube" else "gl"
-
-    def engine_coefficients(self, coefficients: CoefficientSet) -> np.ndarray:
-        """(9, 3): the radiance coefficients of the world three.js shows for this map."""
-        values = coefficients.truncated(self.order).values
-        return transformed(values, MIRROR_X) if texture_kind(coefficients) == "cube" else values
+    frames: ClassVar[dict[str, str]] = {"equirect": "gl", "cube": "three-cube"}
+    default_texture: ClassVar[str] = "equirect"
 
     def export_text(self, coefficients: CoefficientSet) -> str:
         """A LightProbe as three's ObjectLoader reads it; its `sh` is SphericalHarmonics3.toArray()."""
-        array = [float(v) for v in self.engine_coefficients(coefficients).reshape(-1)]
+        array = [float(v) for v in self.engine_values(coefficients).reshape(-1)]
         kind = texture_kind(coefficients)
         digest = hashlib.sha256(json.dumps(array).encode("ascii")).hexdigest()
         document = {
@@ -96,11 +117,7 @@ class ThreeProfile(JsonFile):
             stored_kind = user.get("shgen", {}).get("texture") if isinstance(user, dict) else None
         if not finite_numbers(array, 27):
             raise ShgenError(f"{where}: a three.js probe is 27 finite numbers (SphericalHarmonics3.toArray())")
-        kind = texture or stored_kind or "equirect"
-        values = np.array(array, dtype=np.float64).reshape(9, 3)
-        if kind == "cube":
-            values = transformed(values, MIRROR_X)  # the mirror is its own inverse
-        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
+        return self.imported(np.array(array, dtype=np.float64).reshape(9, 3), where, texture, stored_kind)
 
 
 # Babylon's basis carries the Condon-Shortley phase (-1)^m: l1_1, l11, l2_1 and l21 change sign.
@@ -144,21 +161,15 @@ class BabylonProfile(JsonFile):
     texel at d in Babylon's (d.z, d.y, d.x)."""
 
     name: str = "babylon"
-    order: int = 3
-
-    def frame(self, coefficients: CoefficientSet) -> str:
-        """The world Babylon shows this map in."""
-        return "gl" if texture_kind(coefficients) == "cube" else "babylon-equirect"
-
-    def harmonics(self, coefficients: CoefficientSet) -> np.ndarray:
-        values = in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
-        return values * (LAMBERTIAN * BABYLON_SIGNS)[:, None]
+    frames: ClassVar[dict[str, str]] = {"equirect": "babylon-equirect", "cube": "gl"}
+    default_texture: ClassVar[str] = "cube"
 
     def export_text(self, coefficients: CoefficientSet) -> str:
         """SphericalHarmonics.FromArray's and SphericalPolynomial.FromArray's arrays, and the
         same by name."""
-        harmonics = self.harmonics(coefficients)
-        polynomial = babylon_polynomial(in_frame(coefficients.truncated(self.order).values, self.frame(coefficients)))
+        radiance = self.engine_values(coefficients)
+        harmonics = radiance * (LAMBERTIAN * BABYLON_SIGNS)[:, None]
+        polynomial = babylon_polynomial(radiance)
         rows = [[float(v) for v in row] for row in harmonics]
         terms = [[float(v) for v in polynomial[name]] for name in BABYLON_POLYNOMIAL]
         document = {
@@ -173,13 +184,11 @@ class BabylonProfile(JsonFile):
 
     def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
         rows = document.get("harmonics") if isinstance(document, dict) else document
-        if not isinstance(rows, list) or len(rows) != 9 or not all(finite_numbers(row, 3) for row in rows):
+        if not nine_rows(rows):
             raise ShgenError(f"{where}: Babylon harmonics are nine [r, g, b] rows, l00 .. l22")
         stored = document.get("texture") if isinstance(document, dict) else None
-        kind = texture or (stored if stored in ("equirect", "cube") else "cube")
         engine = np.array(rows, dtype=np.float64) / (LAMBERTIAN * BABYLON_SIGNS)[:, None]
-        values = engine if kind == "cube" else transformed(engine, FRAMES["babylon-equirect"])
-        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
+        return self.imported(engine, where, texture, stored)
 
 
 # A radiance coefficient times its basis constant and A_l / pi is the coefficient of its term of
@@ -198,20 +207,12 @@ class UnityProfile(JsonFile):
     whose face table is the GL one in Unity's axes, at Unity's (x, y, z)."""
 
     name: str = "unity"
-    order: int = 3
-
-    def frame(self, coefficients: CoefficientSet) -> str:
-        """Unity's world for this map: the panoramic skybox's, or a cubemap's."""
-        return "unity" if texture_kind(coefficients) == "equirect" else "unity-cube"
-
-    def stored(self, coefficients: CoefficientSet) -> np.ndarray:
-        """(9, 3): SphericalHarmonicsL2's sh[rgb, i], coefficient-major here."""
-        values = in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
-        return values * POLYNOMIAL_SCALE[:, None]
+    frames: ClassVar[dict[str, str]] = {"equirect": "unity", "cube": "unity-cube"}
+    default_texture: ClassVar[str] = "equirect"
 
     def export_text(self, coefficients: CoefficientSet) -> str:
         """The seven shader constants and the 27 floats of SphericalHarmonicsL2 (r0..r8, g0..g8, b0..b8)."""
-        sh = self.stored(coefficients)
+        sh = self.engine_values(coefficients) * POLYNOMIAL_SCALE[:, None]  # sh[rgb, i], coefficient-major
         constants = {}
         for channel, suffix in enumerate("rgb"):
             c = sh[:, channel]
@@ -231,38 +232,30 @@ class UnityProfile(JsonFile):
         if not finite_numbers(values, 27):
             raise ShgenError(f"{where}: Unity's SphericalHarmonicsL2 is 27 finite numbers, r0..r8, g0..g8, b0..b8")
         stored = document.get("texture") if isinstance(document, dict) else None
-        kind = texture or (stored if stored in ("equirect", "cube") else "equirect")
         engine = np.array(values, dtype=np.float64).reshape(3, 9).T / POLYNOMIAL_SCALE[:, None]
-        frame = "unity" if kind == "equirect" else "unity-cube"
-        shgen = transformed(engine, FRAMES[frame])  # back from Unity's world: M_F c
-        return CoefficientSet(3, shgen, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
+        return self.imported(engine, where, texture, stored)
 
 
 FILAMENT_NAMES = ("L00", "L1-1", "L10", "L11", "L2-2", "L2-1", "L20", "L21", "L22")
 
 
 @dataclass(frozen=True)
-class FilamentProfile:
+class FilamentProfile(EngineProfile):
     """Filament (cmgen's `--sh-shader` sh.txt, read by `IndirectLight::Builder::irradiance` and
     evaluated by `Irradiance_SphericalHarmonics` in the shaders): nine pre-scaled RGB terms of
     E / pi, for the image given to cmgen, whose faces cmgen mirrors in x by default."""
 
     name: str = "filament"
-    order: int = 3
     extension = ".txt"
-
-    def frame(self, coefficients: CoefficientSet) -> str:
-        return "filament-cube" if texture_kind(coefficients) == "cube" else "filament-equirect"
-
-    def terms(self, coefficients: CoefficientSet) -> np.ndarray:
-        """(9, 3): iblSH[0..8], the factors of 1, y, z, x, xy, yz, 3 z^2 - 1, zx, x^2 - y^2."""
-        values = in_frame(coefficients.truncated(self.order).values, self.frame(coefficients))
-        return values * POLYNOMIAL_SCALE[:, None]
+    frames: ClassVar[dict[str, str]] = {"equirect": "filament-equirect", "cube": "filament-cube"}
+    default_texture: ClassVar[str] = "equirect"
 
     def export_text(self, coefficients: CoefficientSet) -> str:
-        """sh.txt exactly as cmgen writes it: `(r, g, b); // Llm, irradiance, pre-scaled base`."""
+        """sh.txt exactly as cmgen writes it: `(r, g, b); // Llm, irradiance, pre-scaled base`;
+        iblSH[0..8], the factors of 1, y, z, x, xy, yz, 3 z^2 - 1, zx, x^2 - y^2."""
+        terms = self.engine_values(coefficients) * POLYNOMIAL_SCALE[:, None]
         lines = []
-        for name, (r, g, b) in zip(FILAMENT_NAMES, self.terms(coefficients), strict=True):
+        for name, (r, g, b) in zip(FILAMENT_NAMES, terms, strict=True):
             lines.append(f"({r:18.15f}, {g:18.15f}, {b:18.15f}); // {name}, irradiance, pre-scaled base\n")
         return "".join(lines)
 
@@ -283,14 +276,9 @@ class FilamentProfile:
         return rows
 
     def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
-        rows = document if isinstance(document, list) else None
-        if rows is None or len(rows) != 9 or not all(finite_numbers(row, 3) for row in rows):
+        if not nine_rows(document):
             raise ShgenError(f"{where}: Filament's sh.txt is nine lines (r, g, b); L00 .. L22")
-        kind = texture or "equirect"
-        engine = np.array(rows, dtype=np.float64) / POLYNOMIAL_SCALE[:, None]
-        frame = "filament-cube" if kind == "cube" else "filament-equirect"
-        values = transformed(engine, FRAMES[frame])  # back from Filament's world: M_F c
-        return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})
+        return self.imported(np.array(document, dtype=np.float64) / POLYNOMIAL_SCALE[:, None], where, texture)
 
 
 @dataclass(frozen=True)
@@ -301,18 +289,13 @@ class GltfProfile(JsonFile):
     convertIrradianceToLambertianRadiance)."""
 
     name: str = "gltf"
-    order: int = 3
-
-    def frame(self, coefficients: CoefficientSet) -> str:
-        return "gl"
-
-    def irradiance(self, coefficients: CoefficientSet) -> np.ndarray:
-        values = coefficients.truncated(self.order).values
-        return values * (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
+    frames: ClassVar[dict[str, str]] = {"equirect": "gl", "cube": "gl"}
+    default_texture: ClassVar[str] = "cube"
 
     def export_text(self, coefficients: CoefficientSet) -> str:
         """One entry of the extension's `lights` array, without its specular images."""
-        rows = [[float(v) for v in row] for row in self.irradiance(coefficients)]
+        irradiance = self.engine_values(coefficients) * (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
+        rows = [[float(v) for v in row] for row in irradiance]
         document = {
             "extensions": {
                 "EXT_lights_image_based": {
@@ -339,11 +322,10 @@ class GltfProfile(JsonFile):
                 light = light[0]
             holder = light if isinstance(light, dict) else document
             rows = holder.get("irradianceCoefficients")
-        if not isinstance(rows, list) or len(rows) != 9 or not all(finite_numbers(row, 3) for row in rows):
+        if not nine_rows(rows):
             raise ShgenError(f"{where}: EXT_lights_image_based irradianceCoefficients are nine [r, g, b] rows")
-        values = np.array(rows, dtype=np.float64) / (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
-        return CoefficientSet(
-            3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": texture or "cube"}
+        return self.imported(
+            np.array(rows, dtype=np.float64) / (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None], where, texture
         )
 
 
