@@ -80,9 +80,7 @@ def describe() -> str:
 def run_fragment_shader(source: str, normals: np.ndarray, uploads: list[gl.Upload]) -> list[np.ndarray]:
     """The harness over the normals in WebGL2; RGB per normal for each function."""
     count, functions = len(normals), max(len(uploads), 1)
-    rows = gl.grid_rows(count)
-    texels = np.zeros((gl.GRID_WIDTH * rows, 4), dtype=np.float32)
-    texels[:count, :3] = normals
+    texels = gl.normal_texels(normals)
     uniforms = [
         [name, base64.b64encode(np.ascontiguousarray(values, dtype=np.float32).tobytes()).decode()]
         for name, values in uploads
@@ -91,7 +89,7 @@ def run_fragment_shader(source: str, normals: np.ndarray, uploads: list[gl.Uploa
     arguments = {
         "fragment": source,
         "width": gl.GRID_WIDTH,
-        "rows": rows,
+        "rows": gl.grid_rows(count),
         "functions": functions,
         "normals": base64.b64encode(texels.tobytes()).decode(),
         "uniforms": uniforms,
@@ -99,9 +97,7 @@ def run_fragment_shader(source: str, normals: np.ndarray, uploads: list[gl.Uploa
     answer = _driver().execute_script(_script(), arguments)
     if "error" in answer:
         raise ToolFailure(" ".join(str(answer["error"]).split()))
-    pixels = np.frombuffer(base64.b64decode(answer["pixels"]), dtype=np.float32)
-    blocks = pixels.reshape(functions, -1, 4)
-    return [block[:count, :3].astype(np.float64) for block in blocks]
+    return gl.function_blocks(np.frombuffer(base64.b64decode(answer["pixels"]), dtype=np.float32), functions, count)
 
 
 def open_page(path: Path, ready: str, timeout: float = 30.0) -> list[str]:

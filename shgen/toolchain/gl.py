@@ -47,6 +47,19 @@ def grid_rows(count: int, width: int = GRID_WIDTH) -> int:
     return -(-count // width)
 
 
+def normal_texels(normals: np.ndarray, width: int = GRID_WIDTH) -> np.ndarray:
+    """The normals as RGBA float32 texels, `width` to a row, the last row padded with zeros."""
+    texels = np.zeros((width * grid_rows(len(normals), width), 4), dtype=np.float32)
+    texels[: len(normals), :3] = normals
+    return texels
+
+
+def function_blocks(pixels: np.ndarray, functions: int, count: int) -> list[np.ndarray]:
+    """RGBA float results, one block per function of a batch, as RGB per normal (float64)."""
+    blocks = np.asarray(pixels, dtype=np.float32).reshape(functions, -1, 4)
+    return [block[:count, :3].astype(np.float64) for block in blocks]
+
+
 class FragmentPass:
     """One full-screen draw: a fragment per normal, the normals in a float texture, the result
     in a float32 framebuffer. A batch of functions draws one block of rows per function, each
@@ -58,8 +71,7 @@ class FragmentPass:
         self.functions = max(len(uploads), 1)
         self.rows = grid_rows(self.count, width)
         self.size = (width, self.rows * self.functions)
-        texels = np.zeros((width * self.rows, 4), dtype=np.float32)
-        texels[: self.count, :3] = normals
+        texels = normal_texels(normals, width)
         try:
             self.program = self.ctx.program(vertex_shader=_VERTEX_SHADER, fragment_shader=source)
         except Exception as error:  # moderngl raises plain Exceptions with the driver's log
@@ -113,8 +125,7 @@ class FragmentPass:
     def read(self) -> list[np.ndarray]:
         """RGB per normal, one array per function."""
         pixels = np.frombuffer(self.framebuffer.read(components=4, dtype="f4"), dtype=np.float32)
-        blocks = pixels.reshape(self.functions, -1, 4)
-        return [block[: self.count, :3].astype(np.float64) for block in blocks]
+        return function_blocks(pixels, self.functions, self.count)
 
 
 def _holds_constants_of(member: str, function: str) -> bool:

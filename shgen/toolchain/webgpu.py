@@ -23,6 +23,7 @@ from typing import Any, BinaryIO
 import numpy as np
 
 from shgen.errors import ShgenError
+from shgen.toolchain import gl
 from shgen.toolchain.tools import ToolFailure, close_at_exit
 
 INSTALL = "pip install wgpu (and apt-get install mesa-vulkan-drivers for lavapipe)"
@@ -77,12 +78,19 @@ def arranged(source: str) -> str:
     return "\n".join([*enables, *rest]) + "\n"
 
 
+@functools.cache
+def _described() -> tuple[str, bool]:
+    """The worker's adapter, asked once."""
+    name, half = _worker().ask(("describe",))
+    return str(name), bool(half)
+
+
 def adapter_name() -> str:
-    return str(_worker().ask(("describe",))[0])
+    return _described()[0]
 
 
 def has_half() -> bool:
-    return bool(_worker().ask(("describe",))[1])
+    return _described()[1]
 
 
 def run_compute(source: str, normals: np.ndarray, uploads: list[tuple[str, np.ndarray | None]]) -> list[np.ndarray]:
@@ -163,35 +171,29 @@ def run_here(source: str, normals: np.ndarray, uploads: list[tuple[str, np.ndarr
     except wgpu.GPUError as error:
         raise ToolFailure(f"naga: {_first_lines(str(error))}") from None
     count, functions = len(normals), max(len(uploads), 1)
-    padded = np.zeros((count, 4), np.float32)
-    padded[:, :3] = normals
     usage = wgpu.BufferUsage
-    inputs = device.create_buffer_with_data(data=padded.tobytes(), usage=usage.STORAGE)
+
+    def resource(data: np.ndarray, kind: int) -> dict[str, object]:
+        return {
+            "buffer": device.create_buffer_with_data(data=np.ascontiguousarray(data, np.float32).tobytes(), usage=kind)
+        }
+
+    inputs = resource(gl.normal_texels(normals, 1), usage.STORAGE)
     outputs = device.create_buffer(size=16 * count * functions, usage=usage.STORAGE | usage.COPY_SRC)
-    groups = [
-        device.create_bind_group(
-            layout=pipeline.get_bind_group_layout(1),
-            entries=[{"binding": 0, "resource": {"buffer": inputs}}, {"binding": 1, "resource": {"buffer": outputs}}],
-        )
-    ]
-    if constants:
-        entries = []
-        for binding, (_, values) in enumerate(constants):
-            data = np.ascontiguousarray(values, dtype=np.float32).reshape(-1, 4)
-            buffer = device.create_buffer_with_data(data=data.tobytes(), usage=usage.UNIFORM)
-            entries.append({"binding": binding, "resource": {"buffer": buffer}})
-        groups.insert(0, device.create_bind_group(layout=pipeline.get_bind_group_layout(0), entries=entries))
     encoder = device.create_command_encoder()
     compute = encoder.begin_compute_pass()
     compute.set_pipeline(pipeline)
-    for index, group in enumerate(groups if constants else [None, *groups]):
-        if group is not None:
-            compute.set_bind_group(index, group)
+    entries = [{"binding": 0, "resource": inputs}, {"binding": 1, "resource": {"buffer": outputs}}]
+    compute.set_bind_group(1, device.create_bind_group(layout=pipeline.get_bind_group_layout(1), entries=entries))
+    if constants:  # group 0: one uniform buffer per packed function
+        entries = [
+            {"binding": k, "resource": resource(values, usage.UNIFORM)} for k, (_, values) in enumerate(constants)
+        ]
+        compute.set_bind_group(0, device.create_bind_group(layout=pipeline.get_bind_group_layout(0), entries=entries))
     compute.dispatch_workgroups(-(-count // WORKGROUP))
     compute.end()
     device.queue.submit([encoder.finish()])
-    values = np.frombuffer(device.queue.read_buffer(outputs), dtype=np.float32).reshape(functions, count, 4)
-    return [block[:, :3].astype(np.float64) for block in values]
+    return gl.function_blocks(np.frombuffer(device.queue.read_buffer(outputs), dtype=np.float32), functions, count)
 
 
 def _first_lines(message: str) -> str:
