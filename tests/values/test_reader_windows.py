@@ -10,42 +10,11 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from written import write_image, write_parts
 
 from shgen import diagnostics, images
 from shgen.errors import ShgenError
 from shgen.images import ImageReader, read_image
-
-
-def _write_parts(path: Path, parts: list[tuple[str, np.ndarray]]) -> Path:
-    """A multi-part EXR: one (part name, RGB pixels) per part."""
-    oiio = images._import_oiio()
-    specs = []
-    for name, pixels in parts:
-        spec = oiio.ImageSpec(pixels.shape[1], pixels.shape[0], 3, oiio.FLOAT)
-        spec.channelnames = ("R", "G", "B")
-        spec.attribute("oiio:subimagename", name)
-        specs.append(spec)
-    out = oiio.ImageOutput.create(str(path))
-    assert out.open(str(path), specs)
-    for index, (_, pixels) in enumerate(parts):
-        if index:
-            assert out.open(str(path), specs[index], "AppendSubimage")
-        assert out.write_image(pixels)
-    out.close()
-    return path
-
-
-def _write(path: Path, pixels: np.ndarray, **window: int) -> Path:
-    oiio = images._import_oiio()
-    spec = oiio.ImageSpec(pixels.shape[1], pixels.shape[0], 3, oiio.FLOAT)
-    spec.channelnames = ("R", "G", "B")
-    for key, value in window.items():
-        setattr(spec, key, value)
-    out = oiio.ImageOutput.create(str(path))
-    assert out.open(str(path), spec)
-    assert out.write_image(pixels)
-    out.close()
-    return path
 
 
 def _ramp(rows: int, columns: int, start: float = 0.0) -> np.ndarray:
@@ -54,7 +23,7 @@ def _ramp(rows: int, columns: int, start: float = 0.0) -> np.ndarray:
 
 def test_a_part_is_chosen_by_its_name(tmp_path: Path) -> None:
     first, second = _ramp(2, 4), _ramp(2, 4, 100.0)
-    path = _write_parts(tmp_path / "parts.exr", [("diffuse", first), ("specular", second)])
+    path = write_parts(tmp_path / "parts.exr", [("diffuse", first), ("specular", second)])
     assert np.array_equal(read_image(path, layer="specular").pixels, second)
     assert np.array_equal(read_image(path, layer="diffuse").pixels, first)
     with pytest.raises(ShgenError) as several:
@@ -72,15 +41,15 @@ def test_the_data_window_must_reach_every_edge_of_the_display_window(tmp_path: P
         "bottom": {"full_y": 0, "full_height": 7},
     }
     for edge, window in cases.items():
-        path = _write(tmp_path / f"{edge}.exr", pixels, **window)
+        path = write_image(tmp_path / f"{edge}.exr", pixels, **window)
         with pytest.raises(ShgenError, match="does not cover the display window"):
             read_image(path)
-    inside = _write(tmp_path / "inside.exr", pixels, x=2, y=1, full_x=3, full_y=2, full_width=8, full_height=4)
+    inside = write_image(tmp_path / "inside.exr", pixels, x=2, y=1, full_x=3, full_y=2, full_width=8, full_height=4)
     assert np.array_equal(read_image(inside).pixels, pixels[1:5, 1:9])
 
 
 def test_too_many_pixels_are_counted_in_the_message(tmp_path: Path) -> None:
-    path = _write(tmp_path / "wide.exr", _ramp(3, 8))
+    path = write_image(tmp_path / "wide.exr", _ramp(3, 8))
     with pytest.raises(ShgenError) as refused:
         ImageReader(path, max_pixels=23)
     assert str(refused.value) == f"{path}: 8x3 is 24 pixels, more than --max-pixels 23"
@@ -89,7 +58,7 @@ def test_too_many_pixels_are_counted_in_the_message(tmp_path: Path) -> None:
 
 
 def test_a_colour_space_for_a_float_image_is_warned_about_once_and_only_then(tmp_path: Path) -> None:
-    float_image = _write(tmp_path / "f.exr", _ramp(2, 4))
+    float_image = write_image(tmp_path / "f.exr", _ramp(2, 4))
     diagnostics.discard()
     with ImageReader(float_image) as reader:
         assert reader.encoding == "float"
@@ -100,12 +69,7 @@ def test_a_colour_space_for_a_float_image_is_warned_about_once_and_only_then(tmp
         f"shgen: warning: {float_image}: --colorspace srgb has no effect: floating-point images are linear"
     ]
     diagnostics.discard()
-    oiio = images._import_oiio()
-    png = tmp_path / "i.png"
-    out = oiio.ImageOutput.create(str(png))
-    assert out.open(str(png), oiio.ImageSpec(4, 2, 3, oiio.UINT8))
-    assert out.write_image(np.full((2, 4, 3), 128, np.uint8))
-    out.close()
+    png = write_image(tmp_path / "i.png", np.full((2, 4, 3), 128, np.uint8), basetype="UINT8")
     with ImageReader(png, colorspace="linear") as reader:
         assert reader.encoding == "linear"
         assert np.allclose(reader.rows(0, 2), 128 / 255)
@@ -117,7 +81,7 @@ def _open_descriptors() -> int:
 
 
 def test_closing_releases_the_file_and_may_be_repeated(tmp_path: Path) -> None:
-    path = _write(tmp_path / "c.exr", _ramp(2, 4))
+    path = write_image(tmp_path / "c.exr", _ramp(2, 4))
     before = _open_descriptors()
     reader = ImageReader(path)
     assert _open_descriptors() > before  # the decoder holds the file open while reading

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from written import write_image
 
 from shgen import images
 from shgen.errors import ShgenError
@@ -53,37 +54,28 @@ def test_the_choices_are_listed_when_they_are_ambiguous_or_missing() -> None:
     assert str(empty.value) == "e.exr: no colour channels (R, G, B or Y); the file has: none"
 
 
-def _write(path: Path, pixels: np.ndarray, names: tuple[str, ...], basetype: str = "FLOAT", **window: int) -> Path:
-    oiio = images._import_oiio()
-    spec = oiio.ImageSpec(pixels.shape[1], pixels.shape[0], pixels.shape[2], getattr(oiio, basetype))
-    spec.channelnames = names
-    for key, value in window.items():
-        setattr(spec, key, value)
-    out = oiio.ImageOutput.create(str(path))
-    assert out.open(str(path), spec)
-    assert out.write_image(pixels)
-    out.close()
-    return path
-
-
 def test_channels_out_of_order_are_read_by_name(tmp_path: Path) -> None:
     pixels = np.random.default_rng(3).random((4, 6, 4)).astype(np.float32)
-    path = _write(tmp_path / "bgra.exr", pixels, ("B", "A", "G", "R"))
+    path = write_image(tmp_path / "bgra.exr", pixels, ("B", "A", "G", "R"))
     read = read_image(path).pixels
     assert np.array_equal(read, pixels[..., [3, 2, 0]])
 
 
 def test_a_grey_file_is_read_into_three_equal_channels(tmp_path: Path) -> None:
     pixels = np.random.default_rng(4).random((3, 5, 1)).astype(np.float32)
-    read = read_image(_write(tmp_path / "y.exr", pixels, ("Y",))).pixels
+    read = read_image(write_image(tmp_path / "y.exr", pixels, ("Y",))).pixels
     assert read.shape == (3, 5, 3) and np.array_equal(read, np.repeat(pixels, 3, axis=2))
 
 
 def test_the_display_window_is_what_is_read_and_must_be_covered(tmp_path: Path) -> None:
     pixels = np.arange(8 * 10 * 3, dtype=np.float32).reshape(8, 10, 3)
-    cropped = _write(tmp_path / "over.exr", pixels, ("R", "G", "B"), full_x=2, full_y=1, full_width=6, full_height=4)
+    cropped = write_image(
+        tmp_path / "over.exr", pixels, ("R", "G", "B"), full_x=2, full_y=1, full_width=6, full_height=4
+    )
     assert np.array_equal(read_image(cropped).pixels, pixels[1:5, 2:8])
-    short = _write(tmp_path / "short.exr", pixels, ("R", "G", "B"), full_x=0, full_y=0, full_width=12, full_height=8)
+    short = write_image(
+        tmp_path / "short.exr", pixels, ("R", "G", "B"), full_x=0, full_y=0, full_width=12, full_height=8
+    )
     with pytest.raises(ShgenError) as refused:
         read_image(short)
     assert str(refused.value) == (
@@ -95,7 +87,7 @@ def test_the_display_window_is_what_is_read_and_must_be_covered(tmp_path: Path) 
 def test_a_tall_srgb_image_is_decoded_in_several_steps(tmp_path: Path) -> None:
     rows = 40000  # more than one decoding step of 2^18 texels at width 8
     values = (np.arange(rows * 8 * 3) % 256).astype(np.uint8).reshape(rows, 8, 3)
-    path = _write(tmp_path / "tall.png", values, ("R", "G", "B"), "UINT8")
+    path = write_image(tmp_path / "tall.png", values, ("R", "G", "B"), "UINT8")
     with ImageReader(path) as reader:
         assert reader.encoding == "srgb"
         decoded = reader.rows(0, rows)
@@ -126,7 +118,7 @@ def test_what_cannot_be_opened_is_named(tmp_path: Path) -> None:
 
 
 def test_an_unreadable_file_is_named(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    path = _write(tmp_path / "locked.exr", np.ones((2, 4, 3), np.float32), ("R", "G", "B"))
+    path = write_image(tmp_path / "locked.exr", np.ones((2, 4, 3), np.float32), ("R", "G", "B"))
     monkeypatch.setattr(os, "access", lambda *_: False)  # the tests run as root, who reads anything
     with pytest.raises(ShgenError) as refused:
         ImageReader(path)
