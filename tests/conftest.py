@@ -4,7 +4,9 @@ from __future__ import annotations
 
 import difflib
 import io
+import json
 import shutil
+import subprocess
 from contextlib import redirect_stderr, redirect_stdout
 from dataclasses import dataclass
 from pathlib import Path
@@ -122,3 +124,19 @@ def world_languages() -> list[str]:
     from shgen.languages import LANGUAGES
 
     return [name for name, language in LANGUAGES.items() if language.profile is None]
+
+
+ENGINES = Path(__file__).resolve().parent / "engines"  # the engines' own code, from package-lock.json
+
+
+def run_engine(script: str, payload: dict) -> dict:
+    """Run one of tests/engines' Node scripts on a JSON payload (stdin); its JSON answer."""
+    completed = subprocess.run(
+        ["node", str(ENGINES / script)],
+        input=json.dumps(payload).encode(),
+        capture_output=True,
+        check=False,
+        cwd=ENGINES,
+    )
+    assert completed.returncode == 0, completed.stderr.decode()
+    return json.loads(completed.stdout)

@@ -9,15 +9,13 @@ from __future__ import annotations
 
 import base64
 import json
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 import reference
-from conftest import run_cli, write_exr
+from conftest import run_cli, run_engine, write_exr
 
-ENGINES = Path(__file__).resolve().parent / "engines"
 SIZE = 64
 
 
@@ -50,14 +48,7 @@ def babylon(tmp_path_factory) -> dict:
         "gltf": json.loads(gltf.read_text())["extensions"]["EXT_lights_image_based"]["lights"][0],
         "normals": normals.tolist(),
     }
-    completed = subprocess.run(
-        ["node", str(ENGINES / "babylon_probe.mjs")],
-        input=json.dumps(payload).encode(),
-        capture_output=True,
-        check=False,
-    )
-    assert completed.returncode == 0, completed.stderr.decode()
-    output = json.loads(completed.stdout)
+    output = run_engine("babylon_probe.mjs", payload)
     coefficients = np.array(json.loads(plain.read_text())["coefficients"])
     output["shgen"] = reference.evaluate(coefficients, normals, "radiance")  # E / pi
     output["files"], output["coefficients"], output["gltf_file"] = files, coefficients, gltf
@@ -96,21 +87,7 @@ def test_import_of_the_export_is_the_coefficients(babylon, tmp_path: Path) -> No
 
 def _babylon_panorama(hdr: Path, size: int) -> np.ndarray:
     payload = {"hdr": base64.b64encode(hdr.read_bytes()).decode(), "size": size}
-    completed = subprocess.run(
-        ["node", str(ENGINES / "babylon_panorama.mjs")], input=json.dumps(payload).encode(), capture_output=True
-    )
-    assert completed.returncode == 0, completed.stderr.decode()
-    return np.array(json.loads(completed.stdout)["harmonics"])
-
-
-def _write_hdr(path: Path, pixels: np.ndarray) -> Path:
-    import OpenImageIO as oiio
-
-    out = oiio.ImageOutput.create(str(path))
-    assert out.open(str(path), oiio.ImageSpec(pixels.shape[1], pixels.shape[0], 3, oiio.FLOAT))
-    assert out.write_image(np.ascontiguousarray(pixels, dtype=np.float32))
-    out.close()
-    return path
+    return np.array(run_engine("babylon_panorama.mjs", payload)["harmonics"])
 
 
 def test_an_equirect_through_babylons_own_hdr_cube_texture_path(tmp_path: Path) -> None:
@@ -123,7 +100,7 @@ def test_an_equirect_through_babylons_own_hdr_cube_texture_path(tmp_path: Path) 
         d = reference.equirect_directions(height, 2 * height)
         sky = 0.5 + 0.4 * np.clip(d, 0, None) + 0.2 * np.clip(-d[..., [2, 0, 1]], 0, None) ** 2
         pixels = sky + 0.3 * np.clip(d[..., 1:2] * 0.3 + d[..., 0:1] * 0.9, 0, None) ** 4
-        hdr = _write_hdr(tmp_path / f"sky{height}.hdr", pixels)
+        hdr = write_exr(tmp_path / f"sky{height}.hdr", pixels)
         exported = tmp_path / f"babylon{height}.json"
         result = run_cli("export", hdr, "--profile", "babylon", "-o", exported)
         assert result.code == 0, result.stderr

@@ -8,15 +8,13 @@ from __future__ import annotations
 
 import base64
 import json
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import pytest
 import reference
-from conftest import run_cli
+from conftest import run_cli, run_engine
 
-ENGINES = Path(__file__).resolve().parent / "engines"
 SIZE = 128
 MIRROR_X = np.diag([-1.0, 1.0, 1.0])
 
@@ -44,15 +42,7 @@ def _write_png(path: Path, pixels: np.ndarray) -> Path:
 
 
 def _run_three(payload: dict) -> dict:
-    completed = subprocess.run(
-        ["node", str(ENGINES / "three_probe.mjs")],
-        input=json.dumps(payload).encode(),
-        capture_output=True,
-        check=False,
-        cwd=ENGINES,
-    )
-    assert completed.returncode == 0, completed.stderr.decode()
-    return json.loads(completed.stdout)
+    return run_engine("three_probe.mjs", payload)
 
 
 @pytest.fixture(scope="module")
