@@ -48,6 +48,25 @@ FRAMES["unity-cube"] = FRAMES["gl"]
 # direction d is Babylon's (d.z, d.y, d.x).
 FRAMES["babylon-equirect"] = ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (1.0, 0.0, 0.0))
 
+# Each frame in words, for the banner of a function written for it.
+FRAME_WORDS = {
+    "gl": "right-handed, +Y up; see shgen CONVENTIONS",
+    "godot": "Godot's world: right-handed, +Y up, -Z forward, as shgen CONVENTIONS",
+    "unity": "Unity's world: left-handed, +Y up, +Z forward; shgen's direction is (x, y, -z)",
+    "unreal": "Unreal's world: left-handed, +Z up, +X forward, +Y right; shgen's direction is (y, z, -x)",
+    "blender": "Blender's world: right-handed, +Z up, +Y forward; shgen's direction is (x, z, -y)",
+    "three-cube": "three.js's world for a CubeTexture of these files, which three samples at (-x, y, z);"
+    " shgen's direction is (-x, y, z)",
+    "unity-cube": "Unity's world for a cubemap of these faces, whose face table is CONVENTIONS' in Unity's"
+    " left-handed axes; shgen's direction is (x, y, z)",
+    "babylon-equirect": "Babylon.js's world for this equirect as HDRCubeTexture resamples it (PanoramaToCubeMapTools);"
+    " shgen's direction is (z, y, x)",
+    "filament-cube": "Filament's world for this cross as cmgen reads it (GL faces, then mirrored in x);"
+    " shgen's direction is (-x, y, z)",
+    "filament-equirect": "Filament's world for this equirect as cmgen reads it (u = 0.5 + atan2(x, z) / 2 pi,"
+    " then mirrored in x); shgen's direction is (z, y, -x)",
+}
+
 
 class Rotation(NamedTuple):
     """--rotate YAW,PITCH,ROLL in degrees, each by the right-hand rule about its axis:

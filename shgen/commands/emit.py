@@ -18,7 +18,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, PRECISIONS
-from shgen.frames import FRAME_NAMES
+from shgen.frames import FRAME_NAMES, FRAME_WORDS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.kernels import QUANTITIES
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
@@ -166,23 +166,6 @@ _RETURNS = {
     "radiance": "radiance E(n)/pi leaving a white Lambertian surface (multiply by albedo)",
     "irradiance": "irradiance E(n) = integral L(w) max(0, n.w) dw",
     "sky": "the radiance field sum L_lm Y_lm(n) itself (for sky and background use)",
-}
-FRAME_WORDS = {
-    "gl": "right-handed, +Y up; see shgen CONVENTIONS",
-    "godot": "Godot's world: right-handed, +Y up, -Z forward, as shgen CONVENTIONS",
-    "unity": "Unity's world: left-handed, +Y up, +Z forward; shgen's direction is (x, y, -z)",
-    "unreal": "Unreal's world: left-handed, +Z up, +X forward, +Y right; shgen's direction is (y, z, -x)",
-    "blender": "Blender's world: right-handed, +Z up, +Y forward; shgen's direction is (x, z, -y)",
-    "three-cube": "three.js's world for a CubeTexture of these files, which three samples at (-x, y, z);"
-    " shgen's direction is (-x, y, z)",
-    "unity-cube": "Unity's world for a cubemap of these faces, whose face table is CONVENTIONS' in Unity's"
-    " left-handed axes; shgen's direction is (x, y, z)",
-    "babylon-equirect": "Babylon.js's world for this equirect as HDRCubeTexture resamples it (PanoramaToCubeMapTools);"
-    " shgen's direction is (z, y, x)",
-    "filament-cube": "Filament's world for this cross as cmgen reads it (GL faces, then mirrored in x);"
-    " shgen's direction is (-x, y, z)",
-    "filament-equirect": "Filament's world for this equirect as cmgen reads it (u = 0.5 + atan2(x, z) / 2 pi,"
-    " then mirrored in x); shgen's direction is (z, y, -x)",
 }
 _FORMS = {
     "folded": "folded (Horner's rule, every constant multiplied in)",

@@ -188,10 +188,12 @@ def format_table(outcomes: list[Outcome]) -> str:
         f" the reference is the float64 SH sum (tolerance {HIGH_PRECISION_TOLERANCE:g}), or the float16 emulation"
         f" of the emitted expression where the backend evaluates in half (tolerance {HALF_TOLERANCE:g})"
     )
-    notes = [note]
-    if any("SwiftShader" in outcome.backend for outcome in outcomes):
-        notes.append(BROWSER_NOTE)
+    notes = [note, BROWSER_NOTE] if _ran_in_browser(outcomes) else [note]
     return "\n".join([*lines, *notes]) + "\n"
+
+
+def _ran_in_browser(outcomes: list[Outcome]) -> bool:
+    return any("SwiftShader" in outcome.backend for outcome in outcomes)
 
 
 BROWSER_NOTE = (
@@ -227,7 +229,7 @@ def validate_paths(files: list[str], in_browser: bool = False) -> list[Outcome]:
 def report(outcomes: list[Outcome], output_format: str = "text") -> str:
     if output_format == "json":
         document: dict[str, object] = {"snippets": [as_dict(o) for o in outcomes], "ok": all(o.ok for o in outcomes)}
-        if any("SwiftShader" in o.backend for o in outcomes):
+        if _ran_in_browser(outcomes):
             document["note"] = BROWSER_NOTE
         return json.dumps(document, indent=2) + "\n"
     return format_table(outcomes)
