@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -42,6 +42,7 @@ class Measured:
     gpu_ms_per_million_normals: float | None
     pareto: bool = False
     lights: int = 0  # compact lights modelled analytically beside the SH sum
+    function: Function | None = field(default=None, compare=False, repr=False)  # what was measured
 
     @property
     def label(self) -> str:
@@ -184,7 +185,9 @@ def measure(
                     timing = time_per_normal(function) if gl.has_hardware_gpu() else None
                     result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
                     errors_found = errors(result, truth.values)
-                    measured.append(Measured(order, form, precision, cost, *errors_found, timing, lights=lights))
+                    measured.append(
+                        Measured(order, form, precision, cost, *errors_found, timing, lights=lights, function=function)
+                    )
     return mark_pareto(sorted(measured, key=lambda m: (m.cost.scalar_ops, m.max_error)))
 
 

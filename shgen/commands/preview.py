@@ -24,7 +24,6 @@ from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, is_coefficient_file, load_environment
 from shgen.languages import LANGUAGES
 from shgen.layouts import HCROSS_CELLS, EnvironmentMap, Equirect
-from shgen.model import Variant, build
 from shgen.optionset import OptionSet, nested, option
 from shgen.projection import point_irradiance
 from shgen.rendering import render, template_root
@@ -164,14 +163,11 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
     reference = reference_values(environment, normals, options.image.rotate)
     peak = float(np.abs(reference).max()) or 1.0
     exposure = 0.8 / float(np.percentile(reference[normals[..., 3] > 0], 99)) if peak > 0 else 1.0
-    by_lights = {len(coefficients.lights): coefficients for coefficients in sets}
     language = LANGUAGES["glsl-es"]
     variants = []
     for entry in measured:
-        coefficients = by_lights[entry.lights]
-        variant = Variant("radiance", entry.form, entry.precision, options.prune, options.window)
-        built = build(coefficients.values[: entry.order * entry.order], variant, coefficients.lights)
-        function = built.shaped.function
+        function = entry.function  # the very function the trade-off measured
+        assert function is not None
         variants.append(
             {
                 "label": f"{entry.label}, {entry.form}, {entry.precision}",
