@@ -1,8 +1,18 @@
 #!/usr/bin/env bash
 # Installs what shgen and its checks need on a fresh Debian machine: the Debian packages (when
-# run as root), a virtual environment in .venv, and the Python packages. Safe to run again.
+# run as root), a virtual environment in .venv, the Python packages, and Mesa's Adreno and Mali
+# compilers (scripts/mobile_compilers.sh, once per machine). Safe to run again.
+#
+#     bash scripts/setup.sh                      everything
+#     bash scripts/setup.sh --mobile-compilers   only the Adreno and Mali compilers
 set -euo pipefail
 cd "$(dirname "$0")/.."
+
+case "${1:-}" in
+    "") ;;
+    --mobile-compilers) exec bash scripts/mobile_compilers.sh ;;
+    *) echo "setup: unknown option ${1:0:40} (known: --mobile-compilers)" >&2; exit 2 ;;
+esac
 
 debian_packages=(glslang-tools spirv-tools spirv-cross libegl1 libegl-mesa0 libgl1-mesa-dri mesa-vulkan-drivers chromium chromium-driver g++ nodejs bubblewrap)
 missing=()
@@ -45,3 +55,6 @@ if [ ! -d "$engines/node_modules" ] || [ "$engines/package-lock.json" -nt "$engi
     fi
     touch "$engines/node_modules"
 fi
+
+# The Adreno and Mali compilers the trade-off counts cost with (built once, kept in the cache).
+bash scripts/mobile_compilers.sh

@@ -1,21 +1,38 @@
-"""Shader cost, counted from SPIR-V after `spirv-opt -O`, by one rule for every variant:
+"""What a variant costs, on each cost target: the mobile GPUs shgen is for, as Mesa's own
+compilers count them (shgen/toolchain/mobile.py), and SPIR-V, counted here by one rule:
 
 - a vecN operation counts N, and so does a dot product of vecN;
 - a multiply whose only use is an add or subtract counts with it as one fused multiply-add
   (GPU compilers fuse them), as does a GLSL.std.450 Fma that spirv-opt made itself;
 - additions, multiplications, fused multiply-adds, dot products and the rest are reported
   separately and as a total; loads, stores, swizzles and conversions cost nothing here.
+
+A target is one record (CostTarget): its figures, which of them rank variants, how tables
+show them. Mobile figures are remembered in the user's cache by the shader's digest and the
+tool's identity; an entry proves its shape and range before it is used, like every cache entry.
 """
 
 from __future__ import annotations
 
+import hashlib
+import json
+import math
+import os
 import re
+import stat
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from functools import lru_cache
+from pathlib import Path
 
+from shgen.atomic import write_files
+from shgen.errors import ShgenError
 from shgen.expr import Const, Function, Node, children
 from shgen.languages import LANGUAGES
+from shgen.reading import opened, read_text
+from shgen.rendering import render
+from shgen.toolchain import mobile
 from shgen.toolchain.spirv import optimised_disassembly
 
 _ADDS = {"OpFAdd", "OpFSub"}
@@ -133,3 +150,194 @@ def measure_cost(function: Function, name: str = "shgen_cost") -> Cost:
         counts["other"],
         constant_bytes(function),
     )
+
+
+COST_RULE = "scalar ALU ops from SPIR-V after spirv-opt -O; vecN = N, dot of vecN = N, mul + add = 1 fma"
+HARNESS_FUNCTION = "shgen_function"
+Figures = dict[str, float]
+
+
+@dataclass(frozen=True)
+class Column:
+    header: str
+    metric: str
+    spelling: str  # a format spec: "d" for counts, ".4g" for cycles
+
+    def show(self, figures: Figures) -> str:
+        value = figures[self.metric]
+        return format(int(value) if self.spelling == "d" else value, self.spelling)
+
+
+@dataclass(frozen=True)
+class CostTarget:
+    """One place a variant's cost is counted."""
+
+    name: str  # as --gpu spells it
+    short: str  # in table headers and the front column
+    title: str
+    rule: str  # what the figures are, one line
+    metrics: tuple[str, ...]  # every figure, as JSON names them
+    ranking: tuple[str, ...]  # the figures that order variants: the first, then ties
+    columns: tuple[Column, ...]  # what a table shows
+    figures: Callable[[Function], Figures]
+    needs_mobile_compilers: bool
+
+    @property
+    def unit(self) -> str:
+        return self.ranking[0].replace("_", " ")
+
+    def rank(self, figures: Figures) -> tuple[float, ...]:
+        return tuple(figures[metric] for metric in self.ranking)
+
+    def spelled(self, figures: Figures) -> str:
+        """'30 instructions, 4 full registers' or '0.516 cycles': the ranking figures in words."""
+        return ", ".join(f"{_number(figures[metric])} {metric.replace('_', ' ')}" for metric in self.ranking)
+
+
+def _number(value: float) -> str:
+    return str(int(value)) if float(value).is_integer() else f"{value:.4g}"
+
+
+def spirv_figures(function: Function) -> Figures:
+    return {name: float(value) for name, value in measure_cost(function).as_dict().items()}
+
+
+def mobile_sources(function: Function) -> tuple[str, str]:
+    """The vertex and fragment stages the mobile compilers get: the GLSL ES snippet (packed
+    constants as the uniform array it declares) called on a varying normal, as an engine calls it."""
+    snippet = LANGUAGES["glsl-es"].snippet([], HARNESS_FUNCTION, function)
+    fragment = render("harness/mobile.frag.j2", snippet=snippet, name=HARNESS_FUNCTION)
+    return render("harness/mobile.vert.j2"), fragment
+
+
+def _mobile(name: str) -> Callable[[Function], Figures]:
+    def figures(function: Function) -> Figures:
+        return gpu_figures(mobile.GPUS[name], *mobile_sources(function))
+
+    return figures
+
+
+def _target(name: str, short: str, ranking: tuple[str, ...], columns: tuple[Column, ...], rule: str) -> CostTarget:
+    gpu = mobile.GPUS[name]
+    return CostTarget(name, short, gpu.title, rule, gpu.metrics, ranking, columns, _mobile(name), True)
+
+
+_MESA = f"Mesa {mobile.MESA_VERSION}"
+TARGETS: dict[str, CostTarget] = {
+    target.name: target
+    for target in (
+        _target(
+            "adreno-630",
+            "A630",
+            ("instructions", "full_registers"),
+            (
+                Column("A630 instr", "instructions", "d"),
+                Column("half", "half_registers", "d"),
+                Column("full", "full_registers", "d"),
+            ),
+            f"Adreno 630: fragment-stage instructions (nops included) and vec4 registers from {_MESA} ir3",
+        ),
+        _target(
+            "mali-g52",
+            "G52",
+            ("cycles", "instructions"),
+            (Column("G52 cycles", "cycles", ".4g"), Column("thr", "threads", "d")),
+            f"Mali-G52 (Bifrost): fragment-stage cycles per the shader-db model of {_MESA} panfrost",
+        ),
+        _target(
+            "mali-g57",
+            "G57",
+            ("cycles", "instructions"),
+            (Column("G57 cycles", "cycles", ".4g"), Column("cvt", "cvt", ".4g"), Column("thr", "threads", "d")),
+            f"Mali-G57 (Valhall): fragment-stage cycles per the shader-db model of {_MESA} panfrost",
+        ),
+        CostTarget(
+            "spirv",
+            "SPIR-V",
+            "SPIR-V",
+            COST_RULE,
+            ("scalar_ops", "adds", "muls", "fmas", "dots", "other", "constant_bytes"),
+            ("scalar_ops", "constant_bytes"),
+            (Column("ops", "scalar_ops", "d"), Column("bytes", "constant_bytes", "d")),
+            spirv_figures,
+            False,
+        ),
+    )
+}
+MOBILE_TARGETS = tuple(name for name, target in TARGETS.items() if target.needs_mobile_compilers)
+
+
+def gpu_figures(gpu: mobile.MobileGpu, vertex: str, fragment: str) -> Figures:
+    """The fragment stage's figures on the GPU, from the cache when an entry for exactly this
+    shader and tool build is there and sound, compiled otherwise."""
+    key = hashlib.sha256("\0".join((gpu.identity, vertex, fragment)).encode("utf-8")).hexdigest()
+    return _remembered(gpu, key, vertex, fragment)
+
+
+@lru_cache(maxsize=4096)
+def _remembered(gpu: mobile.MobileGpu, key: str, vertex: str, fragment: str) -> Figures:
+    entry = figures_folder() / f"{key[:40]}.json"
+    stored = _read_figures(entry, key, gpu)
+    if stored is not None:
+        return stored
+    figures = mobile.fragment_figures(gpu, vertex, fragment)
+    _write_figures(entry, key, figures)
+    return figures
+
+
+def figures_folder() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base) / "shgen" / "gpu-costs"
+
+
+FIGURE_MOST = 1e9  # no figure of a shader this size comes near it
+
+
+def _read_figures(entry: Path, key: str, gpu: mobile.MobileGpu) -> Figures | None:
+    """An entry's figures, or None (a miss) unless it is this user's own regular file, names
+    exactly this key, and holds exactly the GPU's figures as finite numbers in range."""
+    try:
+        with opened(entry) as (descriptor, _):
+            status = os.fstat(descriptor)
+        if status.st_uid != os.getuid() or status.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+            return None
+        document = json.loads(read_text(entry, what="cost cache entry"))
+    except (OSError, ShgenError, ValueError, RecursionError):
+        return None
+    if not isinstance(document, dict) or set(document) != {"key", "figures"} or document["key"] != key:
+        return None
+    figures = document["figures"]
+    if not isinstance(figures, dict) or set(figures) != set(gpu.metrics):
+        return None
+    if not all(type(v) in (int, float) and math.isfinite(v) and 0 <= v < FIGURE_MOST for v in figures.values()):
+        return None
+    return {name: float(figures[name]) for name in gpu.metrics}
+
+
+def _write_figures(entry: Path, key: str, figures: Figures) -> None:
+    try:
+        entry.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
+        if os.path.lexists(entry) and not stat.S_ISREG(os.lstat(entry).st_mode):
+            return  # something that is not a file stands there: leave it, the cache only saves time
+        write_files([(entry, json.dumps({"key": key, "figures": figures}, sort_keys=True) + "\n")])
+        os.chmod(entry, 0o600)
+    except (OSError, ShgenError):
+        pass  # a cache that cannot be written only costs time
+
+
+def parse_targets(text: str) -> tuple[str, ...]:
+    """--gpu adreno-630,mali-g57[,spirv]: known names, each once, in the order given."""
+    picked = tuple(dict.fromkeys(word.strip() for word in text.split(",") if word.strip()))
+    unknown = [word for word in picked if word not in TARGETS]
+    if unknown or not picked:
+        raise ValueError(f"expected some of {', '.join(TARGETS)}, got {text[:60]!r}")
+    return picked
+
+
+def check_targets(names: tuple[str, ...]) -> None:
+    """Refuse, before any work, targets whose compilers are not built, naming the command that
+    builds them."""
+    if any(TARGETS[name].needs_mobile_compilers for name in names):
+        why = mobile.missing_reason()
+        if why:
+            raise ShgenError(f"--gpu {','.join(names)}: {why}")

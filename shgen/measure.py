@@ -7,12 +7,14 @@ import math
 import os
 from collections.abc import Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 
+from shgen import diagnostics
 from shgen.coefficients import CoefficientSet
-from shgen.cost import Cost, measure_cost
+from shgen.cost import MOBILE_TARGETS, TARGETS, CostTarget, Figures, check_targets
 from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
 from shgen.forms import ALL_FORMS, FORM_ORDERS, PRECISIONS, form_coefficients, prepare
@@ -26,10 +28,9 @@ from shgen.model import EVALUATION_TYPES, EXPANDED_ORDER_LIMIT, light_values, ma
 from shgen.projection import evaluate, texel_irradiance
 from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.table import format_table as table_lines
-from shgen.toolchain import gl
+from shgen.toolchain import gl, mobile
 
 DEFAULT_ORDERS = tuple(range(1, 10))
-COST_RULE = "scalar ALU ops from SPIR-V after spirv-opt -O; vecN = N, dot of vecN = N, mul + add = 1 fma"
 
 
 @dataclass(frozen=True)
@@ -37,12 +38,12 @@ class Measured:
     order: int
     form: str
     precision: str
-    cost: Cost
+    costs: dict[str, Figures]  # each cost target's figures, by target name
     max_error: float  # max |error| / max |truth|
     rms_error: float  # rms error / rms truth
     mean_error: float  # mean signed error / mean truth
     gpu_ms_per_million_normals: float | None
-    pareto: bool = False
+    front: frozenset[str] = frozenset()  # the targets on whose Pareto front it is
     lights: int = 0  # compact lights modelled analytically beside the SH sum
     function: Function | None = field(default=None, compare=False, repr=False)  # what was measured
 
@@ -59,13 +60,22 @@ class Measured:
             "lights": self.lights,
             "form": self.form,
             "precision": self.precision,
-            **self.cost.as_dict(),
             "max_error": self.max_error,
             "rms_error": self.rms_error,
             "mean_error": self.mean_error,
             "gpu_ms_per_million_normals": self.gpu_ms_per_million_normals,
-            "pareto": self.pareto,
+            **{
+                name: {**{m: _json_number(v) for m, v in figures.items()}, "pareto": name in self.front}
+                for name, figures in self.costs.items()
+            },
         }
+
+    def rank(self, target: CostTarget) -> tuple[float, ...]:
+        return target.rank(self.costs[target.name])
+
+
+def _json_number(value: float) -> int | float:
+    return int(value) if float(value).is_integer() else value
 
 
 @dataclass(frozen=True)
@@ -183,6 +193,20 @@ def check_budget(orders: Sequence[int], forms: Sequence[str], precisions: Sequen
         )
 
 
+def chosen_targets(asked: tuple[str, ...] | None) -> tuple[str, ...]:
+    """The cost targets to count on: those asked for (refused before any work when their
+    compilers are not built), or by default the three mobile GPUs, or, where Mesa's compilers
+    are not built, SPIR-V alone, said once on stderr."""
+    if asked is not None:
+        check_targets(asked)
+        return asked
+    why = mobile.missing_reason()
+    if why is None:
+        return MOBILE_TARGETS
+    diagnostics.warn(f"costs are SPIR-V counts only: {why}")
+    return ("spirv",)
+
+
 def measure(
     sets: Sequence[CoefficientSet],
     truth: GroundTruth,
@@ -192,20 +216,26 @@ def measure(
     precisions: tuple[str, ...] = PRECISIONS,
     prune: float = 0.0,
     window: str = "none",
+    targets: tuple[str, ...] = ("spirv",),
 ) -> list[Measured]:
-    """Every (order, form, precision) of every coefficient set (one per light count), sorted by
-    cost, with the Pareto front marked."""
+    """Every (order, form, precision) of every coefficient set (one per light count), with its
+    figures on each target, sorted by the first target's cost, each target's Pareto front marked."""
     built = list(_variants(sets, quantity, orders, forms, precisions, prune, window))
-    # Counting a cost runs glslang and spirv-opt: processes, which run side by side.
+    jobs = [(function, TARGETS[name]) for *_, function in built for name in targets]
+    # Counting a cost runs compilers: processes, which run side by side.
     with ThreadPoolExecutor(max_workers=max(2, min(8, os.cpu_count() or 1))) as pool:
-        costs = list(pool.map(measure_cost, [function for _, _, _, _, function in built]))
+        figures = list(pool.map(lambda job: job[1].figures(job[0]), jobs))
     measured: list[Measured] = []
-    for (lights, order, form, precision, function), cost in zip(built, costs, strict=True):
+    for index, (lights, order, form, precision, function) in enumerate(built):
+        costs = dict(zip(targets, figures[index * len(targets) : (index + 1) * len(targets)], strict=True))
         timing = time_per_normal(function) if gl.has_hardware_gpu() else None
         result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
         errors_found = errors(result, truth.values)
-        measured.append(Measured(order, form, precision, cost, *errors_found, timing, lights=lights, function=function))
-    return mark_pareto(sorted(measured, key=lambda m: (m.cost.scalar_ops, m.max_error)))
+        measured.append(
+            Measured(order, form, precision, costs, *errors_found, timing, lights=lights, function=function)
+        )
+    first = TARGETS[targets[0]]
+    return mark_pareto(sorted(measured, key=lambda m: (*m.rank(first), m.max_error)), targets)
 
 
 def _variants(
@@ -237,38 +267,43 @@ def _variants(
                     yield lights, order, form, precision, make_function(prepared, form, precision).function
 
 
-def mark_pareto(measured: list[Measured]) -> list[Measured]:
-    """A variant is on the front when no other is at most as costly and strictly more accurate
-    (or as accurate and strictly cheaper)."""
+def mark_pareto(measured: list[Measured], targets: tuple[str, ...]) -> list[Measured]:
+    """On each target, a variant is on the front when no other costs at most as much and is
+    strictly more accurate (or as accurate and strictly cheaper); cost is the target's first
+    ranking figure."""
     marked = []
     for candidate in measured:
-        dominated = any(
-            (other.cost.scalar_ops <= candidate.cost.scalar_ops and other.max_error < candidate.max_error)
-            or (other.cost.scalar_ops < candidate.cost.scalar_ops and other.max_error <= candidate.max_error)
-            for other in measured
-        )
-        marked.append(Measured(**{**candidate.__dict__, "pareto": not dominated}))
+        front = set()
+        for name in targets:
+            metric = TARGETS[name].ranking[0]
+            cost = candidate.costs[name][metric]
+            dominated = any(
+                (other.costs[name][metric] <= cost and other.max_error < candidate.max_error)
+                or (other.costs[name][metric] < cost and other.max_error <= candidate.max_error)
+                for other in measured
+            )
+            if not dominated:
+                front.add(name)
+        marked.append(replace(candidate, front=frozenset(front)))
     return marked
 
 
-def cheapest_within(measured: list[Measured], max_error: float) -> Measured | None:
+def cheapest_within(measured: list[Measured], max_error: float, target: str) -> Measured | None:
+    """The variant within the error that costs least on the target (its ranking figures in
+    order, then the smaller error)."""
     good = [m for m in measured if m.max_error <= max_error]
-    return min(good, key=lambda m: (m.cost.scalar_ops, m.cost.constant_bytes, m.max_error)) if good else None
+    return min(good, key=lambda m: (*m.rank(TARGETS[target]), m.max_error)) if good else None
 
 
 def format_table(measured: list[Measured], truth: GroundTruth) -> str:
+    targets = [TARGETS[name] for name in measured[0].costs] if measured else []
+    columns = [column for target in targets for column in target.columns]
     header = (
         "order",
         "lights",
         "form",
         "precision",
-        "ops",
-        "add",
-        "mul",
-        "fma",
-        "dot",
-        "other",
-        "bytes",
+        *(column.header for column in columns),
         "max err",
         "rms err",
         "mean err",
@@ -277,37 +312,34 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
     )
     rows = [header]
     for m in measured:
+        spelled = [column.show(m.costs[target.name]) for target in targets for column in target.columns]
         rows.append(
             (
                 str(m.order),
                 str(m.lights),
                 m.form,
                 m.precision,
-                str(m.cost.scalar_ops),
-                str(m.cost.adds),
-                str(m.cost.muls),
-                str(m.cost.fmas),
-                str(m.cost.dots),
-                str(m.cost.other),
-                str(m.cost.constant_bytes),
+                *spelled,
                 f"{m.max_error:.2e}",
                 f"{m.rms_error:.2e}",
                 f"{m.mean_error:+.2e}",
                 "n/a" if m.gpu_ms_per_million_normals is None else f"{m.gpu_ms_per_million_normals:.3f}",
-                "*" if m.pareto else "",
+                ",".join(target.short for target in targets if target.name in m.front),
             )
         )
     lines = table_lines(rows, [k >= 4 or k == 1 for k in range(len(header))])
     gpu = "GPU time: n/a on the software renderer " + gl.renderer() if not gl.has_hardware_gpu() else ""
     notes = [
-        f"errors against {truth.description}; * marks the Pareto front (cost against max error)",
-        f"ops: {COST_RULE}",
+        f"errors against {truth.description}; front: the targets on whose Pareto front (cost against max error)"
+        " the variant is",
+        *(f"{target.short}: {target.rule}" for target in targets),
     ]
     return "\n".join([*lines, *notes, *([gpu] if gpu else [])]) + "\n"
 
 
 def plot(measured: list[Measured], title: str) -> bytes:
-    """Max error against cost, as PNG bytes (no time stamp: the same bytes every time)."""
+    """Max error against cost, one panel per cost target, as PNG bytes (no time stamp: the same
+    bytes every time)."""
     import io
 
     import matplotlib
@@ -315,33 +347,58 @@ def plot(measured: list[Measured], title: str) -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(figsize=(7, 4.5), dpi=110)
-    markers = {"folded": "o", "packed": "s", "recurrence": "^", "zh3": "D", "zh3-hallucinated": "d"}
-    colours = {"high": "tab:blue", "medium": "tab:orange"}
+    targets = [TARGETS[name] for name in measured[0].costs] if measured else [TARGETS["spirv"]]
+    columns = min(2, len(targets))
+    rows = math.ceil(len(targets) / columns)
+    figure, panels = plt.subplots(rows, columns, figsize=(7 * columns, 4.5 * rows), dpi=110, squeeze=False)
+    for index, axes in enumerate(panels.flat):
+        if index < len(targets):
+            _panel(axes, measured, targets[index], legend=index == 0)
+        else:
+            axes.set_visible(False)
+    figure.suptitle(title)
+    figure.tight_layout()
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})
+    plt.close(figure)
+    return buffer.getvalue()
+
+
+_MARKERS = {"folded": "o", "packed": "s", "recurrence": "^", "zh3": "D", "zh3-hallucinated": "d"}
+_COLOURS = {"high": "tab:blue", "medium": "tab:orange"}
+
+
+def _panel(axes: Any, measured: list[Measured], target: CostTarget, legend: bool) -> None:
+    """One target's panel: every variant at its cost and error, the target's front stepped."""
+    metric = target.ranking[0]
+
+    def cost(m: Measured) -> float:
+        return m.costs[target.name][metric]
+
     for m in measured:
         axes.scatter(
-            m.cost.scalar_ops,
+            cost(m),
             m.max_error,
-            marker=markers[m.form],
-            color=colours[m.precision],
-            edgecolors="black" if m.pareto else "none",
+            marker=_MARKERS[m.form],
+            color=_COLOURS[m.precision],
+            edgecolors="black" if target.name in m.front else "none",
             linewidths=1.0,
             hatch="////" if m.lights else None,
             s=60 if m.lights else 40,
             zorder=3,
         )
-        if len(measured) > 60 and not m.pareto:
+        if len(measured) > 60 and target.name not in m.front:
             continue  # a crowded plot names the front only
         axes.annotate(
             str(m.order) + (f"+{m.lights}L" if m.lights else ""),
-            (m.cost.scalar_ops, m.max_error),
+            (cost(m), m.max_error),
             fontsize=7,
             xytext=(3, 3),
             textcoords="offset points",
         )
-    front = [m for m in measured if m.pareto]
+    front = sorted((m for m in measured if target.name in m.front), key=lambda m: (cost(m), -m.max_error))
     axes.step(
-        [m.cost.scalar_ops for m in front],
+        [cost(m) for m in front],
         [m.max_error for m in front],
         where="post",
         color="grey",
@@ -349,21 +406,17 @@ def plot(measured: list[Measured], title: str) -> bytes:
         zorder=2,
         label="Pareto front",
     )
-    for form, marker in markers.items():
+    axes.set_xscale("symlog", linthresh=1.0 if metric != "cycles" else 0.1)  # order 1 costs next to nothing
+    axes.set_yscale("log")
+    axes.set_xlabel(f"{target.title}: {target.unit}")
+    axes.set_ylabel("max error / max value")
+    axes.grid(True, which="both", linewidth=0.3)
+    if not legend:
+        return
+    for form, marker in _MARKERS.items():
         axes.scatter([], [], marker=marker, color="grey", label=form)
-    for precision, colour in colours.items():
+    for precision, colour in _COLOURS.items():
         axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")
     if any(m.lights for m in measured):
         axes.scatter([], [], marker="o", color="white", edgecolors="grey", hatch="////", s=60, label="+ lights (3+1L)")
-    axes.set_xscale("symlog", linthresh=1.0)  # order 1 is a constant: zero operations
-    axes.set_yscale("log")
-    axes.set_xlabel("scalar ALU operations (SPIR-V, spirv-opt -O)")
-    axes.set_ylabel("max error / max value")
-    axes.set_title(title)
-    axes.grid(True, which="both", linewidth=0.3)
     axes.legend(fontsize=7)
-    figure.tight_layout()
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})
-    plt.close(figure)
-    return buffer.getvalue()

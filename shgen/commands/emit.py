@@ -15,6 +15,7 @@ from shgen import diagnostics, measure
 from shgen.atomic import Output
 from shgen.basis import band_of
 from shgen.coefficients import CoefficientSet
+from shgen.cost import TARGETS, check_targets, parse_targets
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, PRECISIONS
@@ -57,6 +58,14 @@ _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 # GLSL ES 3.00 allows identifiers of 1024 characters; the include guard and the uniform array's
 # name add to the function's, so names stay well inside that in every language.
 NAME_MOST = 200
+
+
+def target_list(text: str) -> tuple[str, ...]:
+    """--gpu: cost targets, as a comma-separated list."""
+    try:
+        return parse_targets(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
 
 
 def _function_name(text: str) -> str:
@@ -119,6 +128,16 @@ class EmitOptions(OptionSet):
         Option("--constants", "where the packed form writes its values (default: OUTPUT.json)", metavar="FILE")
     )
     image: ImageOptions = nested(ImageOptions)
+    gpu: tuple[str, ...] | None = option(
+        Option(
+            "--gpu",
+            "count the function's cost on these targets (adreno-630, mali-g52, mali-g57, spirv) and record it in"
+            " the banner; with --max-error the first decides what is cheapest (default spirv)",
+            parse=target_list,
+            metavar="LIST",
+            quiet_default=True,
+        )
+    )
     # Resolved before anything is written: the banner records the variant it chose instead.
     max_error: float | None = option(
         Option(
@@ -270,7 +289,20 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         f" ({evaluation} evaluation,"
         f" {len(check_normals())} normals)."
     )
+    lines += cost_lines(options.gpu or (), built)
     return lines
+
+
+def cost_lines(targets: tuple[str, ...], built: Built) -> list[str]:
+    """The banner's account of what the function costs on each target --gpu names, counted on
+    its GLSL ES form called from a fragment shader (see docs/tradeoff.md)."""
+    if not targets:
+        return []
+    spelled = []
+    for name in targets:
+        target = TARGETS[name]
+        spelled.append(f"{target.title} {target.spelled(target.figures(built.function))}")
+    return [f"Cost (GLSL ES, one fragment): {'; '.join(spelled)}."]
 
 
 def light_lines(coefficients: CoefficientSet, quantity: str) -> list[str]:
@@ -334,10 +366,15 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     """--max-error: measure every variant on the map, keep the cheapest that is good enough.
     Returns the options with that order, form and precision, and the banner's account of it."""
     assert options.max_error is not None
+    targets = options.gpu or ("spirv",)
+    check_targets(targets)
     sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(measure.DEFAULT_ORDERS))
     orders = tuple(order for order in measure.DEFAULT_ORDERS if order <= sets[0].order)
-    measured = measure.measure(sets, truth, options.quantity, orders, prune=options.prune, window=options.window)
-    best = measure.cheapest_within(measured, options.max_error)
+    measured = measure.measure(
+        sets, truth, options.quantity, orders, prune=options.prune, window=options.window, targets=targets[:1]
+    )
+    deciding = TARGETS[targets[0]]
+    best = measure.cheapest_within(measured, options.max_error, deciding.name)
     if best is None:
         closest = min(measured, key=lambda m: m.max_error)
         raise ShgenError(
@@ -347,7 +384,8 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     qualifying = sum(m.max_error <= options.max_error for m in measured)
     account = (
         f"--max-error {options.max_error:g}: {best.label}, {best.form}, {best.precision} precision,"
-        f" {best.cost.scalar_ops} scalar ops, measured max error {best.max_error:.3g} against"
+        f" {deciding.spelled(best.costs[deciding.name])} on {deciding.title}, measured max error"
+        f" {best.max_error:.3g} against"
         f" {truth.description}; the cheapest of {qualifying} of {len(measured)} variants within it"
     )
     diagnostics.note(f"chose {account}")

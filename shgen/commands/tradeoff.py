@@ -12,6 +12,7 @@ from pathlib import Path
 from shgen import measure
 from shgen.basis import MAX_ORDER
 from shgen.commands.emit import PRUNE, QUANTITY, WINDOW
+from shgen.cost import TARGETS, parse_targets
 from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
 from shgen.optionset import Option, OptionSet, nested, option
@@ -47,6 +48,22 @@ def _choice_list(choices: tuple[str, ...]) -> Callable[[str], tuple[str, ...]]:
 
 ORDERS = Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
 FORMS = Option("--forms", "forms to measure (default all)", parse=_choice_list(ALL_FORMS), metavar="LIST")
+
+
+def _target_list(text: str) -> tuple[str, ...]:
+    try:
+        return parse_targets(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+
+
+GPU_LIST = Option(
+    "--gpu",
+    "where to count cost: adreno-630, mali-g52, mali-g57 (Mesa's own compilers) and spirv (scalar SPIR-V ops);"
+    " default the three GPUs, or spirv alone where Mesa's compilers are not built",
+    parse=_target_list,
+    metavar="LIST",
+)
 PRECISION_LIST = Option(
     "--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST"
 )
@@ -57,6 +74,7 @@ class TradeoffOptions(OptionSet):
     orders: tuple[int, ...] | None = option(ORDERS)
     forms: tuple[str, ...] | None = option(FORMS)
     precisions: tuple[str, ...] | None = option(PRECISION_LIST)
+    gpu: tuple[str, ...] | None = option(GPU_LIST)
     quantity: str = option(QUANTITY)
     window: str = option(WINDOW)
     prune: float = option(PRUNE)
@@ -70,7 +88,8 @@ class TradeoffResult:
     inputs: tuple[str, ...]
     quantity: str
     truth: measure.GroundTruth
-    variants: tuple[measure.Measured, ...]  # sorted by cost, the Pareto front marked
+    targets: tuple[str, ...]  # where cost was counted
+    variants: tuple[measure.Measured, ...]  # sorted by the first target's cost, each front marked
 
     def table(self) -> str:
         return measure.format_table(list(self.variants), self.truth)
@@ -80,7 +99,8 @@ class TradeoffResult:
             "inputs": list(self.inputs),
             "quantity": self.quantity,
             "ground_truth": self.truth.description,
-            "cost_rule": measure.COST_RULE,
+            "targets": list(self.targets),
+            "cost_rules": {name: TARGETS[name].rule for name in self.targets},
             "variants": [m.as_dict() for m in self.variants],
         }
 
@@ -88,6 +108,7 @@ class TradeoffResult:
 def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffResult:
     orders = options.orders or measure.DEFAULT_ORDERS
     measure.check_budget(orders, options.forms or ALL_FORMS, options.precisions or PRECISIONS)
+    targets = measure.chosen_targets(options.gpu)
     sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(orders))
     measured = measure.measure(
         sets,
@@ -98,8 +119,9 @@ def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffRes
         options.precisions or PRECISIONS,
         options.prune,
         options.window,
+        targets,
     )
-    return TradeoffResult(tuple(inputs), options.quantity, truth, tuple(measured))
+    return TradeoffResult(tuple(inputs), options.quantity, truth, targets, tuple(measured))
 
 
 def tradeoff_files(result: TradeoffResult, options: TradeoffOptions) -> list[tuple[Path, str | bytes]]:
