@@ -189,6 +189,10 @@ class CostTarget:
     def rank(self, figures: Figures) -> tuple[float, ...]:
         return tuple(figures[metric] for metric in self.ranking)
 
+    def headline(self, figures: Figures) -> str:
+        """The figure that ranks, with its unit: '0.7031 cycles', '75 instructions'."""
+        return f"{_number(figures[self.ranking[0]])} {self.unit}"
+
     def spelled(self, figures: Figures) -> str:
         """'30 instructions, 4 full registers' or '0.516 cycles': the ranking figures in words."""
         return ", ".join(f"{_number(figures[metric])} {metric.replace('_', ' ')}" for metric in self.ranking)

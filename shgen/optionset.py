@@ -80,6 +80,8 @@ class Option:
             return [self.flag] if value else []
         if value is None or (self.quiet_default and value == self.default):
             return []
+        if isinstance(value, tuple):  # a list option (--gpu mali-g57,spirv): as it is typed
+            return [self.flag, ",".join(str(item) for item in value)]
         return [self.flag, str(value)]
 
 

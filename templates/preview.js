@@ -94,7 +94,7 @@ function show(index) {
     draw(views[kind], '#version 300 es\n' + variant.snippet + DISPLAY + BODIES[kind], variant.uniforms);
   }
   const rows = [['order', variant.order], ['lights', variant.lights], ['form', variant.form],
-    ['precision', variant.precision], ['cost', variant.ops + ' scalar ops'],
+    ['precision', variant.precision], ...variant.costs,
     ['max error', (100 * variant.max_error).toFixed(3) + '% of the peak'],
     ['rms error', (100 * variant.rms_error).toFixed(3) + '%']];
   document.getElementById('facts').innerHTML = rows.map(([k, v]) => `<tr><td>${k}</td><td>${v}</td></tr>`).join('');

@@ -367,7 +367,6 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     Returns the options with that order, form and precision, and the banner's account of it."""
     assert options.max_error is not None
     targets = options.gpu or ("spirv",)
-    check_targets(targets)
     sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(measure.DEFAULT_ORDERS))
     orders = tuple(order for order in measure.DEFAULT_ORDERS if order <= sets[0].order)
     measured = measure.measure(
@@ -454,6 +453,8 @@ def emit_files(
     `read_from` are the inputs' paths from here where they differ (a config file's folder), and
     `coefficients`, when given, are theirs, loaded at least to the order asked for."""
     _check_constants(options)
+    if options.gpu:
+        check_targets(options.gpu)  # before any work: the compilers it names must be there
     sources = read_from or inputs
     chosen_by = ""
     if options.max_error is not None:

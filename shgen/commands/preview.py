@@ -18,7 +18,8 @@ import numpy as np
 from shgen import measure
 from shgen.coefficients import CoefficientSet
 from shgen.commands.emit import PRUNE, WINDOW
-from shgen.commands.tradeoff import FORMS, ORDERS, PRECISION_LIST
+from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST
+from shgen.cost import TARGETS
 from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.frames import Rotation
@@ -58,6 +59,7 @@ class PreviewOptions(OptionSet):
     orders: tuple[int, ...] | None = option(ORDERS)
     forms: tuple[str, ...] | None = option(FORMS)
     precisions: tuple[str, ...] | None = option(PRECISION_LIST)
+    gpu: tuple[str, ...] | None = option(GPU_LIST)
     window: str = option(WINDOW)
     prune: float = option(PRUNE)
     image: ImageOptions = nested(ImageOptions)
@@ -314,6 +316,7 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
         raise ShgenError("shgen preview shows the map and integrates its texels: give the image, not coefficients")
     orders = options.orders or PREVIEW_ORDERS
     measure.check_budget(orders, options.forms or ALL_FORMS, options.precisions or PRECISIONS)
+    targets = measure.chosen_targets(options.gpu)
     needed = _what_the_page_needs(inputs, options, max(orders))
     fine, coarse = needed.gathered
     rotation = options.image.rotate
@@ -327,6 +330,7 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
         options.precisions or PRECISIONS,
         options.prune,
         options.window,
+        targets,
     )
     if not measured:
         raise ShgenError(
@@ -352,10 +356,11 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
                 "lights": entry.lights,
                 "form": entry.form,
                 "precision": entry.precision,
-                "ops": entry.cost.scalar_ops,
+                "costs": [[TARGETS[name].title, TARGETS[name].spelled(entry.costs[name])] for name in targets],
+                "cost": ", ".join(f"{TARGETS[n].short} {TARGETS[n].headline(entry.costs[n])}" for n in targets),
                 "max_error": entry.max_error,
                 "rms_error": entry.rms_error,
-                "pareto": entry.pareto,
+                "pareto": targets[0] in entry.front,
                 "snippet": language.snippet([], FUNCTION, function),
                 "uniforms": _encoded(np.array(function.uniforms)) if function.uniforms else None,
             }
