@@ -54,11 +54,11 @@ def one_line_entries(text: str) -> list[dict[str, str]]:
     return entries
 
 
-def main() -> int:
+def main(apt: Path = APT) -> int:
     found: list[dict[str, str]] = []
-    for path in sorted((APT / "sources.list.d").glob("*.sources")):
+    for path in sorted((apt / "sources.list.d").glob("*.sources")):
         found += deb822_entries(path.read_text(encoding="utf-8", errors="replace"))
-    listing = APT / "sources.list"
+    listing = apt / "sources.list"
     if listing.is_file():
         found += one_line_entries(listing.read_text(encoding="utf-8", errors="replace"))
     stanzas = []

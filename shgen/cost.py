@@ -331,9 +331,10 @@ def _write_figures(entry: Path, key: str, figures: Figures) -> None:
 
 def parse_targets(text: str) -> tuple[str, ...]:
     """--gpu adreno-630,mali-g57[,spirv]: known names, each once, in the order given."""
-    picked = tuple(dict.fromkeys(word.strip() for word in text.split(",") if word.strip()))
+    words = [word.strip() for word in text.split(",")]
+    picked = tuple(dict.fromkeys(words))
     unknown = [word for word in picked if word not in TARGETS]
-    if unknown or not picked:
+    if unknown or len(picked) != len(words):
         raise ValueError(f"expected some of {', '.join(TARGETS)}, got {text[:60]!r}")
     return picked
 

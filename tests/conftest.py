@@ -42,6 +42,11 @@ def pytest_sessionstart(session: pytest.Session) -> None:
         raise pytest.UsageError(
             "missing programs the tests need: " + ", ".join(missing) + "; run scripts/setup.sh as root"
         )
+    from shgen.toolchain import mobile
+
+    unusable = mobile.missing_reason()  # Mesa's Adreno and Mali compilers, which setup builds
+    if unusable:
+        raise pytest.UsageError(f"the tests count cost on mobile GPUs: {unusable}")
 
 
 @dataclass

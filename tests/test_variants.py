@@ -216,21 +216,32 @@ def test_prune_drops_small_terms_and_says_so(forest16, tmp_path) -> None:
 
 def test_tradeoff_table_json_and_plot(tmp_path) -> None:
     report, picture = tmp_path / "t.json", tmp_path / "t.png"
-    result = run_cli("tradeoff", FOREST, "--orders", "1-3", "--json", report, "--plot", picture)
+    targets = ("mali-g57", "adreno-630", "spirv")
+    result = run_cli(
+        "tradeoff", FOREST, "--orders", "1-3", "--gpu", ",".join(targets), "--json", report, "--plot", picture
+    )
     assert result.code == 0, result.stderr
     assert "n/a" in result.stdout and "Pareto" in result.stdout
-    variants = json.loads(report.read_text())["variants"]
+    assert "G57 cycles" in result.stdout and "A630 instr" in result.stdout and "ops" in result.stdout
+    document = json.loads(report.read_text())
+    assert document["targets"] == list(targets) and set(document["cost_rules"]) == set(targets)
+    variants = document["variants"]
     assert len(variants) == 3 * 3 * 2 + 2 * 2  # and ZH3 at order 3, its estimate at order 2, both precisions
-    for key in ("order", "form", "precision", "scalar_ops", "max_error", "rms_error"):
+    for key in ("order", "form", "precision", "max_error", "rms_error", *targets):
         assert all(key in v for v in variants)
-    assert [v["scalar_ops"] for v in variants] == sorted(v["scalar_ops"] for v in variants)
-    for v in variants:
-        dominated = any(
-            (w["scalar_ops"] <= v["scalar_ops"] and w["max_error"] < v["max_error"])
-            or (w["scalar_ops"] < v["scalar_ops"] and w["max_error"] <= v["max_error"])
-            for w in variants
-        )
-        assert v["pareto"] == (not dominated)
+    assert all("scalar_ops" in v["spirv"] and "cycles" in v["mali-g57"] for v in variants)
+    assert all("instructions" in v["adreno-630"] and "full_registers" in v["adreno-630"] for v in variants)
+    ranked = [(v["mali-g57"]["cycles"], v["mali-g57"]["instructions"]) for v in variants]
+    assert ranked == sorted(ranked)  # the first target orders the table
+    # Each target's own front: cost is its first ranking figure.
+    for target, metric in (("mali-g57", "cycles"), ("adreno-630", "instructions"), ("spirv", "scalar_ops")):
+        for v in variants:
+            dominated = any(
+                (w[target][metric] <= v[target][metric] and w["max_error"] < v["max_error"])
+                or (w[target][metric] < v[target][metric] and w["max_error"] <= v["max_error"])
+                for w in variants
+            )
+            assert v[target]["pareto"] == (not dominated), (target, v["order"], v["form"])
     assert all(v["gpu_ms_per_million_normals"] is None for v in variants)  # llvmpipe: no invented figure
     assert picture.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     # Each order's reported error against the reference's own projection and brute-force

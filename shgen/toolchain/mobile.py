@@ -226,7 +226,8 @@ def disassembly(gpu: MobileGpu, vertex: str, fragment: str) -> str:
     """The fragment stage's machine code as the tool disassembles it (for the tests that check
     the tools against shaders whose code is known)."""
     stdout, _ = run_compiler(gpu, vertex, fragment, debug="shaders")
-    if gpu.family == "ir3":
-        _, _, fragment_part = stdout.rpartition("; FRAG: NIR compiler")
-        return fragment_part
-    return stdout
+    marker = "; FRAG: NIR compiler" if gpu.family == "ir3" else "shader: MESA_SHADER_FRAGMENT"
+    _, found, fragment_part = stdout.rpartition(marker)
+    if not found:
+        raise ToolFailure(f"{gpu.tool} printed no fragment-stage code for {gpu.title}")
+    return fragment_part
