@@ -19,7 +19,6 @@ patch_file=shgen/toolchain/mesa-$mesa_version.patch
 digest=$(sha256sum "$patch_file" | cut -c1-16)
 cache_base=${XDG_CACHE_HOME:-$HOME/.cache}
 target=$cache_base/shgen/mesa-$mesa_version-$digest
-tools=(ir3_compiler bifrost_compiler)
 
 if [ -x "$target/ir3_compiler" ] && [ -x "$target/bifrost_compiler" ]; then
     exit 0
@@ -83,9 +82,13 @@ staging=$target.partial.$$
 mkdir -p "$staging"
 install -m 0755 "$work/build/src/gallium/drivers/freedreno/ir3_compiler" "$staging/ir3_compiler"
 install -m 0755 "$work/build/src/panfrost/bifrost_compiler" "$staging/bifrost_compiler"
-for tool in "${tools[@]}"; do
-    "$staging/$tool" --help >/dev/null 2>&1 || [ $? -le 1 ] || fail "the built $tool does not start"
-done
+# A smoke test: each tool compiles a trivial pair and prints the summary shgen reads.
+printf '#version 300 es\nin highp vec4 p;\nvoid main() { gl_Position = p; }\n' >"$work/smoke.vert"
+printf '#version 300 es\nprecision highp float;\nuniform vec4 u;\nout vec4 c;\nvoid main() { c = u * 0.5; }\n' >"$work/smoke.frag"
+adreno=$(cd "$work" && "$staging/ir3_compiler" -g 630 smoke.vert smoke.frag 2>&1) || true
+grep -q '^; FRAG prog' <<<"$adreno" || fail "the built ir3_compiler does not compile a trivial shader"
+mali=$(cd "$work" && BIFROST_MESA_DEBUG=shaderdb "$staging/bifrost_compiler" --gpu=G57 compile smoke.vert smoke.frag 2>&1) || true
+grep -q '^SHADER-DB: MESA_SHADER_FRAGMENT' <<<"$mali" || fail "the built bifrost_compiler does not compile a trivial shader"
 rm -rf "$target"
 mv "$staging" "$target"
 rm -f "$log"

@@ -202,6 +202,24 @@ def children(node: Node) -> Iterator[Node]:
             yield value
 
 
+def rewritten(node: Node, rewrite: Callable[[Node], Node | None]) -> Node:
+    """The node with every sub-node for which `rewrite` gives a replacement replaced, bottom-up
+    otherwise (operands first, then the node rebuilt around them)."""
+    replacement = rewrite(node)
+    if replacement is not None:
+        return replacement
+    if isinstance(node, LEAF_TYPES):
+        return node
+    changes: dict[str, object] = {}
+    for item in fields(node):
+        value = getattr(node, item.name)
+        if isinstance(value, tuple):
+            changes[item.name] = tuple(rewritten(v, rewrite) for v in value)
+        elif not isinstance(value, str | bool):
+            changes[item.name] = rewritten(value, rewrite)
+    return replace(node, **changes)  # type: ignore[arg-type]
+
+
 def width(node: Node) -> int:
     if isinstance(node, Input | Dot | Greater):
         return 1

@@ -290,9 +290,13 @@ def mark_pareto(measured: list[Measured], targets: tuple[str, ...]) -> list[Meas
 
 def cheapest_within(measured: list[Measured], max_error: float, target: str) -> Measured | None:
     """The variant within the error that costs least on the target (its ranking figures in
-    order, then the smaller error)."""
+    order, then the smaller error, then fewer run-time constants)."""
     good = [m for m in measured if m.max_error <= max_error]
-    return min(good, key=lambda m: (*m.rank(TARGETS[target]), m.max_error)) if good else None
+
+    def key(m: Measured) -> tuple[float, ...]:  # at a tie, fewer run-time constants to upload
+        return (*m.rank(TARGETS[target]), m.max_error, len(m.function.uniforms) if m.function else 0)
+
+    return min(good, key=key) if good else None
 
 
 def format_table(measured: list[Measured], truth: GroundTruth) -> str:
@@ -364,7 +368,7 @@ def plot(measured: list[Measured], title: str) -> bytes:
     return buffer.getvalue()
 
 
-_MARKERS = {"folded": "o", "packed": "s", "recurrence": "^", "zh3": "D", "zh3-hallucinated": "d"}
+_MARKERS = {"folded": "o", "folded-uniform": "P", "packed": "s", "recurrence": "^", "zh3": "D", "zh3-hallucinated": "d"}
 _COLOURS = {"high": "tab:blue", "medium": "tab:orange"}
 
 

@@ -54,6 +54,13 @@ OPTION_CASES = [
     ("hlsl", "handmade_grey.json", ["--quantity", "sky", "--precision", "medium"], "handmade_grey_medium.hlsl"),
     ("glsl", "handmade.json", ["--quantity", "sky", "--window", "auto", "--prune", "0.02"], "handmade_sky4_auto.glsl"),
     ("metal", "handmade.json", ["--quantity", "irradiance", "--window", "hann"], "handmade_irradiance4_hann.metal"),
+    (
+        "glsl-es",
+        "handmade.json",
+        ["--form", "folded-uniform", "--precision", "medium"],
+        "handmade_folded_uniform_medium_es.glsl",
+    ),
+    ("wgsl", "handmade_grey.json", ["--form", "folded-uniform"], "handmade_grey_folded_uniform.wgsl"),
 ]
 
 
@@ -164,3 +171,62 @@ def test_packed_constants_name_a_uniform_the_snippet_declares(workdir, cli, lang
         assert re.search(rf"struct {container}\s*\{{\s*float4 {member}\[\d+\];", snippet), uniform
     else:
         assert re.search(rf"(uniform (highp )?vec4|float4) {member}\[\d+\];", snippet), uniform
+
+
+@pytest.mark.parametrize("precision", ["high", "medium"])
+@pytest.mark.parametrize("lights", [0, 2])
+def test_folded_uniform_is_the_folded_arithmetic_with_uniforms(precision: str, lights: int) -> None:
+    """The same operations in the same order, each vec3 literal read from a uniform instead: the
+    same value bit for bit in float64, float32 and float16, no vec3 literal left in the body,
+    and one vec4 per distinct literal (the medium band-0 offset stays a full-precision literal)."""
+    from dataclasses import replace
+
+    from shgen.forms.prepare import LightTerm
+    from shgen.model import make_function
+
+    coefficients = np.random.default_rng(5).normal(size=(25, 3))
+    terms = tuple(LightTerm((0.0, 0.6, 0.8), (2.0, 1.5, 1.0 + k)) for k in range(lights))
+    prepared = replace(prepare(coefficients, "radiance"), lights=terms)
+    folded = make_function(prepared, "folded", precision).function
+    lifted = make_function(prepared, "folded-uniform", precision).function
+    normals = check_normals(500)
+    for dtype in (np.float64, np.float32, np.float16):
+        assert np.array_equal(interpret(folded, normals, dtype), interpret(lifted, normals, dtype))
+    literals = {values for node in _nodes(folded) for values in _vector_literal(node)}
+    left = [values for node in _nodes(lifted) for values in _vector_literal(node)]
+    assert len(left) == (1 if precision == "medium" else 0)
+    assert len(lifted.uniforms) == len(literals) - len(left) > 0
+    assert {row[:3] for row in lifted.uniforms} == literals - set(left)
+    assert all(row[3] == 0.0 for row in lifted.uniforms)
+
+
+def _nodes(function):
+    from shgen.expr import children
+
+    def walk(node):
+        yield node
+        for child in children(node):
+            yield from walk(child)
+
+    for let in function.lets:
+        yield from walk(let.value)
+    yield from walk(function.result)
+
+
+def _vector_literal(node) -> list[tuple[float, ...]]:
+    from shgen.expr import Const
+
+    return [node.values] if isinstance(node, Const) and len(node.values) == 3 else []
+
+
+@pytest.mark.parametrize("lang", ["glsl", "glsl-es", "hlsl", "metal", "wgsl"])
+def test_folded_uniform_runs_in_every_language(workdir, cli, lang) -> None:
+    """Emitted, then run by validate on its driver with its constants file: the SH sum."""
+    suffix = {"metal": "metal", "wgsl": "wgsl", "hlsl": "hlsl"}.get(lang, "glsl")
+    for precision in ("high", "medium"):
+        output = f"u_{precision}.{suffix}"
+        arguments = ("--form", "folded-uniform", "--precision", precision, "--order", 4)
+        assert cli("emit", "handmade.json", "--lang", lang, *arguments, "-o", output).code == 0
+        assert Path(f"{output}.json").is_file()
+        validated = cli("validate", output)
+        assert validated.code == 0 and " ok" in validated.stdout, validated.stdout + validated.stderr

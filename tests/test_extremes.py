@@ -171,7 +171,11 @@ def _half_errors(coefficients: np.ndarray, form: str) -> tuple[float, float, flo
 HALF_CASES = [
     *((name, order, form) for name in SAMPLE_MAPS for order in (3, 5, 9) for form in ("folded", "recurrence")),
     *((name, order, "packed") for name in SAMPLE_MAPS for order in (3, 5)),
-    *((case, 3, form) for case in ("grace x 2e4", "sun 1e6") for form in ("folded", "packed", "recurrence")),
+    *(
+        (case, 3, form)
+        for case in ("grace x 2e4", "sun 1e6")
+        for form in ("folded", "folded-uniform", "packed", "recurrence")
+    ),
 ]
 
 

@@ -23,7 +23,11 @@ from shgen.languages import LANGUAGES
 WORLD_LANGUAGES = {name: LANGUAGES[name] for name in world_languages()}
 
 SAMPLES = Path(__file__).resolve().parent.parent / "samples"
-VARIANTS = [(form, precision) for form in ("folded", "packed", "recurrence") for precision in ("high", "medium")]
+VARIANTS = [
+    (form, precision)
+    for form in ("folded", "folded-uniform", "packed", "recurrence")
+    for precision in ("high", "medium")
+]
 # The model's own error (order 3 of the sky plus the exact light) is far below this; medium
 # precision adds half's rounding of a result near 1 (2^-11 relative, a few times over).
 TOLERANCE = {"high": 5e-3, "medium": 6e-3}

@@ -226,7 +226,7 @@ def test_tradeoff_table_json_and_plot(tmp_path) -> None:
     document = json.loads(report.read_text())
     assert document["targets"] == list(targets) and set(document["cost_rules"]) == set(targets)
     variants = document["variants"]
-    assert len(variants) == 3 * 3 * 2 + 2 * 2  # and ZH3 at order 3, its estimate at order 2, both precisions
+    assert len(variants) == 3 * 4 * 2 + 2 * 2  # and ZH3 at order 3, its estimate at order 2, both precisions
     for key in ("order", "form", "precision", "max_error", "rms_error", *targets):
         assert all(key in v for v in variants)
     assert all("scalar_ops" in v["spirv"] and "cycles" in v["mali-g57"] for v in variants)

@@ -18,7 +18,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import TARGETS, check_targets, parse_targets
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.forms import ALL_FORMS, PRECISIONS
+from shgen.forms import ALL_FORMS, PRECISIONS, UNIFORM_FORMS
 from shgen.frames import FRAME_NAMES, FRAME_WORDS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.kernels import QUANTITIES
@@ -89,7 +89,8 @@ class EmitOptions(OptionSet):
     form: str = option(
         Option(
             "--form",
-            "folded literals, packed run-time vec4 constants, recurrences, or ZH3 (order 3; its estimate from order 2)",
+            "folded literals, folded with run-time constants (folded-uniform), packed run-time vec4 constants,"
+            " recurrences, or ZH3 (order 3; its estimate from order 2)",
             ALL_FORMS,
             "folded",
         )
@@ -173,7 +174,7 @@ class EmitOptions(OptionSet):
 
     def resolved(self, order: int, output: str) -> EmitOptions:
         """With the order, the function name and the constants path filled in, as recorded."""
-        constants = (self.constants or f"{output}.json") if self.form == "packed" else None
+        constants = (self.constants or f"{output}.json") if self.form in UNIFORM_FORMS else None
         return self.with_values(order=order, name=self.name or DEFAULT_NAMES[self.quantity], constants=constants)
 
 
@@ -196,6 +197,7 @@ _RETURNS = {
 }
 _FORMS = {
     "folded": "folded (Horner's rule, every constant multiplied in)",
+    "folded-uniform": "folded-uniform (Horner's rule, its vector constants read from run-time vec4 constants)",
     "packed": "packed (run-time vec4 constants, dot products)",
     "recurrence": "recurrence (Legendre recurrence in z, complex powers of x + iy)",
     "zh3": "zh3 (bands 0-1 and one zonal band-2 term per channel about the luminance's band-1 axis;"
@@ -416,7 +418,7 @@ def planned_outputs(output: str, options: EmitOptions) -> list[Output]:
     """The snippet and, for the packed form (or a --max-error that may choose it), its constants."""
     language = LANGUAGES[str(options.lang)]
     planned = [Output(Path(output), "-o", language.extensions)]
-    if options.form == "packed" or options.max_error is not None:
+    if options.form in UNIFORM_FORMS or options.max_error is not None:
         planned.append(Output(Path(options.constants or f"{output}.json"), "--constants", (".json",)))
     return planned
 
@@ -438,8 +440,8 @@ class Emitted:
 
 
 def _check_constants(options: EmitOptions) -> None:
-    if options.constants and options.form != "packed" and options.max_error is None:
-        raise ShgenError("--constants is for --form packed, which has run-time constants")
+    if options.constants and options.form not in UNIFORM_FORMS and options.max_error is None:
+        raise ShgenError(f"--constants is for the forms with run-time constants: {', '.join(UNIFORM_FORMS)}")
 
 
 def emit_files(
@@ -477,5 +479,5 @@ def emit_files(
     if warning:
         warn(warning)
     check_accuracy(coefficients, built)
-    constants = constants_text(request, built) if resolved.form == "packed" else None
+    constants = constants_text(request, built) if resolved.form in UNIFORM_FORMS else None
     return Emitted(request, snippet_text(request, coefficients, built), constants)

@@ -13,18 +13,22 @@ from shgen.forms.light_terms import with_light_terms
 from shgen.forms.packed import packed_function
 from shgen.forms.prepare import Prepared, prepare
 from shgen.forms.recurrence import recurrence_function
+from shgen.forms.runtime import with_runtime_constants
 from shgen.forms.zh3 import zh3_function
 from shgen.zh3 import hallucinated, zonal_projection
 
 BUILDERS: dict[str, Callable[[Prepared], Function]] = {
     "folded": folded_function,
+    "folded-uniform": folded_function,  # then its literals lifted into uniforms (forms/runtime.py)
     "packed": packed_function,
     "recurrence": recurrence_function,
     "zh3": zh3_function,  # of shgen.zh3.zonal_projection's coefficients
     "zh3-hallucinated": zh3_function,  # of shgen.zh3.hallucinated's
 }
 ALL_FORMS = tuple(BUILDERS)
-FORMS = ("folded", "packed", "recurrence")  # the forms of a whole SH sum, at any order
+FORMS = ("folded", "folded-uniform", "packed", "recurrence")  # the forms of a whole SH sum, at any order
+# The forms whose function reads run-time constants, which emit writes to a constants file.
+UNIFORM_FORMS = ("folded-uniform", "packed")
 # The order a form takes, where it takes only one: ZH3 reads bands 0-2, its estimate 0-1.
 FORM_ORDERS = {"zh3": 3, "zh3-hallucinated": 2}
 COEFFICIENTS_FOR: dict[str, Callable[[np.ndarray], np.ndarray]] = {
@@ -45,6 +49,8 @@ PRECISIONS = ("high", "medium")
 def build_function(prepared: Prepared, form: str) -> Function:
     """The form's function, keeping only the temporaries its result reads."""
     function = with_light_terms(BUILDERS[form](prepared), prepared.lights, packed=form == "packed")
+    if form == "folded-uniform":
+        function = with_runtime_constants(function)
     return replace(function, lets=live_lets(list(function.lets), function.result))
 
 
@@ -53,6 +59,7 @@ __all__ = [
     "FORMS",
     "FORM_ORDERS",
     "PRECISIONS",
+    "UNIFORM_FORMS",
     "Prepared",
     "build_function",
     "form_coefficients",
