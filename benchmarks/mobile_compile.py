@@ -49,9 +49,7 @@ def main() -> None:
                 times.append((time.perf_counter() - started) * 1000.0)
             medians.append(statistics.median(times))
         typical, slowest = statistics.median(medians), max(medians)
-        print(
-            f"{gpu.title:<20} {typical:9.1f}  {typical / BOUND_MS:5.2f}  {slowest:10.1f}  {slowest / BOUND_MS:5.2f}"
-        )
+        print(f"{gpu.title:<20} {typical:9.1f}  {typical / BOUND_MS:5.2f}  {slowest:10.1f}  {slowest / BOUND_MS:5.2f}")
 
 
 if __name__ == "__main__":
