@@ -58,7 +58,8 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 work=$(mktemp -d -t shgen-mesa.XXXXXX)
-trap 'rm -rf "$work"' EXIT
+staging=$target.partial.$$
+trap 'rm -rf "$work" "$staging"' EXIT
 echo "setup: building Mesa $mesa_version's ir3_compiler and bifrost_compiler (once per machine, a few minutes)"
 (cd "$work" && apt-get source -q --download-only "mesa=$debian_version") >>"$log" 2>&1 \
     || fail "apt-get source mesa=$debian_version failed"
@@ -78,7 +79,6 @@ export PATH=/usr/bin:$PATH
 ninja -C "$work/build" src/gallium/drivers/freedreno/ir3_compiler src/panfrost/bifrost_compiler >>"$log" 2>&1 \
     || fail "ninja failed"
 
-staging=$target.partial.$$
 mkdir -p "$staging"
 install -m 0755 "$work/build/src/gallium/drivers/freedreno/ir3_compiler" "$staging/ir3_compiler"
 install -m 0755 "$work/build/src/panfrost/bifrost_compiler" "$staging/bifrost_compiler"
