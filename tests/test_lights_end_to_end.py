@@ -89,10 +89,11 @@ def test_every_language_form_and_precision_is_within_half_a_percent(
         text = snippet.read_text()
         assert "max(dot(" in text and "Lights: 1 compact light(s)" in text
         constants = None
-        if form == "packed":
+        if form in ("packed", "folded-uniform"):  # the run-time constants, as the engine uploads them
             document = json.loads(Path(f"{snippet}.json").read_text())
             constants = np.array([vector["value"] for vector in document["vectors"]], dtype=np.float32)
-            assert document["vectors"][-2]["multiplies"] == "light 1: direction x y z -"
+            if form == "packed":
+                assert document["vectors"][-2]["multiplies"] == "light 1: direction x y z -"
         output = language.run(text, "sunlit", normals, constants)
         deviation = float(np.abs(output - truth).max() / np.abs(truth).max())
         assert deviation <= TOLERANCE[precision], (form, precision, deviation)

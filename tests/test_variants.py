@@ -44,21 +44,23 @@ def _grey_file(path: Path, colour: tuple[float, float, float]) -> Path:
 
 
 # Scalar operations of forest.exr's functions (RGB, every coefficient non-zero), as SPIR-V counts
-# them after spirv-opt -O: (quantity, order) -> (folded, packed, recurrence). The folded form is
-# Horner's scheme over the monomials left once z^2 = 1 - x^2 - y^2: one multiply-add per
-# monomial after the first, per channel, so 3 (T - 1) for T monomials: T = 1, 4, 9 at orders
-# 1-3, 16 and 25 for the sky at orders 4 and 5 (radiance at order 4 is order 3: A_3 = 0). At
-# order 1 the map is grey, one constant times its colour: no operation folded, 3 multiplies
-# packed. Packed order 2 is three dot4s; order 3 the engines' seven-vec4 layout: six dot4s (24),
-# three adds, the six quadratic monomials (five multiplies, one multiply-add, x^2 - y^2).
+# them after spirv-opt -O: (quantity, order) -> (folded, folded-uniform, packed, recurrence). The
+# folded form is Horner's scheme over the monomials left once z^2 = 1 - x^2 - y^2: one
+# multiply-add per monomial after the first, per channel, so 3 (T - 1) for T monomials: T = 1,
+# 4, 9 at orders 1-3, 16 and 25 for the sky at orders 4 and 5 (radiance at order 4 is order 3:
+# A_3 = 0). folded-uniform is the same arithmetic, its vec3 constants read from uniforms; at
+# order 1 the map is grey, one constant times its colour, which spirv-opt folds away between
+# literals (0) but not with the colour in a uniform (3 multiplies), as packed (3). Packed order
+# 2 is three dot4s; order 3 the engines' seven-vec4 layout: six dot4s (24), three adds, the six
+# quadratic monomials (five multiplies, one multiply-add, x^2 - y^2).
 EXACT_COSTS = {
-    ("radiance", 1): (0, 3, 0),
-    ("radiance", 2): (9, 12, 10),
-    ("radiance", 3): (24, 37, 33),
-    ("radiance", 4): (24, 35, 33),
-    ("radiance", 5): (63, 77, 91),
-    ("sky", 4): (45, 69, 65),
-    ("sky", 5): (72, 111, 106),
+    ("radiance", 1): (0, 3, 3, 0),
+    ("radiance", 2): (9, 9, 12, 10),
+    ("radiance", 3): (24, 24, 37, 33),
+    ("radiance", 4): (24, 24, 35, 33),
+    ("radiance", 5): (63, 63, 77, 91),
+    ("sky", 4): (45, 45, 69, 65),
+    ("sky", 5): (72, 72, 111, 106),
 }
 
 
