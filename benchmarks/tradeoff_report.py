@@ -144,6 +144,37 @@ pipe, which a run-time constant does not (the folded-uniform form). On Valhall n
 order 2 up costs less than 0.375 cycles: interpolating the vec3 normal alone (its v share)
 takes that.
 
+## What the GPUs changed in shgen
+
+- **folded-uniform**, a form of its own: the folded Horner arrangement with its vec3
+  constants read from run-time vec4 constants. The same operations in the same order (the same
+  error, bit for bit), but Valhall cannot take a 32-bit literal as an FMA operand and moves each
+  into a register on its conversion pipe, while pushed uniforms are read for free: order 3 drops
+  from 0.516 to 0.375 cycles (medium: 0.422 to 0.375, the varying interpolation's floor),
+  Bifrost's medium body from 1.00 to 0.875 cycles; Adreno counts the same either way (ir3 keeps
+  literals in constant registers too). It is no help at orders 1-2 (a uniform where the folded
+  form needs no operation, or none to save), ties at orders 5-6 (Bifrost medium: 1.96 cycles
+  against 2.00), and costs more from order 7 in medium precision and at order 9 (Valhall: 6
+  cycles against 3.05), where its constants outgrow what the compiler pushes and are loaded from
+  memory (the ls share). The tables show each.
+- **Medium precision** is cheaper on both Malis (Valhall order 5: 0.703 cycles against 0.984;
+  Bifrost 2.00 against 2.75) and dearer on Adreno (order 3: 34 instructions against 30, three of
+  them the band-0 term added at full precision, which halves the medium error and so stays).
+- **Packed** (the engines' seven-vec4 layout) costs more than folded-uniform at orders 3-8 on
+  every GPU here (its dot products are more FMA work than Horner's multiply-adds); it wins only at
+  order 1, at order 2 in medium on Adreno, and at order 9 in high precision on Valhall.
+- **Recurrence** stays the form for high orders (it keeps float32 accuracy where expanded
+  polynomials lose it); at orders 1-9 it is never cheaper than folded.
+- **vec3 or scalar, grey or colour**: the three compilers are scalar (Mali pairs half-precision
+  lanes itself), so the vec3 source arrangement costs nothing; a grey map's one scalar
+  polynomial times its colour is already the cheapest on every GPU.
+- **The normal's precision** is the engine's: interpolating it as `mediump` halves Valhall's
+  varying share (0.375 to 0.1875 cycles) and takes order-3 folded-uniform medium to 0.297 cycles,
+  but the harness keeps the highp normal the snippets' signature takes.
+
+`emit --max-error E --gpu mali-g57` (or `mali-g52`, `adreno-630`) picks among all of these by
+that GPU's own figures; without `--gpu` it ranks by the SPIR-V count, as before.
+
 Error: the emitted expression evaluated op by op in float32 (high) or float16 (medium)
 against radiance integrated straight from the texels, as a fraction of the maximum (max) and of
 the RMS value (rms). `*` marks the variant on that target's Pareto front. Each table lists every

@@ -16,11 +16,22 @@ mesa_version=22.3.6
 debian_version=22.3.6-1+deb12u2
 patch_file=shgen/toolchain/mesa-$mesa_version.patch
 # shgen/toolchain/mobile.py names the same folder: keep the two in step.
+if [ ! -f "$patch_file" ]; then
+    echo "setup: Mesa's mobile compilers were not built: $patch_file is missing" >&2
+    exit 2
+fi
 digest=$(sha256sum "$patch_file" | cut -c1-16)
-cache_base=${XDG_CACHE_HOME:-$HOME/.cache}
+# The XDG rule shgen/userdirs.py follows: a relative XDG_CACHE_HOME is ignored.
+case "${XDG_CACHE_HOME:-}" in
+    /*) cache_base=$XDG_CACHE_HOME ;;
+    *) cache_base=$HOME/.cache ;;
+esac
 target=$cache_base/shgen/mesa-$mesa_version-$digest
 
-if [ -x "$target/ir3_compiler" ] && [ -x "$target/bifrost_compiler" ]; then
+# Built already, and usable (shgen refuses a tool in a folder others may write: then build anew).
+writable_by_others() { [ -n "$(find "$1" -maxdepth 0 -perm /022 2>/dev/null)" ]; }
+if [ -x "$target/ir3_compiler" ] && [ -x "$target/bifrost_compiler" ] && ! writable_by_others "$target" \
+    && ! writable_by_others "$target/ir3_compiler" && ! writable_by_others "$target/bifrost_compiler"; then
     exit 0
 fi
 
@@ -53,7 +64,7 @@ if ! apt-cache showsrc "mesa=$debian_version" 2>/dev/null | grep -q "^Version: $
 fi
 if [ ${#missing[@]} -gt 0 ]; then
     echo "setup: installing Mesa's build dependencies: ${missing[*]}"
-    DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -q --no-install-recommends "${missing[@]}" >>"$log" 2>&1 \
+    as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}" >>"$log" 2>&1 \
         || fail "installing ${missing[*]} failed (run as root, or: sudo apt-get install ${missing[*]})"
 fi
 
@@ -79,9 +90,12 @@ export PATH=/usr/bin:$PATH
 ninja -C "$work/build" src/gallium/drivers/freedreno/ir3_compiler src/panfrost/bifrost_compiler >>"$log" 2>&1 \
     || fail "ninja failed"
 
-mkdir -p "$staging"
-install -m 0755 "$work/build/src/gallium/drivers/freedreno/ir3_compiler" "$staging/ir3_compiler"
-install -m 0755 "$work/build/src/panfrost/bifrost_compiler" "$staging/bifrost_compiler"
+# Modes set outright, whatever the umask: shgen runs the tools only from a folder that no one
+# else may write.
+install -d -m 0755 "$cache_base/shgen" "$staging" || fail "cannot create $staging"
+install -m 0755 "$work/build/src/gallium/drivers/freedreno/ir3_compiler" "$staging/ir3_compiler" \
+    && install -m 0755 "$work/build/src/panfrost/bifrost_compiler" "$staging/bifrost_compiler" \
+    || fail "cannot copy the tools into $staging"
 # A smoke test: each tool compiles a trivial pair and prints the summary shgen reads.
 printf '#version 300 es\nin highp vec4 p;\nvoid main() { gl_Position = p; }\n' >"$work/smoke.vert"
 printf '#version 300 es\nprecision highp float;\nuniform vec4 u;\nout vec4 c;\nvoid main() { c = u * 0.5; }\n' >"$work/smoke.frag"
@@ -89,7 +103,6 @@ adreno=$(cd "$work" && "$staging/ir3_compiler" -g 630 smoke.vert smoke.frag 2>&1
 grep -q '^; FRAG prog' <<<"$adreno" || fail "the built ir3_compiler does not compile a trivial shader"
 mali=$(cd "$work" && BIFROST_MESA_DEBUG=shaderdb "$staging/bifrost_compiler" --gpu=G57 compile smoke.vert smoke.frag 2>&1) || true
 grep -q '^SHADER-DB: MESA_SHADER_FRAGMENT' <<<"$mali" || fail "the built bifrost_compiler does not compile a trivial shader"
-rm -rf "$target"
-mv "$staging" "$target"
+rm -rf "$target" && mv "$staging" "$target" || fail "cannot move the tools into $target"
 rm -f "$log"
 echo "setup: Mesa's mobile compilers are in $target"

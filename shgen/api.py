@@ -138,7 +138,7 @@ def _options(kind: type[Options], given: Options | None, settings: Mapping[str, 
     if given is not None:
         if settings:
             raise ShgenError(f"{where}: give either options= or keyword options, not both")
-        return given
+        return given.checked(where)
     return kind.from_values(kind.read_settings(settings, where))
 
 

@@ -26,15 +26,15 @@ from shgen.coefficients import CoefficientSet, coefficient_file_text, parse_coef
 from shgen.errors import ShgenError
 from shgen.images import file_sha256
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
-from shgen.reading import opened, read_text
+from shgen.reading import NotOurs, read_own_text
+from shgen.userdirs import cache_root
 from shgen.version import __version__
 
 FORMAT = "shgen coefficient cache 2"
 
 
 def cache_folder() -> Path:
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "shgen" / "coefficients"
+    return cache_root() / "shgen" / "coefficients"
 
 
 def _spelled(value: object) -> object:
@@ -56,23 +56,12 @@ def _entry_path(cache: Path, key: str) -> Path:
     return cache / f"{hashlib.sha256(key.encode('utf-8')).hexdigest()[:40]}.json"
 
 
-def _owned_by_us(path: Path) -> str | None:
-    """Why an entry cannot be trusted by its file alone, or None."""
-    with opened(path) as (descriptor, _):
-        status = os.fstat(descriptor)
-    if status.st_uid != os.getuid():
-        return "it belongs to another user"
-    if status.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
-        return "others may write it"
-    return None
-
-
 def read_entry(entry: Path, key: str, paths: list[str], digests: list[str]) -> CoefficientSet:
     """The coefficients an entry holds, or ValueError/ShgenError saying why it is not a hit."""
-    why = _owned_by_us(entry)
-    if why:
-        raise ValueError(why)
-    document = json.loads(read_text(entry, what="cache entry"))
+    try:
+        document = json.loads(read_own_text(entry, what="cache entry"))
+    except NotOurs as error:
+        raise ValueError(str(error)) from None
     if not isinstance(document, dict) or set(document) != {"key", "content_sha256", "content"}:
         raise ValueError("it is not a shgen cache entry")
     if document["key"] != key:

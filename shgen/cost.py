@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import os
 import re
 import stat
@@ -30,10 +29,12 @@ from shgen.atomic import write_files
 from shgen.errors import ShgenError
 from shgen.expr import Const, Function, Node, children
 from shgen.languages import LANGUAGES
-from shgen.reading import opened, read_text
+from shgen.reading import read_own_text
 from shgen.rendering import render
 from shgen.toolchain import mobile
 from shgen.toolchain.spirv import optimised_disassembly
+from shgen.toolchain.tools import ToolFailure
+from shgen.userdirs import cache_root
 
 _ADDS = {"OpFAdd", "OpFSub"}
 _MULS = {"OpFMul", "OpVectorTimesScalar"}
@@ -154,6 +155,7 @@ def measure_cost(function: Function, name: str = "shgen_cost") -> Cost:
 
 COST_RULE = "scalar ALU ops from SPIR-V after spirv-opt -O; vecN = N, dot of vecN = N, mul + add = 1 fma"
 HARNESS_FUNCTION = "shgen_function"
+FIGURES_ENTRY_MOST = 4096  # bytes: an entry is a key and a dozen numbers
 Figures = dict[str, float]
 
 
@@ -245,14 +247,14 @@ TARGETS: dict[str, CostTarget] = {
             "mali-g52",
             "G52",
             ("cycles", "instructions"),
-            (Column("G52 cycles", "cycles", ".4g"), Column("thr", "threads", "d")),
+            (Column("G52 cycles", "cycles", ".4g"), Column("G52 thr", "threads", "d")),
             f"Mali-G52 (Bifrost): fragment-stage cycles per the shader-db model of {_MESA} panfrost",
         ),
         _target(
             "mali-g57",
             "G57",
             ("cycles", "instructions"),
-            (Column("G57 cycles", "cycles", ".4g"), Column("cvt", "cvt", ".4g"), Column("thr", "threads", "d")),
+            (Column("G57 cycles", "cycles", ".4g"), Column("G57 cvt", "cvt", ".4g"), Column("G57 thr", "threads", "d")),
             f"Mali-G57 (Valhall): fragment-stage cycles per the shader-db model of {_MESA} panfrost",
         ),
         CostTarget(
@@ -273,9 +275,14 @@ MOBILE_TARGETS = tuple(name for name, target in TARGETS.items() if target.needs_
 
 def gpu_figures(gpu: mobile.MobileGpu, vertex: str, fragment: str) -> Figures:
     """The fragment stage's figures on the GPU, from the cache when an entry for exactly this
-    shader and tool build is there and sound, compiled otherwise."""
-    key = hashlib.sha256("\0".join((gpu.identity, vertex, fragment)).encode("utf-8")).hexdigest()
-    return _remembered(gpu, key, vertex, fragment)
+    shader and this tool (its bytes' digest) is there and sound, compiled otherwise. A tool that
+    rejects the shader is shgen's own failure, said in one line."""
+    mobile.tool_path(gpu)  # refused in one line, naming the build command, when it is not usable
+    key = hashlib.sha256("\0".join((gpu.identity(), vertex, fragment)).encode("utf-8")).hexdigest()
+    try:
+        return _remembered(gpu, key, vertex, fragment)
+    except ToolFailure as failure:
+        raise ShgenError(f"counting cost on {gpu.title}: {failure}") from None
 
 
 @lru_cache(maxsize=4096)
@@ -290,30 +297,23 @@ def _remembered(gpu: mobile.MobileGpu, key: str, vertex: str, fragment: str) -> 
 
 
 def figures_folder() -> Path:
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "shgen" / "gpu-costs"
-
-
-FIGURE_MOST = 1e9  # no figure of a shader this size comes near it
+    return cache_root() / "shgen" / "gpu-costs"
 
 
 def _read_figures(entry: Path, key: str, gpu: mobile.MobileGpu) -> Figures | None:
-    """An entry's figures, or None (a miss) unless it is this user's own regular file, names
-    exactly this key, and holds exactly the GPU's figures as finite numbers in range."""
+    """An entry's figures, or None (a miss) unless it is this user's own regular file that no
+    one else may write, names exactly this key, and holds figures the GPU could report
+    (mobile.check_figures: exactly its figures, in range, counts whole, cycles the largest share)."""
+    if not os.path.lexists(entry):
+        return None
     try:
-        with opened(entry) as (descriptor, _):
-            status = os.fstat(descriptor)
-        if status.st_uid != os.getuid() or status.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
-            return None
-        document = json.loads(read_text(entry, what="cost cache entry"))
-    except (OSError, ShgenError, ValueError, RecursionError):
+        document = json.loads(read_own_text(entry, limit=FIGURES_ENTRY_MOST, what="cost cache entry"))
+    except (ShgenError, ValueError, RecursionError):
         return None
     if not isinstance(document, dict) or set(document) != {"key", "figures"} or document["key"] != key:
         return None
     figures = document["figures"]
-    if not isinstance(figures, dict) or set(figures) != set(gpu.metrics):
-        return None
-    if not all(type(v) in (int, float) and math.isfinite(v) and 0 <= v < FIGURE_MOST for v in figures.values()):
+    if not isinstance(figures, dict) or mobile.check_figures(gpu, figures) is not None:
         return None
     return {name: float(figures[name]) for name in gpu.metrics}
 
@@ -342,7 +342,6 @@ def parse_targets(text: str) -> tuple[str, ...]:
 def check_targets(names: tuple[str, ...]) -> None:
     """Refuse, before any work, targets whose compilers are not built, naming the command that
     builds them."""
-    if any(TARGETS[name].needs_mobile_compilers for name in names):
-        why = mobile.missing_reason()
-        if why:
-            raise ShgenError(f"--gpu {','.join(names)}: {why}")
+    why = mobile.missing_reason(tuple(mobile.GPUS[name] for name in names if TARGETS[name].needs_mobile_compilers))
+    if why:
+        raise ShgenError(f"--gpu {','.join(names)}: {why}")

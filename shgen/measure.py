@@ -195,16 +195,16 @@ def check_budget(orders: Sequence[int], forms: Sequence[str], precisions: Sequen
 
 def chosen_targets(asked: tuple[str, ...] | None) -> tuple[str, ...]:
     """The cost targets to count on: those asked for (refused before any work when their
-    compilers are not built), or by default the three mobile GPUs, or, where Mesa's compilers
-    are not built, SPIR-V alone, said once on stderr."""
+    compilers are not built), or by default the mobile GPUs whose compilers are built (the three
+    of them after setup), or SPIR-V alone where none is, said once on stderr."""
     if asked is not None:
         check_targets(asked)
         return asked
-    why = mobile.missing_reason()
-    if why is None:
-        return MOBILE_TARGETS
-    diagnostics.warn(f"costs are SPIR-V counts only: {why}")
-    return ("spirv",)
+    usable = tuple(name for name in MOBILE_TARGETS if mobile.missing_reason((mobile.GPUS[name],)) is None)
+    if len(usable) < len(MOBILE_TARGETS):
+        why = mobile.missing_reason()
+        diagnostics.warn(f"costs are SPIR-V counts only: {why}" if not usable else f"some GPUs left out: {why}")
+    return usable or ("spirv",)
 
 
 def measure(

@@ -200,5 +200,25 @@ class OptionSet:
             word for declared in self.declared() if declared.recorded for word in declared.words(values[declared.dest])
         ]
 
+    def checked(self: Self, where: str) -> Self:
+        """The options themselves, when every value is one their declarations take (an options
+        object built by hand, EmitOptions(gpu="spirv") say, never reached a parser): each value
+        must read back from its own command-line spelling as itself."""
+        values = self.values()
+        for declared in self.declared():
+            value = values[declared.dest]
+            if value is None:
+                continue
+            if declared.switch:
+                if not isinstance(value, bool):
+                    raise ShgenError(f"{where}: {declared.key} is a switch: true or false, got {value!r}")
+                continue
+            words = declared.words(value)
+            if not words:  # the default of an option recorded only when it differs
+                continue
+            if declared.read(words[1], where) != value:
+                raise ShgenError(f"{where}: {declared.key}: {str(value)[:60]!r} is not a value it takes")
+        return self
+
     def with_values(self: Self, **changes: object) -> Self:
         return replace(self, **changes)  # type: ignore[type-var]

@@ -80,30 +80,54 @@ def check_regular(path: Path | str) -> None:
 def read_bytes(path: Path | str, limit: int = TEXT_LIMIT, what: str = "file") -> bytes:
     """The whole of a regular file of at most `limit` bytes."""
     with opened(path) as (descriptor, size):
-        if size > limit:
-            raise ShgenError(f"{named(path)}: {size} bytes is larger than a {what} can be ({limit} bytes)")
-        chunks, total = [], 0
-        while True:
-            try:
-                chunk = os.read(descriptor, min(MiB, limit + 1 - total))
-            except OSError as error:
-                raise _refusal(Path(path), error) from None
-            if not chunk:
-                break
-            chunks.append(chunk)
-            total += len(chunk)
-            if total > limit:  # a file that grows while it is read
-                raise ShgenError(f"{named(path)}: larger than a {what} can be ({limit} bytes)")
+        return _read_all(descriptor, size, Path(path), limit, what)
+
+
+def _read_all(descriptor: int, size: int, path: Path, limit: int, what: str) -> bytes:
+    if size > limit:
+        raise ShgenError(f"{named(path)}: {size} bytes is larger than a {what} can be ({limit} bytes)")
+    chunks, total = [], 0
+    while True:
+        try:
+            chunk = os.read(descriptor, min(MiB, limit + 1 - total))
+        except OSError as error:
+            raise _refusal(path, error) from None
+        if not chunk:
+            break
+        chunks.append(chunk)
+        total += len(chunk)
+        if total > limit:  # a file that grows while it is read
+            raise ShgenError(f"{named(path)}: larger than a {what} can be ({limit} bytes)")
     return b"".join(chunks)
 
 
-def read_text(path: Path | str, limit: int = TEXT_LIMIT, what: str = "file") -> str:
-    """A regular file as UTF-8 text (refused, in one line, where it is not UTF-8)."""
-    data = read_bytes(path, limit, what)
+def _decoded(data: bytes, path: Path | str) -> str:
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as error:
         raise ShgenError(f"{named(path)}: not UTF-8 text (byte {error.start})") from None
+
+
+def read_text(path: Path | str, limit: int = TEXT_LIMIT, what: str = "file") -> str:
+    """A regular file as UTF-8 text (refused, in one line, where it is not UTF-8)."""
+    return _decoded(read_bytes(path, limit, what), path)
+
+
+class NotOurs(ShgenError):
+    """A file that another user owns, or that others may write: not to be trusted as ours."""
+
+
+def read_own_text(path: Path | str, limit: int = TEXT_LIMIT, what: str = "file") -> str:
+    """read_text of a file this user owns and no one else may write, judged and read through one
+    open descriptor (checking one open and reading another would let the file be swapped in
+    between); NotOurs where it is someone else's."""
+    with opened(path) as (descriptor, size):
+        status = os.fstat(descriptor)
+        if status.st_uid != os.getuid():
+            raise NotOurs("it belongs to another user")
+        if status.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+            raise NotOurs("others may write it")
+        return _decoded(_read_all(descriptor, size, Path(path), limit, what), path)
 
 
 def blocks(path: Path | str, size: int = MiB) -> Iterator[bytes]:

@@ -192,12 +192,15 @@ def test_folded_uniform_is_the_folded_arithmetic_with_uniforms(precision: str, l
     normals = check_normals(500)
     for dtype in (np.float64, np.float32, np.float16):
         assert np.array_equal(interpret(folded, normals, dtype), interpret(lifted, normals, dtype))
-    literals = {values for node in _nodes(folded) for values in _vector_literal(node)}
+    literals = [values for node in _nodes(folded) for values in _vector_literal(node)]
     left = [values for node in _nodes(lifted) for values in _vector_literal(node)]
-    assert len(left) == (1 if precision == "medium" else 0)
-    assert len(lifted.uniforms) == len(literals) - len(left) > 0
-    assert {row[:3] for row in lifted.uniforms} == literals - set(left)
+    assert len(left) == (1 if precision == "medium" else 0)  # the offset; each light's two are uniforms
+    assert len(lifted.uniforms) == len(literals) - len(left) > 0  # one vec4 each, equal or not
     assert all(row[3] == 0.0 for row in lifted.uniforms)
+    body_count = len(lifted.uniforms) - 2 * lights
+    assert lifted.uniform_labels[body_count:] == tuple(
+        f"light {k}: {part}" for k in range(1, lights + 1) for part in ("direction x y z -", "colour r g b -")
+    )
 
 
 def _nodes(function):

@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 from conftest import ROOT, SAMPLES, run_cli
 
+import shgen
 from shgen import cost
 from shgen.toolchain import mobile
 from shgen.toolchain.tools import ToolFailure
@@ -134,18 +135,21 @@ def test_the_figures_cache_is_used_only_when_sound(tmp_path, monkeypatch) -> Non
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     gpu = mobile.GPUS["mali-g57"]
     fragment = ONE_FMA.replace("0.75", "0.625")  # a shader no other test compiles
-    key = cost.hashlib.sha256("\0".join((gpu.identity, VERTEX, fragment)).encode()).hexdigest()
+    cost._remembered.cache_clear()
+    monkeypatch.setattr(mobile, "missing_reason", lambda *_: None)  # the tools are not under tmp_path
+    monkeypatch.setattr(mobile, "compilers_folder", lambda: Path.home() / ".cache" / "shgen" / _folder_name())
+    key = cost.hashlib.sha256("\0".join((gpu.identity(), VERTEX, fragment)).encode()).hexdigest()
     entry = cost.figures_folder() / f"{key[:40]}.json"
     planted = dict.fromkeys(gpu.metrics, 7.0)
     entry.parent.mkdir(parents=True)
-    cost._remembered.cache_clear()
-    monkeypatch.setattr(mobile, "missing_reason", lambda: None)  # the tools are not under tmp_path
-    monkeypatch.setattr(mobile, "compilers_folder", lambda: Path.home() / ".cache" / "shgen" / _folder_name())
     bad_entries = [
         {"key": key, "figures": {**planted, "cycles": "7"}},
         {"key": key, "figures": {**planted, "cycles": -1}},
         {"key": key, "figures": {**planted, "cycles": 1e300}},
         {"key": key, "figures": {**planted, "extra": 1}},
+        {"key": key, "figures": {**planted, "instructions": 7.5}},  # counts are whole
+        {"key": key, "figures": {**planted, "cycles": 1e-6}},  # cycles are the largest share
+        {"key": key, "figures": {**planted, "cycles": 7, "fma": True}},
         {"key": "0" * 64, "figures": planted},
         {"key": key, "figures": planted, "note": "<script>"},
     ]
@@ -172,17 +176,32 @@ def _folder_name() -> str:
 def test_figures_are_read_exactly_or_refused() -> None:
     valhall = mobile.GPUS["mali-g57"]
     line = (
-        "SHADER-DB: MESA_SHADER_FRAGMENT shader: 88 inst, 0.703125 cycles, 0.593750 fma, 0.625000 cvt,"
-        " 0.000000 sfu, 0.375000 v, 0.000000 t, 0.000000 ls, 14 quadwords, 2 threads, 0 loops, 1:2 spills:fills"
+        "SHADER-DB: MESA_SHADER_FRAGMENT shader: 88 inst, 0.703125 cycles, 0.703125 fma, 0.625000 cvt,"
+        " 0.000000 sfu, 0.375000 v, 0.000000 t, 0.015625 ls, 14 quadwords, 2 threads, 0 loops, 1:2 spills:fills"
     )
     figures = mobile.parse_figures(valhall, "", "SHADER-DB: MESA_SHADER_VERTEX shader: 1 inst\n" + line + "\n")
     assert figures == {
-        "cycles": 0.703125, "fma": 0.59375, "cvt": 0.625, "sfu": 0.0, "v": 0.375,
+        "cycles": 0.703125, "fma": 0.703125, "cvt": 0.625, "sfu": 0.0, "v": 0.375, "t": 0.0, "ls": 0.015625,
         "instructions": 88, "threads": 2, "spills": 3,
     }  # fmt: skip
-    for broken in (line.replace("0.703125", "nan"), line.replace("FRAGMENT", "VERTEX"), ""):
+    for broken in (
+        line.replace("0.703125 cycles", "nan cycles"),
+        line.replace("FRAGMENT", "VERTEX"),
+        line.replace("0.703125 cycles", "0.9 cycles"),  # not the largest share: not what Mesa computes
+        "",
+    ):
         with pytest.raises(ToolFailure):
             mobile.parse_figures(valhall, "", broken)
+    bifrost = mobile.GPUS["mali-g52"]
+    line = (
+        "SHADER-DB: MESA_SHADER_FRAGMENT shader: 57 inst, 40 tuples, 9 clauses, 2.000000 cycles, 2.000000 arith,"
+        " 0.000000 texture, 0.187500 vary, 0.000000 ldst, 20 quadwords, 2 threads, 6 preloads, 0 loops,"
+        " 0:0 spills:fills"
+    )
+    assert mobile.parse_figures(bifrost, "", line) == {
+        "cycles": 2.0, "arith_cycles": 2.0, "texture": 0.0, "vary": 0.1875, "ldst": 0.0,
+        "instructions": 57, "threads": 2, "spills": 0,
+    }  # fmt: skip
     adreno = mobile.GPUS["adreno-630"]
     summary = (
         "; FRAG prog 0/0: 30 instr, 3 nops, 27 non-nops, 1 mov, 0 cov, 64 dwords\n"
@@ -194,6 +213,63 @@ def test_figures_are_read_exactly_or_refused() -> None:
     }  # fmt: skip
     with pytest.raises(ToolFailure):
         mobile.parse_figures(adreno, summary.replace("; FRAG prog 0/0: 2 last", "; VERT prog 0/0: 2 last"), "")
+
+
+def _stub_compilers(cache: Path, script: str, only: str | None = None) -> Path:
+    """Stand-ins for Mesa's tools in a cache folder of their own, modes as setup leaves them."""
+    folder = cache / "shgen" / f"mesa-{mobile.MESA_VERSION}-{mobile.patch_digest()}"
+    folder.mkdir(parents=True)
+    for tool in ("ir3_compiler", "bifrost_compiler"):
+        if only in (None, tool):
+            (folder / tool).write_text(script)
+            os.chmod(folder / tool, 0o755)
+    return folder
+
+
+def test_a_compiler_that_fails_is_one_line_and_writes_nothing(tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    _stub_compilers(tmp_path / "cache", "#!/bin/sh\necho 'compile error: boom'\nexit 1\n")
+    cost._remembered.cache_clear()
+    output = tmp_path / "a.glsl"
+    for command in (
+        ("emit", FOREST, "--lang", "glsl", "--gpu", "mali-g57", "-o", output),
+        ("tradeoff", FOREST, "--orders", "2", "--forms", "folded", "--gpu", "adreno-630"),
+    ):
+        result = run_cli(*command)
+        assert result.code == 2 and result.stderr.count("\n") == 1, result.stderr
+        assert "counting cost on" in result.stderr and "boom" in result.stderr and "internal" not in result.stderr
+    assert not output.exists()
+    with pytest.raises(shgen.ShgenError, match="boom"):
+        shgen.emit(str(FOREST), lang="glsl", gpu="mali-g52")
+
+
+def test_a_gpu_needs_only_its_own_compiler(tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    real = Path.home() / ".cache" / "shgen" / f"mesa-{mobile.MESA_VERSION}-{mobile.patch_digest()}"
+    folder = _stub_compilers(tmp_path / "cache", "", only="none")
+    (folder / "ir3_compiler").write_bytes((real / "ir3_compiler").read_bytes())
+    os.chmod(folder / "ir3_compiler", 0o755)
+    cost._remembered.cache_clear()
+    report = tmp_path / "t.json"
+    adreno = run_cli("tradeoff", FOREST, "--orders", "2", "--forms", "folded", "--gpu", "adreno-630", "--json", report)
+    assert adreno.code == 0, adreno.stderr
+    mali = run_cli("tradeoff", FOREST, "--orders", "2", "--gpu", "mali-g57")
+    assert mali.code == 2 and "bifrost_compiler" in mali.stderr
+    default = run_cli("tradeoff", FOREST, "--orders", "2", "--forms", "folded", "--json", report)
+    assert default.code == 0 and "some GPUs left out" in default.stderr
+    assert json.loads(report.read_text())["targets"] == ["adreno-630"]
+
+
+def test_a_relative_cache_home_is_ignored(tmp_path, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("XDG_CACHE_HOME", "cache")  # as the XDG specification says: not a base folder
+    _stub_compilers(tmp_path / "cache", "#!/bin/sh\ntouch planted\n")
+    assert mobile.compilers_folder() == Path.home() / ".cache" / "shgen" / mobile.compilers_folder().name
+    assert cost.figures_folder().is_absolute()
+    cost._remembered.cache_clear()
+    result = run_cli("emit", FOREST, "--lang", "glsl-es", "--gpu", "adreno-630", "-o", tmp_path / "a.glsl")
+    assert result.code == 0, result.stderr
+    assert not (tmp_path / "planted").exists() and not list(tmp_path.glob("**/planted"))
 
 
 def test_without_the_compilers_tradeoff_says_so_once_and_gpu_names_the_build_command(tmp_path, monkeypatch) -> None:
@@ -254,27 +330,46 @@ Suites: nodistro
 Components: main
 
 Types: deb
-Enabled: no
+Enabled: No
 URIs: http://disabled.invalid/debian
 Suites: bookworm
 Components: main
+
+types: deb
+uris: http://lower.invalid/debian-security
+suites: bookworm-security
+components: main
+
+Types: deb
+URIs: http://inline-key.invalid/debian
+Suites: bookworm
+Components: main
+Signed-By:
+ -----BEGIN PGP PUBLIC KEY BLOCK-----
+ .
+ mDMEY...
+ -----END PGP PUBLIC KEY BLOCK-----
+"""
+ONE_LINE = """deb [signed-by=/usr/share/keyrings/docker.gpg] https://docker.invalid/linux/debian bookworm stable
+deb http://plain.invalid/debian bookworm main # a trailing comment
 """
 
 
-def test_the_deb_src_entry_is_derived_from_the_machines_own_sources(tmp_path, capsys) -> None:
+def test_the_deb_src_entry_is_derived_from_the_machines_own_debian_sources(tmp_path, capsys) -> None:
     apt = tmp_path / "apt"
     (apt / "sources.list.d").mkdir(parents=True)
     (apt / "sources.list.d" / "debian.sources").write_text(APT_SOURCES)
-    (apt / "sources.list").write_text(
-        "deb [signed-by=/k.gpg] http://old.invalid/debian-security bookworm-security main\n"
-    )
+    (apt / "sources.list").write_text(ONE_LINE)
     script = runpy.run_path(str(ROOT / "scripts" / "deb_src_entries.py"))
     assert script["main"](apt) == 0
+    # Debian's archive only: not a third party's suite, not a disabled entry, not an archive pinned
+    # to another key (docker's, or one given inline), whatever the field names' case.
     assert capsys.readouterr().out == (
         "Types: deb-src\nURIs: http://mirror.invalid/debian\nSuites: bookworm bookworm-updates\n"
         "Components: main contrib\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n\n"
-        "Types: deb-src\nURIs: http://old.invalid/debian-security\nSuites: bookworm-security\n"
-        "Components: main\nSigned-By: /k.gpg\n"
+        "Types: deb-src\nURIs: http://lower.invalid/debian-security\nSuites: bookworm-security\n"
+        "Components: main\n\n"
+        "Types: deb-src\nURIs: http://plain.invalid/debian\nSuites: bookworm\nComponents: main\n"
     )
     assert script["main"](tmp_path / "nothing") == 1
     # No mirror is named anywhere in what builds the compilers.

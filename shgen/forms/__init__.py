@@ -48,9 +48,10 @@ PRECISIONS = ("high", "medium")
 
 def build_function(prepared: Prepared, form: str) -> Function:
     """The form's function, keeping only the temporaries its result reads."""
-    function = with_light_terms(BUILDERS[form](prepared), prepared.lights, packed=form == "packed")
+    body = BUILDERS[form](prepared)
     if form == "folded-uniform":
-        function = with_runtime_constants(function)
+        body = with_runtime_constants(body)
+    function = with_light_terms(body, prepared.lights, packed=form in UNIFORM_FORMS)
     return replace(function, lets=live_lets(list(function.lets), function.result))
 
 

@@ -8,7 +8,9 @@ uniform is read for free. Mesa 22.3's compiler counts the order-3 folded form at
 with literals and 0.375 with uniforms (medium: 0.422 and 0.375); Bifrost's medium body drops
 from 1.00 to 0.875 cycles; Adreno's ir3 puts literals in constant registers too, so it counts
 the same either way (docs/tradeoff.md). Scalar literals (1.0 in 1 - x^2 - y^2, a grey map's
-coefficients) stay literals: a vec4 each would cost more than it saves.
+coefficients) stay literals: a vec4 each would cost more than it saves. Compact lights keep
+their direction and colour as run-time vec4s, labelled, as in the packed form; the band-0 term a
+medium body leaves out is added at full precision as a literal, outside the body.
 """
 
 from __future__ import annotations
@@ -19,20 +21,18 @@ from shgen.expr import Const, Function, Let, Node, Swizzle, Uniform, rewritten
 
 
 def with_runtime_constants(function: Function) -> Function:
-    """Every vec3 literal of the function as an element of its uniform array (after any it has),
-    in order of first appearance, equal literals sharing one."""
+    """Every vec3 literal of the function as the next element of its uniform array, one each, in
+    order of appearance: the layout then depends only on which terms the map has, as the folded
+    form's text does, never on two of its values happening to be equal."""
     uniforms = list(function.uniforms)
     labels = list(function.uniform_labels)
-    index_of: dict[tuple[float, ...], int] = {}
 
     def lift(node: Node) -> Node | None:
         if not isinstance(node, Const) or len(node.values) != 3:
             return None
-        if node.values not in index_of:
-            index_of[node.values] = len(uniforms)
-            uniforms.append((*node.values, 0.0))
-            labels.append(f"folded constant {len(index_of)}: r g b -")
-        return Swizzle(Uniform(index_of[node.values]), "xyz")
+        uniforms.append((*node.values, 0.0))
+        labels.append(f"folded constant {len(labels) + 1}: r g b -")
+        return Swizzle(Uniform(len(uniforms) - 1), "xyz")
 
     lets = tuple(Let(let.name, rewritten(let.value, lift), let.full) for let in function.lets)
     result = rewritten(function.result, lift)

@@ -22,6 +22,7 @@ from pathlib import Path
 
 from shgen.errors import ShgenError
 from shgen.toolchain.tools import ToolFailure
+from shgen.userdirs import cache_root
 
 MESA_VERSION = "22.3.6"
 PATCH = Path(__file__).with_name(f"mesa-{MESA_VERSION}.patch")
@@ -39,14 +40,23 @@ class MobileGpu:
     arguments: tuple[str, ...]
     metrics: tuple[str, ...]  # the fragment stage's figures, in the order tables show them
     family: str  # "ir3", "bifrost" or "valhall": which summary line the tool prints
+    shares: tuple[str, ...] = ()  # the pipes' cycles, of which `cycles` is the largest
 
     @property
+    def counts(self) -> tuple[str, ...]:
+        """The figures that are whole numbers."""
+        return tuple(m for m in self.metrics if m != "cycles" and m not in self.shares)
+
     def identity(self) -> str:
-        """What the figures depend on besides the shader: the tool's build and its arguments."""
-        return f"mesa {MESA_VERSION} patch {patch_digest()} {self.tool} {' '.join(self.arguments)}"
+        """What the figures depend on besides the shader: the tool itself (its bytes' digest),
+        its build recipe and its arguments."""
+        digest = tool_digest(compilers_folder() / self.tool)
+        return f"mesa {MESA_VERSION} patch {patch_digest()} {self.tool} {digest} {' '.join(self.arguments)}"
 
 
 _IR3 = ("instructions", "nops", "cat3", "half_registers", "full_registers", "constlen")
+_BIFROST_SHARES = ("arith_cycles", "texture", "vary", "ldst")
+_VALHALL_SHARES = ("fma", "cvt", "sfu", "v", "t", "ls")
 GPUS: dict[str, MobileGpu] = {
     gpu.name: gpu
     for gpu in (
@@ -56,19 +66,49 @@ GPUS: dict[str, MobileGpu] = {
             "Mali-G52 (Bifrost)",
             "bifrost_compiler",
             ("--gpu=G52", "compile"),
-            ("cycles", "arith_cycles", "instructions", "threads", "spills"),
+            ("cycles", *_BIFROST_SHARES, "instructions", "threads", "spills"),
             "bifrost",
+            _BIFROST_SHARES,
         ),
         MobileGpu(
             "mali-g57",
             "Mali-G57 (Valhall)",
             "bifrost_compiler",
             ("--gpu=G57", "compile"),
-            ("cycles", "fma", "cvt", "sfu", "v", "instructions", "threads", "spills"),
+            ("cycles", *_VALHALL_SHARES, "instructions", "threads", "spills"),
             "valhall",
+            _VALHALL_SHARES,
         ),
     )
 }
+FIGURE_MOST = 1e9  # no figure of a shader this size comes near it
+
+
+def check_figures(gpu: MobileGpu, figures: dict[str, float]) -> str | None:
+    """Why these cannot be the GPU's figures for a shader, or None: exactly its figures, each
+    finite, from 0 to FIGURE_MOST, the counts whole, and the cycles the largest share (as the
+    compiler computes them; it prints six decimals)."""
+    if set(figures) != set(gpu.metrics):
+        return "not the figures this GPU reports"
+    if not all(type(v) in (int, float) and math.isfinite(v) and 0 <= v < FIGURE_MOST for v in figures.values()):
+        return "a figure out of range"
+    if not all(float(figures[m]).is_integer() for m in gpu.counts):
+        return "a count that is not a whole number"
+    if gpu.shares and abs(figures["cycles"] - max(figures[m] for m in gpu.shares)) > 2e-6:
+        return "cycles that are not the largest share"
+    return None
+
+
+@lru_cache(maxsize=8)
+def _file_digest(path: Path, size: int, modified: int) -> str:
+    del size, modified  # the key: a tool rebuilt in place is digested anew
+    with open(path, "rb") as handle:
+        return hashlib.file_digest(handle, "sha256").hexdigest()[:32]
+
+
+def tool_digest(path: Path) -> str:
+    status = os.stat(path)
+    return _file_digest(path, status.st_size, status.st_mtime_ns)
 
 
 @lru_cache(maxsize=1)
@@ -79,8 +119,7 @@ def patch_digest() -> str:
 
 def compilers_folder() -> Path:
     """Where scripts/mobile_compilers.sh puts the tools (the same rule, kept in step)."""
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "shgen" / f"mesa-{MESA_VERSION}-{patch_digest()}"
+    return cache_root() / "shgen" / f"mesa-{MESA_VERSION}-{patch_digest()}"
 
 
 def _trusted_tool(path: Path) -> str | None:
@@ -99,22 +138,18 @@ def _trusted_tool(path: Path) -> str | None:
     return None
 
 
-def missing_reason() -> str | None:
-    """None when both tools are built and safe to run; otherwise one line saying why not and how
-    to build them."""
-    for tool in sorted({gpu.tool for gpu in GPUS.values()}):
+def missing_reason(gpus: tuple[MobileGpu, ...] | None = None) -> str | None:
+    """None when the tools these GPUs (default: all) need are built and safe to run; otherwise
+    one line saying why not and how to build them."""
+    for tool in sorted({gpu.tool for gpu in (GPUS.values() if gpus is None else gpus)}):
         why = _trusted_tool(compilers_folder() / tool)
         if why:
             return f"Mesa's {tool} is not usable ({why}); build it with `{BUILD_COMMAND}`"
     return None
 
 
-def available() -> bool:
-    return missing_reason() is None
-
-
 def tool_path(gpu: MobileGpu) -> Path:
-    why = missing_reason()
+    why = missing_reason((gpu,))
     if why:
         raise ShgenError(f"costs on {gpu.title} need Mesa's mobile compilers: {why}")
     return compilers_folder() / gpu.tool
@@ -161,12 +196,14 @@ _IR3_SUMMARY = re.compile(
 _NUMBER = r"(-?\d+(?:\.\d+)?)"
 _BIFROST_LINE = re.compile(
     rf"^SHADER-DB: MESA_SHADER_FRAGMENT shader: (\d+) inst, \d+ tuples, \d+ clauses, {_NUMBER} cycles,"
-    rf" {_NUMBER} arith, .* (\d+) threads, .*?(\d+):(\d+) spills:fills$",
+    rf" {_NUMBER} arith, {_NUMBER} texture, {_NUMBER} vary, {_NUMBER} ldst, \d+ quadwords, (\d+) threads,"
+    r".*? (\d+):(\d+) spills:fills$",
     re.MULTILINE,
 )
 _VALHALL_LINE = re.compile(
     rf"^SHADER-DB: MESA_SHADER_FRAGMENT shader: (\d+) inst, {_NUMBER} cycles, {_NUMBER} fma, {_NUMBER} cvt,"
-    rf" {_NUMBER} sfu, {_NUMBER} v, .* (\d+) threads, \d+ loops, (\d+):(\d+) spills:fills$",
+    rf" {_NUMBER} sfu, {_NUMBER} v, {_NUMBER} t, {_NUMBER} ls, \d+ quadwords, (\d+) threads, \d+ loops,"
+    r" (\d+):(\d+) spills:fills$",
     re.MULTILINE,
 )
 
@@ -184,30 +221,18 @@ def parse_figures(gpu: MobileGpu, stdout: str, stderr: str) -> dict[str, float]:
     elif gpu.family == "bifrost":
         match = _last_match(_BIFROST_LINE, stderr)
         if match:
-            instructions, cycles, arith, threads, spills, fills = match.groups()
-            figures = {
-                "cycles": float(cycles),
-                "arith_cycles": float(arith),
-                "instructions": int(instructions),
-                "threads": int(threads),
-                "spills": int(spills) + int(fills),
-            }
+            instructions, cycles, *shares, threads, spills, fills = match.groups()
+            figures = {"cycles": float(cycles), **dict(zip(_BIFROST_SHARES, map(float, shares), strict=True))}
+            figures.update(instructions=int(instructions), threads=int(threads), spills=int(spills) + int(fills))
     else:
         match = _last_match(_VALHALL_LINE, stderr)
         if match:
-            instructions, cycles, fma, cvt, sfu, v, threads, spills, fills = match.groups()
-            figures = {
-                "cycles": float(cycles),
-                "fma": float(fma),
-                "cvt": float(cvt),
-                "sfu": float(sfu),
-                "v": float(v),
-                "instructions": int(instructions),
-                "threads": int(threads),
-                "spills": int(spills) + int(fills),
-            }
-    if set(figures) != set(gpu.metrics) or not all(math.isfinite(v) and 0 <= v < 1e9 for v in figures.values()):
-        raise ToolFailure(f"{gpu.tool} printed no fragment-stage summary for {gpu.title}: {_last_lines(stderr)}")
+            instructions, cycles, *shares, threads, spills, fills = match.groups()
+            figures = {"cycles": float(cycles), **dict(zip(_VALHALL_SHARES, map(float, shares), strict=True))}
+            figures.update(instructions=int(instructions), threads=int(threads), spills=int(spills) + int(fills))
+    why = check_figures(gpu, figures)
+    if why:
+        raise ToolFailure(f"{gpu.tool} printed no usable fragment-stage summary for {gpu.title} ({why})")
     return {name: figures[name] for name in gpu.metrics}
 
 
