@@ -41,7 +41,7 @@ fail() {
     exit 2
 }
 
-build_packages=(dpkg-dev meson ninja-build pkg-config python3-mako flex bison libdrm-dev libexpat1-dev zlib1g-dev libzstd-dev)
+build_packages=(dpkg-dev patch meson ninja-build pkg-config python3-mako flex bison libdrm-dev libexpat1-dev zlib1g-dev libzstd-dev)
 missing=()
 for package in "${build_packages[@]}"; do
     dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
