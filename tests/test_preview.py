@@ -155,3 +155,30 @@ def test_a_turned_map_streams_with_its_coefficients_turned_exactly(tmp_path, mon
     assert streamed["reference"] == held["reference"]
     errors = [[v["max_error"] for v in page["variants"]] for page in (streamed, held)]
     assert np.allclose(errors[0], errors[1], rtol=1e-9, atol=0)
+
+
+def test_the_page_opens_on_the_variant_the_options_ask_for(tmp_path) -> None:
+    """Order 3, folded, high, as emit writes by default; with --lights, of those the most
+    accurate light count (a sun the page's own measurement takes out), marked in the picker."""
+    d = reference.equirect_directions(64, 128)
+    sun = np.array([0.3, 0.8, 0.52]) / np.linalg.norm([0.3, 0.8, 0.52])
+    pixels = 0.2 + 0.1 * np.clip(d[..., 1:2], 0, None) + 4000.0 * (d @ sun > np.cos(np.radians(3.0)))[..., None]
+    image = write_exr(tmp_path / "sun.exr", pixels.astype(np.float32))
+    for lights, output in (("0", tmp_path / "plain.html"), ("auto", tmp_path / "lit.html")):
+        result = run_cli(
+            "preview", image, "--orders", "2-4", "--forms", "folded,packed", "--lights", lights, "-o", output
+        )
+        assert result.code == 0, result.stderr
+        text = output.read_text()
+        data = json.loads(re.search(r"const SHGEN = (.*);\n", text).group(1))
+        opened = data["variants"][data["initial"]]
+        assert (opened["order"], opened["form"], opened["precision"]) == (3, "folded", "high")
+        same = [v for v in data["variants"] if (v["order"], v["form"], v["precision"]) == (3, "folded", "high")]
+        assert opened["max_error"] == min(v["max_error"] for v in same)
+        assert (opened["lights"] > 0) == (lights == "auto")
+        assert len(same) == 1 if lights == "0" else len(same) > 1  # auto: each light count measured
+        selected = re.findall(r'<option value="(\d+)" selected>([^<]*)</option>', text)
+        assert selected == [(str(data["initial"]), selected[0][1])] and selected[0][1].endswith("(asked for)")
+    lit_error = opened["max_error"]
+    plain = json.loads(re.search(r"const SHGEN = (.*);\n", (tmp_path / "plain.html").read_text()).group(1))
+    assert lit_error < 0.5 * plain["variants"][plain["initial"]]["max_error"]  # the light helps, a lot

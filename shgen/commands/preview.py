@@ -365,9 +365,7 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
                 "uniforms": _encoded(np.array(function.uniforms)) if function.uniforms else None,
             }
         )
-    initial = next(
-        (k for k, v in enumerate(variants) if (v["order"], v["form"], v["precision"]) == (3, "folded", "high")), 0
-    )
+    initial = asked_for(variants, orders, options.forms or ALL_FORMS, options.precisions or PRECISIONS)
     return {
         "inputs": inputs,
         "function": FUNCTION,
@@ -384,6 +382,26 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
         "variants": variants,
         "initial": initial,
     }
+
+
+OPENING_ORDER = 3  # what emit writes by default: the page opens where a user would start
+
+
+def asked_for(
+    variants: list[dict[str, object]], orders: tuple[int, ...], forms: tuple[str, ...], precisions: tuple[str, ...]
+) -> int:
+    """The variant the page opens on: emit's defaults (order 3, folded, high) where the options
+    measured them, else the nearest order and the first form and precision asked for; with
+    --lights, of that order, form and precision the light count measured most accurate."""
+    order = min(orders, key=lambda o: (abs(o - OPENING_ORDER), o))
+    form = "folded" if "folded" in forms else forms[0]
+    precision = "high" if "high" in precisions else precisions[0]
+    matching = [
+        k for k, v in enumerate(variants) if (v["order"], v["form"], v["precision"]) == (order, form, precision)
+    ]
+    if not matching:  # a form not built at that order (zh3 asked for at order 2): the first listed
+        return 0
+    return min(matching, key=lambda k: (variants[k]["max_error"], variants[k]["lights"]))
 
 
 def preview_text(inputs: list[str], options: PreviewOptions) -> str:
