@@ -14,8 +14,9 @@ import re
 from pathlib import Path
 
 import numpy as np
+import pytest
 import reference
-from conftest import run_cli, write_exr
+from conftest import SAMPLES, run_cli, write_exr
 
 
 def _cmgen_equirect_uv(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -66,7 +67,9 @@ def test_filaments_shader_on_the_export_of_an_equirect_is_shgens_function(tmp_pa
     pixels = _lopsided(48)
     image = write_exr(tmp_path / "sky.exr", pixels)
     exported = tmp_path / "sh.txt"
-    result = run_cli("export", image, "--profile", "filament", "-o", exported)
+    result = run_cli(
+        "export", image, "--profile", "filament", "--window", "none", "-o", exported
+    )  # cmgen --sh-window no
     assert result.code == 0, result.stderr
     terms = _read_sh_txt(exported)
     normals = reference.check_normals(512)  # Filament's world
@@ -91,7 +94,7 @@ def test_a_cross_is_mirrored_in_x(tmp_path: Path) -> None:
         faces.append((1.0 + 0.8 * np.clip(d[..., [0, 1, 2]] + d[..., [1, 2, 0]], 0, None) ** 3).astype(np.float32))
     cross = write_exr(tmp_path / "cross.exr", reference.compose(faces, "hcross"))
     exported = tmp_path / "sh.txt"
-    assert run_cli("export", cross, "--profile", "filament", "-o", exported).code == 0
+    assert run_cli("export", cross, "--profile", "filament", "--window", "none", "-o", exported).code == 0
     normals = reference.check_normals(512)
     expected = reference.evaluate(reference.project(faces, 3), normals * [-1.0, 1.0, 1.0], "radiance")
     got = _irradiance_spherical_harmonics(_read_sh_txt(exported), normals)
@@ -125,3 +128,81 @@ def test_a_file_that_is_not_sh_txt_is_one_line(tmp_path: Path) -> None:
     assert result.code == 2
     assert result.stderr.strip() == f"shgen: error: {bad}: Filament's sh.txt is nine lines (r, g, b); L00 .. L22"
     assert not (tmp_path / "out.json").exists()
+
+
+# cmgen's default window, from its source (libs/ibl CubemapSH::windowSH, sincWindow), written
+# out here on its own: band l scaled by (sin(pi l / W) / (pi l / W))^4, W searched so that the
+# windowed irradiance is not negative.
+
+
+def _sinc4(band: int, width: float) -> float:
+    x = math.pi * band / width
+    return (math.sin(x) / x) ** 4
+
+
+def _width_of(factor: float) -> float:
+    """The cut-off W whose band-2 factor is this one (the factor grows with W)."""
+    low, high = 2.0, 100.0
+    for _ in range(80):
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if _sinc4(2, middle) < factor else (low, middle)
+    return 0.5 * (low + high)
+
+
+def _dense_minimum(terms: np.ndarray) -> np.ndarray:
+    return _irradiance_spherical_harmonics_unclamped(terms, reference.check_normals(20000)).min(axis=0)
+
+
+def _irradiance_spherical_harmonics_unclamped(terms: np.ndarray, n: np.ndarray) -> np.ndarray:
+    x, y, z = n[:, 0], n[:, 1], n[:, 2]
+    basis = np.stack([np.ones_like(x), y, z, x, y * x, y * z, 3 * z * z - 1, z * x, x * x - y * y], -1)
+    return basis @ terms
+
+
+@pytest.mark.parametrize("name", ["forest", "courtyard", "studio"])
+def test_the_default_export_is_windowed_as_cmgens_default(tmp_path: Path, name: str) -> None:
+    """On the samples cmgen's search stops near a cut-off of 12.8, scaling band 1 by 0.96 and
+    band 2 by 0.85 (issue 21, measured with cmgen itself); band 0 is left alone."""
+    image = SAMPLES / f"{name}.exr"
+    windowed, plain = tmp_path / "w.txt", tmp_path / "n.txt"
+    assert run_cli("export", image, "--profile", "filament", "-o", windowed).code == 0
+    assert run_cli("export", image, "--profile", "filament", "--window", "none", "-o", plain).code == 0
+    assert run_cli("export", image, "--profile", "filament", "--window", "cmgen", "-o", tmp_path / "c.txt").code == 0
+    assert (tmp_path / "c.txt").read_bytes() == windowed.read_bytes()
+    ratio = _read_sh_txt(windowed) / _read_sh_txt(plain)
+    assert np.allclose(ratio[0], 1.0, atol=1e-12)
+    band1, band2 = ratio[1:4].mean(), ratio[4:].mean()
+    assert np.allclose(ratio[1:4], band1, atol=1e-6) and np.allclose(ratio[4:], band2, atol=1e-6)
+    assert round(band1, 2) == 0.96 and round(band2, 2) == 0.85
+    width = _width_of(band2)
+    assert 12.6 < width < 13.0 and abs(_sinc4(1, width) - band1) < 1e-6  # one sinc^4 window, both bands
+
+
+def test_cmgens_window_is_the_widest_that_leaves_the_irradiance_non_negative(tmp_path: Path) -> None:
+    """A zonal function (band-1 and band-2 parts along +z), whose irradiance goes negative:
+    Sloan's bound is exact for it, so the window cmgen finds leaves the irradiance non-negative
+    and one 0.15 band wider (more than the search's 0.1-band resolution) would not."""
+    source = tmp_path / "ringing.json"
+    coefficients = np.zeros((9, 3))
+    coefficients[0], coefficients[2], coefficients[6] = 1.0, [0.3, 0.4, 0.5], [5.0, 5.5, 6.0]
+    source.write_text(json.dumps({"order": 3, "coefficients": coefficients.tolist(), "texture": "equirect"}))
+    windowed, plain = tmp_path / "w.txt", tmp_path / "n.txt"
+    assert run_cli("export", source, "--profile", "filament", "-o", windowed).code == 0
+    assert run_cli("export", source, "--profile", "filament", "--window", "none", "-o", plain).code == 0
+    unwindowed = _read_sh_txt(plain)
+    assert np.all(_dense_minimum(unwindowed) < 0)  # it rings
+    got = _read_sh_txt(windowed)
+    width = _width_of(float((got[6] / unwindowed[6]).min()))
+    peak = np.abs(unwindowed).max()
+    assert np.all(_dense_minimum(got) >= -1e-6 * peak)
+    wider = unwindowed.copy()
+    wider[1:4] *= _sinc4(1, width + 0.15)
+    wider[4:] *= _sinc4(2, width + 0.15)
+    assert _dense_minimum(wider).min() < 0
+
+
+def test_window_cmgen_is_filaments_alone(tmp_path: Path) -> None:
+    result = run_cli(
+        "export", SAMPLES / "forest.exr", "--profile", "three", "--window", "cmgen", "-o", tmp_path / "a.json"
+    )
+    assert result.code == 2 and "Filament" in result.stderr and not (tmp_path / "a.json").exists()
