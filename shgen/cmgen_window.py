@@ -108,12 +108,22 @@ def sloan_minimum(f: np.ndarray) -> np.float32:
     return f32(minimum)
 
 
+def _power_of_two_scaled(channel: np.ndarray) -> np.ndarray:
+    """The channel times the power of two that brings its largest coefficient near 1: exact in
+    binary, so every float32 step rounds as it would unscaled, while a map brighter than float32
+    (which cmgen could not hold either) stays finite; the search decides on signs alone."""
+    largest = float(np.abs(channel).max())
+    if largest == 0.0 or not math.isfinite(largest):
+        return channel
+    return channel * 2.0 ** -math.frexp(largest)[1]
+
+
 def cutoff(irradiance: np.ndarray) -> float:
     """cmgen's cut-off for (9, 3) irradiance coefficients (E, or E / pi: only signs decide)."""
     values = np.asarray(irradiance, dtype=np.float64)
     found = f32(BANDS * 4 + 1)
     for channel in range(values.shape[1]):
-        turned = aligned(values[:, channel])
+        turned = aligned(_power_of_two_scaled(values[:, channel]))
         low, high = f32(BANDS), found
         for _ in range(SEARCH_STEPS):
             if not low + f32(0.1) < high:

@@ -206,3 +206,22 @@ def test_window_cmgen_is_filaments_alone(tmp_path: Path) -> None:
         "export", SAMPLES / "forest.exr", "--profile", "three", "--window", "cmgen", "-o", tmp_path / "a.json"
     )
     assert result.code == 2 and "Filament" in result.stderr and not (tmp_path / "a.json").exists()
+
+
+def test_the_window_search_does_not_depend_on_brightness(tmp_path: Path) -> None:
+    """The search decides on signs alone: a map 2^990 times brighter (past float32, where cmgen
+    itself would hold infinities) gets the same band factors, and no warning leaks out."""
+    coefficients = np.zeros((9, 3))
+    coefficients[0], coefficients[1], coefficients[6], coefficients[8] = 1.0, 0.4, 4.5, [0.5, 1.0, 1.5]
+    factors = []
+    for scale in (1.0, 2.0**990):
+        source = tmp_path / f"map{len(factors)}.json"
+        rows = (coefficients * scale).tolist()
+        source.write_text(json.dumps({"order": 3, "coefficients": rows, "texture": "equirect"}))
+        windowed, plain = tmp_path / "w.txt", tmp_path / "n.txt"
+        result = run_cli("export", source, "--profile", "filament", "-o", windowed)
+        assert result.code == 0 and result.stderr == "", result.stderr
+        assert run_cli("export", source, "--profile", "filament", "--window", "none", "-o", plain).code == 0
+        factors.append(_read_sh_txt(windowed)[[1, 6]] / _read_sh_txt(plain)[[1, 6]])
+    assert factors[0][1, 0] < 0.99  # it needed a window
+    assert np.allclose(factors[0], factors[1], rtol=1e-12)
