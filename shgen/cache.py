@@ -17,17 +17,15 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import stat
 from pathlib import Path
 
 from shgen import diagnostics
-from shgen.atomic import write_files
 from shgen.coefficients import CoefficientSet, coefficient_file_text, parse_coefficient_text
 from shgen.errors import ShgenError
 from shgen.images import file_sha256
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.reading import NotOurs, read_own_text
-from shgen.userdirs import cache_root
+from shgen.userdirs import cache_root, remember
 from shgen.version import __version__
 
 FORMAT = "shgen coefficient cache 2"
@@ -109,11 +107,4 @@ def _reason(error: BaseException) -> str:
 def _write_entry(entry: Path, key: str, coefficients: CoefficientSet) -> None:
     content = coefficient_file_text(coefficients)
     document = {"key": key, "content_sha256": _digest(content), "content": content}
-    try:
-        entry.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
-        if os.path.lexists(entry) and not stat.S_ISREG(os.lstat(entry).st_mode):
-            return  # something that is not a file stands there: leave it, the cache only saves time
-        write_files([(entry, json.dumps(document, indent=1) + "\n")])
-        os.chmod(entry, 0o600)
-    except (OSError, ShgenError):
-        pass  # a cache that cannot be written only costs time
+    remember(entry, json.dumps(document, indent=1) + "\n")

@@ -18,14 +18,12 @@ import hashlib
 import json
 import os
 import re
-import stat
 from collections import Counter
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from shgen.atomic import write_files
 from shgen.errors import ShgenError
 from shgen.expr import Const, Function, Node, children
 from shgen.languages import LANGUAGES
@@ -34,7 +32,7 @@ from shgen.rendering import render
 from shgen.toolchain import mobile
 from shgen.toolchain.spirv import optimised_disassembly
 from shgen.toolchain.tools import ToolFailure
-from shgen.userdirs import cache_root
+from shgen.userdirs import cache_root, remember
 
 _ADDS = {"OpFAdd", "OpFSub"}
 _MULS = {"OpFMul", "OpVectorTimesScalar"}
@@ -292,7 +290,7 @@ def _remembered(gpu: mobile.MobileGpu, key: str, vertex: str, fragment: str) -> 
     if stored is not None:
         return stored
     figures = mobile.fragment_figures(gpu, vertex, fragment)
-    _write_figures(entry, key, figures)
+    remember(entry, json.dumps({"key": key, "figures": figures}, sort_keys=True) + "\n")
     return figures
 
 
@@ -316,17 +314,6 @@ def _read_figures(entry: Path, key: str, gpu: mobile.MobileGpu) -> Figures | Non
     if not isinstance(figures, dict) or mobile.check_figures(gpu, figures) is not None:
         return None
     return {name: float(figures[name]) for name in gpu.metrics}
-
-
-def _write_figures(entry: Path, key: str, figures: Figures) -> None:
-    try:
-        entry.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
-        if os.path.lexists(entry) and not stat.S_ISREG(os.lstat(entry).st_mode):
-            return  # something that is not a file stands there: leave it, the cache only saves time
-        write_files([(entry, json.dumps({"key": key, "figures": figures}, sort_keys=True) + "\n")])
-        os.chmod(entry, 0o600)
-    except (OSError, ShgenError):
-        pass  # a cache that cannot be written only costs time
 
 
 def parse_targets(text: str) -> tuple[str, ...]:

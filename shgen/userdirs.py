@@ -3,7 +3,11 @@
 from __future__ import annotations
 
 import os
+import stat
 from pathlib import Path
+
+from shgen.atomic import write_files
+from shgen.errors import ShgenError
 
 
 def cache_root() -> Path:
@@ -14,3 +18,17 @@ def cache_root() -> Path:
     if given and os.path.isabs(given):
         return Path(given)
     return Path.home() / ".cache"
+
+
+def remember(entry: Path, text: str) -> None:
+    """Write a cache entry: this user's alone (its folder 0700, the file 0600), whole or not at
+    all, never over something that is not a regular file; a cache that cannot be written only
+    costs time, so any failure is silent."""
+    try:
+        entry.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
+        if os.path.lexists(entry) and not stat.S_ISREG(os.lstat(entry).st_mode):
+            return  # something that is not a file stands there: leave it
+        write_files([(entry, text)])
+        os.chmod(entry, 0o600)
+    except (OSError, ShgenError):
+        pass

@@ -11,8 +11,8 @@ from pathlib import Path
 
 from shgen import measure
 from shgen.basis import MAX_ORDER
-from shgen.commands.emit import PRUNE, QUANTITY, WINDOW
-from shgen.cost import TARGETS, parse_targets
+from shgen.commands.emit import PRUNE, QUANTITY, WINDOW, target_list
+from shgen.cost import TARGETS
 from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
 from shgen.optionset import Option, OptionSet, nested, option
@@ -50,18 +50,11 @@ ORDERS = Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)"
 FORMS = Option("--forms", "forms to measure (default all)", parse=_choice_list(ALL_FORMS), metavar="LIST")
 
 
-def _target_list(text: str) -> tuple[str, ...]:
-    try:
-        return parse_targets(text)
-    except ValueError as error:
-        raise argparse.ArgumentTypeError(str(error)) from None
-
-
 GPU_LIST = Option(
     "--gpu",
     "where to count cost: adreno-630, mali-g52, mali-g57 (Mesa's own compilers) and spirv (scalar SPIR-V ops);"
     " default the three GPUs, or spirv alone where Mesa's compilers are not built",
-    parse=_target_list,
+    parse=target_list,
     metavar="LIST",
 )
 PRECISION_LIST = Option(

@@ -1,5 +1,5 @@
 """The folded-uniform form: the folded form's Horner arrangement, its vector constants read from
-run-time vec4 constants (one vec4 per distinct vec3, w unused) instead of literals.
+run-time vec4 constants (one vec4 per vec3 literal, w unused) instead of literals.
 
 Why a form of its own: the same arithmetic in the same order, so exactly the folded form's
 error, but what a literal costs differs by GPU. Valhall (Mali-G57) cannot take a 32-bit literal

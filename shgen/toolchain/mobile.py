@@ -206,6 +206,7 @@ _VALHALL_LINE = re.compile(
     r" (\d+):(\d+) spills:fills$",
     re.MULTILINE,
 )
+_SHADER_DB_LINES = {"bifrost": _BIFROST_LINE, "valhall": _VALHALL_LINE}
 
 
 def parse_figures(gpu: MobileGpu, stdout: str, stderr: str) -> dict[str, float]:
@@ -218,17 +219,11 @@ def parse_figures(gpu: MobileGpu, stdout: str, stderr: str) -> dict[str, float]:
             for name, value in found.items():
                 key = {"half": "half_registers", "full": "full_registers"}.get(name, name)
                 figures[key] = max(int(value), 0)  # ir3 prints -1 + 1 = 0 registers as 0
-    elif gpu.family == "bifrost":
-        match = _last_match(_BIFROST_LINE, stderr)
+    else:  # Bifrost and Valhall: one SHADER-DB line, the pipes' shares in gpu.shares' order
+        match = _last_match(_SHADER_DB_LINES[gpu.family], stderr)
         if match:
             instructions, cycles, *shares, threads, spills, fills = match.groups()
-            figures = {"cycles": float(cycles), **dict(zip(_BIFROST_SHARES, map(float, shares), strict=True))}
-            figures.update(instructions=int(instructions), threads=int(threads), spills=int(spills) + int(fills))
-    else:
-        match = _last_match(_VALHALL_LINE, stderr)
-        if match:
-            instructions, cycles, *shares, threads, spills, fills = match.groups()
-            figures = {"cycles": float(cycles), **dict(zip(_VALHALL_SHARES, map(float, shares), strict=True))}
+            figures = {"cycles": float(cycles), **dict(zip(gpu.shares, map(float, shares), strict=True))}
             figures.update(instructions=int(instructions), threads=int(threads), spills=int(spills) + int(fills))
     why = check_figures(gpu, figures)
     if why:
