@@ -206,18 +206,21 @@ def export(
 ) -> str:
     """The coefficients as `profile`'s engine stores them, for these images; with `output`,
     also write them."""
-    from shgen.commands.profiles import ExportOptions, export_text
+    from shgen.commands.profiles import ExportOptions, export_files
     from shgen.profiles import PROFILES
 
     given = inputs.as_set() if isinstance(inputs, Coefficients) else None
     paths = [s.path for s in given.sources] if given is not None else _inputs(inputs)
     target = _output(output)
     chosen = _options(ExportOptions, options, settings, "shgen.export")
+    planned = chosen.outputs(target)
     if target is not None:
-        check_outputs([Output(target, "-o", (PROFILES[str(chosen.profile)].extension,))], paths)
-    text = export_text(paths, chosen, given)
-    if target is not None:
-        write_files([(target, text)])
+        planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))
+    if planned:
+        check_outputs(planned, paths)
+    text, files = export_files(paths, chosen, target, given)
+    if files:
+        write_files(files)
     return text
 
 

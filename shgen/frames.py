@@ -48,6 +48,15 @@ FRAMES["unity-cube"] = FRAMES["gl"]
 # direction d is Babylon's (d.z, d.y, d.x).
 FRAMES["babylon-equirect"] = ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (1.0, 0.0, 0.0))
 
+# Babylon.js's glTF loader samples an EXT_lights_image_based light, for a model whose glTF normal
+# is n, at R(q)^T (-x, y, z) in its default left-handed scene (the root node mirrors x; the loader
+# inverts the light's rotation q) and at R(q) n with z negated in a right-handed one (the shader's
+# REFLECTIONMAP_OPPOSITEZ). With q a half-turn about (1, 0, 1) / sqrt 2 both are (z, -y, -x): what
+# the light holds at s is shgen's direction (-s.z, -s.y, s.x). Without a rotation, the left-handed
+# scene's (-x, y, z) alone.
+FRAMES["gltf-babylon"] = ((0.0, 0.0, -1.0), (0.0, -1.0, 0.0), (1.0, 0.0, 0.0))
+FRAMES["gltf-babylon-left"] = FRAMES["three-cube"]
+
 # Each frame in words, for the banner of a function written for it.
 FRAME_WORDS = {
     "gl": "right-handed, +Y up; see shgen CONVENTIONS",
@@ -65,6 +74,10 @@ FRAME_WORDS = {
     " shgen's direction is (-x, y, z)",
     "filament-equirect": "Filament's world for this equirect as cmgen reads it (u = 0.5 + atan2(x, z) / 2 pi,"
     " then mirrored in x); shgen's direction is (z, y, -x)",
+    "gltf-babylon": "the cube Babylon.js's glTF loader samples, in left- and right-handed scenes alike, with the"
+    " light's half-turn; shgen's direction is (-z, -y, x)",
+    "gltf-babylon-left": "the cube Babylon.js's glTF loader samples in a left-handed scene, unturned;"
+    " shgen's direction is (-x, y, z)",
 }
 
 
@@ -103,13 +116,14 @@ def _about(axis: int, degrees: float) -> np.ndarray:
     return matrix
 
 
-def _key(matrix: np.ndarray) -> tuple[tuple[float, ...], ...]:
+def matrix_key(matrix: np.ndarray) -> tuple[tuple[float, ...], ...]:
+    """A 3 x 3 matrix as `transformed` takes it (hashable, so its band matrices are cached)."""
     return tuple(tuple(float(v) for v in row) for row in matrix)
 
 
 def rotated_coefficients(coefficients: np.ndarray, rotation: Rotation) -> np.ndarray:
     """The coefficients of the environment turned by the rotation: M_R L."""
-    return transformed(coefficients, _key(rotation.matrix))
+    return transformed(coefficients, matrix_key(rotation.matrix))
 
 
 def in_frame(coefficients: np.ndarray, frame: str) -> np.ndarray:

@@ -354,8 +354,16 @@ def _coefficient_set(
 
 
 def _load_in_memory(paths: list[str], order: int, options: ImageOptions, digests: list[str] | None) -> CoefficientSet:
-    """The whole map in memory: its lights taken out, and what is left projected (turned by
-    --rotate texel by texel, where asked)."""
+    return load_map(paths, order, options, digests)[0]
+
+
+def load_map(
+    paths: list[str], order: int, options: ImageOptions, digests: list[str] | None = None
+) -> tuple[CoefficientSet, EnvironmentMap]:
+    """The whole map in memory, and its coefficients from those same texels: its lights taken
+    out, and what is left projected (turned by --rotate texel by texel, where asked)."""
+    if any(is_coefficient_file(p) for p in paths):
+        raise ShgenError("this needs the map's texels: give the image (or six face images), not a coefficient file")
     environment, images = load_environment(paths, options)
     choice = None
     if options.lights != 0:
@@ -363,8 +371,8 @@ def _load_in_memory(paths: list[str], order: int, options: ImageOptions, digests
         values, residual = choice.coefficients, choice.extraction.residual
     else:
         values, residual = np.zeros(0), environment
-    if options.rotate is not None:
-        values = project_turned(residual, order, options.rotate)
+    if options.rotate is not None or options.lights == 0:
+        values = project_turned(residual, order, options.rotate or Rotation(0.0, 0.0, 0.0))
     grid = Grid.of(environment)
     layout = "faces" if len(paths) == 6 else plan_single_image(*images[0].pixels.shape[:2], options.layout).layout
     projected = _Projected(values, grid, layout, {image.encoding for image in images})
@@ -372,7 +380,7 @@ def _load_in_memory(paths: list[str], order: int, options: ImageOptions, digests
     coefficients = _coefficient_set(paths, order, projected, found, choice)
     if options.rotate is not None:  # the lights turn with the map (their coefficients already have)
         coefficients = replace(coefficients, lights=turned_lights(coefficients.lights, options.rotate))
-    return coefficients
+    return coefficients, environment
 
 
 def turned(coefficients: CoefficientSet, rotation: Rotation) -> CoefficientSet:

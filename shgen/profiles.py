@@ -22,7 +22,7 @@ import numpy as np
 
 from shgen.coefficients import CoefficientSet, SourceFile, finite_numbers, finite_set, texture_of
 from shgen.errors import ShgenError
-from shgen.frames import in_frame, out_of_frame
+from shgen.frames import in_frame, matrix_key, out_of_frame, transformed
 
 
 def texture_kind(coefficients: CoefficientSet) -> str:
@@ -281,39 +281,73 @@ class FilamentProfile(EngineProfile):
         return self.imported(np.array(document, dtype=np.float64) / POLYNOMIAL_SCALE[:, None], where, texture)
 
 
+GLTF_HANDEDNESS = ("both", "left")
+# The light's rotation for each (x, y, z, w): a half-turn about (1, 0, 1) / sqrt 2, whose four
+# components lie in the schema's [0, 1], or none (shgen.frames says what each does in Babylon).
+GLTF_ROTATIONS = {"both": (math.sqrt(0.5), 0.0, math.sqrt(0.5), 0.0), "left": (0.0, 0.0, 0.0, 1.0)}
+MIRROR_X = np.diag([-1.0, 1.0, 1.0])
+
+
+def quaternion_matrix(quaternion: tuple[float, ...]) -> np.ndarray:
+    """R(q) of a unit quaternion (x, y, z, w), acting on column vectors: the rotation Babylon's
+    Matrix.FromQuaternionToRef builds and Vector3.TransformNormal (or the shader's
+    reflectionMatrix * v) applies; entries within 1e-12 of a whole number are made whole."""
+    x, y, z, w = quaternion
+    matrix = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+    whole = np.round(matrix)
+    return np.where(np.abs(matrix - whole) < 1e-12, whole, matrix)
+
+
+def babylon_lookup(quaternion: tuple[float, ...]) -> np.ndarray:
+    """Where Babylon's glTF loader, in its default left-handed scene, samples the light for a
+    model whose glTF normal is n: R(q)^T (-x, y, z) (the root node's mirror, then the inverse
+    of the light's rotation, as the loader sets it)."""
+    return quaternion_matrix(quaternion).T @ MIRROR_X
+
+
 @dataclass(frozen=True)
 class GltfProfile(JsonFile):
-    """glTF's EXT_lights_image_based `irradianceCoefficients`: nine [r, g, b] rows of irradiance
-    E_lm = A_l L_lm in glTF's world (right-handed, +Y up: shgen's), with the Condon-Shortley
-    phase, as Babylon.js's loader of the extension reads them (SphericalHarmonics.FromArray, then
-    convertIrradianceToLambertianRadiance)."""
+    """glTF's EXT_lights_image_based, as Babylon.js's loader of the extension reads it:
+    `irradianceCoefficients`, nine [r, g, b] rows of irradiance E_lm = A_l L_lm with the
+    Condon-Shortley phase (SphericalHarmonics.FromArray, then convertIrradianceToLambertianRadiance),
+    and a prefiltered specular cube (shgen.gltf), both of the cube the loader samples for a
+    model's glTF normal n (`babylon_lookup`), so that the model is lit by the map in glTF's world
+    (right-handed, +Y up: shgen's). `frames` is that world, for `emit --profile gltf`."""
 
     name: str = "gltf"
     frames: ClassVar[dict[str, str]] = {"equirect": "gl", "cube": "gl"}
     default_texture: ClassVar[str] = "cube"
 
-    def export_text(self, coefficients: CoefficientSet) -> str:
-        """One entry of the extension's `lights` array, without its specular images."""
-        irradiance = self.engine_values(coefficients) * (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
-        rows = [[float(v) for v in row] for row in irradiance]
-        document = {
-            "extensions": {
-                "EXT_lights_image_based": {
-                    "lights": [
-                        {
-                            "name": "shgen",
-                            "intensity": 1.0,
-                            "rotation": [0.0, 0.0, 0.0, 1.0],
-                            "irradianceCoefficients": rows,
-                        }
-                    ]
-                }
-            }
+    def stored_frame(self, handedness: str) -> np.ndarray:
+        """F of the cube the light holds: what it holds at s is shgen's direction F s."""
+        return babylon_lookup(GLTF_ROTATIONS[handedness]).T
+
+    def light(self, coefficients: CoefficientSet, handedness: str) -> dict:
+        """The light's entry without its specular images: name, intensity, rotation and the
+        irradiance of the cube it holds."""
+        held = transformed(coefficients.truncated(3).values, matrix_key(self.stored_frame(handedness)), transpose=True)
+        irradiance = held * (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
+        return {
+            "name": "shgen",
+            "intensity": 1.0,
+            "rotation": list(GLTF_ROTATIONS[handedness]),
+            "irradianceCoefficients": [[float(v) for v in row] for row in irradiance],
         }
-        return json.dumps(document, indent=2) + "\n"
+
+    def export_text(self, coefficients: CoefficientSet) -> str:
+        raise ShgenError("--profile gltf writes a specular cube too: it is exported by shgen.gltf")
 
     def import_set(self, document: object, where: str, texture: str | None) -> CoefficientSet:
-        rows, intensity = document, 1.0
+        """The irradiance Babylon's loader lights a model with, at its glTF normals, in its
+        default left-handed scene: the light's coefficients times its intensity, sampled at
+        `babylon_lookup` of its rotation."""
+        rows, intensity, rotation = document, 1.0, (0.0, 0.0, 0.0, 1.0)
         if isinstance(document, dict):
             light = document
             for key in ("extensions", "EXT_lights_image_based", "lights"):
@@ -322,19 +356,20 @@ class GltfProfile(JsonFile):
                 light = light[0]
             holder = light if isinstance(light, dict) else document
             rows = holder.get("irradianceCoefficients")
-            intensity = _gltf_intensity(holder, where)
+            intensity, rotation = _gltf_intensity(holder, where), _gltf_rotation(holder, where)
         if not nine_rows(rows):
             raise ShgenError(f"{where}: EXT_lights_image_based irradianceCoefficients are nine [r, g, b] rows")
         irradiance = finite_set(np.array(rows, dtype=np.float64) * intensity, where)
-        return self.imported(irradiance / (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None], where, texture)
+        held = irradiance / (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]
+        lit = transformed(held, matrix_key(babylon_lookup(rotation)), transpose=True)
+        return self.imported(lit, where, texture)
 
 
 GLTF_INTENSITY_MOST = 1e6
 
 
 def _gltf_intensity(light: dict, where: str) -> float:
-    """The light's `intensity` (a factor on its irradiance, 1 by default), with its `rotation`
-    only where it is none: a turned light is refused rather than read unturned."""
+    """The light's `intensity`: a factor on its irradiance, 1 by default."""
     intensity = light.get("intensity", 1.0)
     if (
         isinstance(intensity, bool)
@@ -342,15 +377,20 @@ def _gltf_intensity(light: dict, where: str) -> float:
         or not 0 <= intensity <= GLTF_INTENSITY_MOST
     ):
         raise ShgenError(f"{where}: the light's 'intensity' must be a number from 0 to {GLTF_INTENSITY_MOST:g}")
-    rotation = light.get("rotation", [0.0, 0.0, 0.0, 1.0])
-    if not finite_numbers(rotation, 4):
-        raise ShgenError(f"{where}: the light's 'rotation' must be a quaternion [x, y, z, w]")
-    if max(abs(a - b) for a, b in zip(rotation, (0.0, 0.0, 0.0, 1.0), strict=True)) > 1e-9:
-        raise ShgenError(
-            f"{where}: the light has a rotation {rotation}; shgen reads unturned lights only"
-            " (import it unturned and give shgen --rotate)"
-        )
     return float(intensity)
+
+
+def _gltf_rotation(light: dict, where: str) -> tuple[float, float, float, float]:
+    """The light's `rotation`, a unit quaternion [x, y, z, w] ([0, 0, 0, 1] by default),
+    normalised; one further than 1e-3 from unit length is refused, not guessed at."""
+    rotation = light.get("rotation", [0.0, 0.0, 0.0, 1.0])
+    if not finite_numbers(rotation, 4) or not all(-1.0 <= v <= 1.0 for v in rotation):
+        raise ShgenError(f"{where}: the light's 'rotation' must be a quaternion [x, y, z, w] of numbers from -1 to 1")
+    length = math.sqrt(sum(v * v for v in rotation))
+    if abs(length - 1.0) > 1e-3:
+        raise ShgenError(f"{where}: the light's 'rotation' is not a unit quaternion (its length is {length:.6g})")
+    x, y, z, w = (float(v) / length for v in rotation)
+    return x, y, z, w
 
 
 PROFILES = {

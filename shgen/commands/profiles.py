@@ -3,22 +3,39 @@ for the image the user gives that engine, and back."""
 
 from __future__ import annotations
 
+import argparse
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import numpy as np
 
-from shgen import cmgen_window
+from shgen import cmgen_window, gltf
+from shgen.atomic import Output
 from shgen.coefficients import CoefficientSet, coefficient_file_text
 from shgen.errors import ShgenError
-from shgen.inputs import ImageOptions, load_coefficients
+from shgen.inputs import ImageOptions, load_coefficients, load_map
 from shgen.optionset import Option, OptionSet, nested, option
-from shgen.profiles import LAMBERTIAN, PROFILE_NAMES, PROFILES
+from shgen.profiles import GLTF_HANDEDNESS, LAMBERTIAN, PROFILE_NAMES, PROFILES
 from shgen.reading import read_text
+from shgen.specular import SPECULAR_SIZES
 
 PROFILE = Option("--profile", "the engine whose convention to write", PROFILE_NAMES, required=True)
 
 
 EXPORT_WINDOWS = ("none", "cmgen")
+GLTF_ONLY = ("specular_size", "specular_images", "gltf_scene", "gltf_handedness")
+
+
+def specular_size(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"the specular size must be an integer, got {text!r}") from None
+    if value not in SPECULAR_SIZES:
+        raise argparse.ArgumentTypeError(
+            f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}, got {value}"
+        )
+    return value
 
 
 @dataclass(frozen=True)
@@ -33,7 +50,53 @@ class ExportOptions(OptionSet):
             metavar="{none,cmgen}",
         )
     )
+    specular_size: int = option(
+        Option(
+            "--specular-size",
+            "glTF: the faces of the specular cube's mip 0, a power of two from 16 to 1024; its mips halve down to"
+            " 16 x 16, mip k filtered for roughness k / (mips - 1)",
+            default=256,
+            parse=specular_size,
+            metavar="N",
+        )
+    )
+    specular_images: str = option(
+        Option(
+            "--specular-images",
+            "glTF: the specular cube's PNGs as files beside the output (beside) or inside it as data URIs (embedded)",
+            ("beside", "embedded"),
+            "beside",
+        )
+    )
+    gltf_scene: str | None = option(
+        Option(
+            "--gltf-scene",
+            "glTF: also write a minimal self-contained .gltf (its images inside) whose scene uses the light",
+            metavar="FILE",
+        )
+    )
+    gltf_handedness: str = option(
+        Option(
+            "--gltf-handedness",
+            "glTF: the Babylon.js scenes that light a model by the map as it is in glTF's world: both (left- and"
+            " right-handed, by a half-turn in the light's rotation) or left (no rotation; a right-handed scene sees"
+            " the map turned half a turn about +Y)",
+            GLTF_HANDEDNESS,
+            "both",
+        )
+    )
     image: ImageOptions = nested(ImageOptions)
+
+    def outputs(self, target: Path | None) -> list[Output]:
+        """The files besides `target` itself that this export writes: the glTF scene and the
+        specular PNGs beside the light file."""
+        planned = []
+        if self.profile == "gltf" and target is not None and self.specular_images == "beside":
+            names = gltf.image_names(target.stem, self.specular_size)
+            planned += [Output(target.with_name(name), "-o") for name in names]
+        if self.gltf_scene is not None:
+            planned.append(Output(Path(self.gltf_scene), "--gltf-scene", (".gltf",)))
+        return planned
 
 
 @dataclass(frozen=True)
@@ -51,19 +114,49 @@ class ImportOptions(OptionSet):
 
 def export_text(inputs: list[str], options: ExportOptions, given: CoefficientSet | None = None) -> str:
     """The engine's file for these inputs, or for coefficients `given` already (the API's)."""
+    return export_files(inputs, options, None, given)[0]
+
+
+def export_files(
+    inputs: list[str], options: ExportOptions, target: Path | None, given: CoefficientSet | None = None
+) -> tuple[str, list[tuple[Path, str | bytes]]]:
+    """The engine's file's text, and every file to write for it at `target` (none without one)."""
     profile = PROFILES[str(options.profile)]
     window = options.window or ("cmgen" if profile.name == "filament" else "none")
     if window == "cmgen" and profile.name != "filament":
         raise ShgenError(f"--window cmgen is Filament's cmgen window; --profile {profile.name} exports unwindowed")
+    if profile.name != "gltf":
+        declared = ExportOptions.declared()
+        changed = [o.flag for o in declared if o.dest in GLTF_ONLY and getattr(options, o.dest) != o.default]
+        if changed:
+            raise ShgenError(f"{' '.join(changed)} applies to --profile gltf only")
     if options.image.lights != 0 or (given is not None and given.lights):
         raise ShgenError(f"--profile {profile.name} stores SH only: export without --lights, so the lights stay in it")
+    if profile.name == "gltf":
+        return _gltf_files(inputs, options, target, given)
     if given is not None:
         coefficients = given.truncated(profile.order)
     else:
         coefficients = load_coefficients(inputs, profile.order, options.image)
     if window == "cmgen":
         coefficients = cmgen_windowed(coefficients)
-    return profile.export_text(coefficients)
+    text = profile.export_text(coefficients)
+    return text, ([(target, text)] if target is not None else [])
+
+
+def _gltf_files(
+    inputs: list[str], options: ExportOptions, target: Path | None, given: CoefficientSet | None
+) -> tuple[str, list[tuple[Path, str | bytes]]]:
+    if given is not None:
+        raise ShgenError("--profile gltf bakes a specular cube from the texels: export from the image files")
+    coefficients, environment = load_map(inputs, 3, options.image)
+    light = gltf.gltf_light(
+        environment, coefficients, options.specular_size, options.gltf_handedness, options.image.rotate
+    )
+    text, files = gltf.light_files(light, target, options.specular_images == "embedded")
+    if options.gltf_scene is not None:
+        files.append((Path(options.gltf_scene), gltf.scene_text(light)))
+    return text, files
 
 
 def cmgen_windowed(coefficients: CoefficientSet) -> CoefficientSet:

@@ -1,0 +1,262 @@
+"""GGX-prefiltered specular cube maps: the radiance EXT_lights_image_based keeps beside the
+irradiance, one cube of mips, each for a roughness.
+
+Mip k of N (faces of `size >> k`, the last 16 x 16) is filtered for roughness r = k / (N - 1),
+GGX alpha = r^2 (glTF's metallic-roughness convention), with the split-sum assumption that the
+normal and the view are the reflected direction r (Karis, "Real Shading in Unreal Engine 4", 2013):
+
+    P(r) = sum L(l) D(h) (r.l)+ dOmega  /  sum D(h) (r.l)+ dOmega,      h = normalize(r + l),
+
+D the GGX (Trowbridge-Reitz) distribution alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2). With
+n = r, (n.h)^2 = (1 + r.l) / 2, so a texel's weight depends on c = r.l alone:
+c / (a + b c)^2 with a = (1 + alpha^2) / 2 and b = (alpha^2 - 1) / 2. Mip 0 (alpha 0) is the map.
+
+The sums run over a box-filtered cube of the map whose texels are a few times finer than the
+lobe. Source texels far from a block of outputs (beyond NEAR_HALF_WIDTHS half-widths of the lobe,
+where the weight changes slowly) enter a tile of TILE x TILE at a time, at the tile's centroid
+with its mean radiance and whole solid angle; near ones one by one. Every texel is counted once,
+so the far tiles only move a slowly varying weight to their centroid.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from shgen.frames import Rotation
+from shgen.layouts import CubeMap, EnvironmentMap, Equirect
+from shgen.sphere import cube_face_directions, cube_texel_solid_angles, face_vector
+
+SMALLEST_MIP = 16  # the extension's "say, 16x16" for roughness 1
+SPECULAR_SIZES = tuple(1 << k for k in range(4, 11))  # what --specular-size accepts: 16 .. 1024
+FINE_TEXELS_PER_HALF_WIDTH = 6.0  # source texels across the lobe's half-width, at least
+NEAR_HALF_WIDTHS = 4.0  # beyond this many half-widths a source tile enters as one texel
+TILE = 4  # source texels per side of a far tile, and outputs per side of a block
+MOST_SUPERSAMPLES = 8  # per side of a mip-0 texel, when the map is much finer than mip 0
+SMALLEST_SOURCE = 32  # even the widest lobe is summed over texels this fine (at most mip 0's)
+
+
+def mip_sizes(size: int) -> list[int]:
+    """Face sizes of the mips: size, size / 2, ..., 16."""
+    sizes = []
+    while size >= SMALLEST_MIP:
+        sizes.append(size)
+        size //= 2
+    return sizes
+
+
+def mip_roughness(mips: int) -> list[float]:
+    """Roughness of each mip: evenly from 0 to 1, as the extension maps them."""
+    return [k / (mips - 1) for k in range(mips)] if mips > 1 else [0.0]
+
+
+def lobe_constants(alpha: float) -> tuple[float, float]:
+    """(a, b) of the weight c / (a + b c)^2, c = r.l."""
+    return 0.5 * (1.0 + alpha * alpha), 0.5 * (alpha * alpha - 1.0)
+
+
+def lobe_weight(alpha: float, c: np.ndarray) -> np.ndarray:
+    """The GGX weight of a direction at cosine c from r, up to a constant; 0 behind."""
+    a, b = lobe_constants(alpha)
+    return np.where(c > 0.0, c / (a + b * c) ** 2, 0.0)
+
+
+def half_width(alpha: float) -> float:
+    """The angle from r at which the weight is half its peak (bisection; 60 degrees at alpha 1)."""
+    peak = float(lobe_weight(alpha, np.array(1.0)))
+    low, high = 0.0, 0.5 * math.pi
+    for _ in range(60):
+        middle = 0.5 * (low + high)
+        if float(lobe_weight(alpha, np.array(math.cos(middle)))) > 0.5 * peak:
+            low = middle
+        else:
+            high = middle
+    return 0.5 * (low + high)
+
+
+def cube_texels(size: int, directions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(face, row, column) of the texel of a size-N cube (CONVENTIONS' table) that each (K, 3)
+    direction falls in."""
+    x, y, z = directions[:, 0], directions[:, 1], directions[:, 2]
+    ax, ay, az = np.abs(x), np.abs(y), np.abs(z)
+    on_x = (ax >= ay) & (ax >= az)
+    on_y = ~on_x & (ay >= az)
+    face = np.where(on_x, np.where(x > 0, 0, 1), np.where(on_y, np.where(y > 0, 2, 3), np.where(z > 0, 4, 5)))
+    major = np.where(on_x, ax, np.where(on_y, ay, az))
+    # Inverse of the face table: a and b of each face, over the major axis.
+    a_of = (-z, z, x, x, x, -x)
+    b_of = (-y, -y, z, -z, -y, -y)
+    a = np.choose(face, a_of) / major
+    b = np.choose(face, b_of) / major
+    column = np.clip(np.floor((a + 1.0) * 0.5 * size), 0, size - 1).astype(np.intp)
+    row = np.clip(np.floor((b + 1.0) * 0.5 * size), 0, size - 1).astype(np.intp)
+    return face, row, column
+
+
+def _lookup(environment: EnvironmentMap) -> Callable[[np.ndarray], np.ndarray]:
+    """The radiance of the texel each (K, 3) direction falls in."""
+    if isinstance(environment, Equirect):
+        pixels = environment.pixels
+        height, width = pixels.shape[:2]
+
+        def equirect(directions: np.ndarray) -> np.ndarray:
+            u = np.arctan2(directions[:, 2], directions[:, 0]) / (2.0 * math.pi) + 0.5
+            v = 0.5 - np.arcsin(np.clip(directions[:, 1], -1.0, 1.0)) / math.pi
+            column = np.floor(u * width).astype(np.intp) % width
+            row = np.clip(np.floor(v * height), 0, height - 1).astype(np.intp)
+            return pixels[row, column]
+
+        return equirect
+    faces = np.stack(environment.faces) if isinstance(environment, CubeMap) else environment
+
+    def cube(directions: np.ndarray) -> np.ndarray:
+        face, row, column = cube_texels(faces.shape[1], directions)
+        return faces[face, row, column]
+
+    return cube
+
+
+def _texels_per_quarter_turn(environment: EnvironmentMap) -> int:
+    if isinstance(environment, Equirect):
+        return max(1, environment.pixels.shape[1] // 4)
+    return environment.size
+
+
+def base_cube(environment: EnvironmentMap, size: int, rotation: Rotation | None = None) -> np.ndarray:
+    """(6, N, N, 3) float32: the (turned) map box-filtered into the texels of a size-N cube,
+    each the mean of s x s points on it, s enough to reach every texel of a finer map."""
+    lookup = _lookup(environment)
+    steps = int(np.clip(math.ceil(2.0 * _texels_per_quarter_turn(environment) / size), 1, MOST_SUPERSAMPLES))
+    offsets = ((np.arange(steps) + 0.5) / steps - 0.5) * (2.0 / size)
+    centres = 2.0 * (np.arange(size) + 0.5) / size - 1.0
+    cube = np.zeros((6, size, size, 3), dtype=np.float64)
+    for face in range(6):
+        for row_start in range(0, size, 64):
+            rows = centres[row_start : row_start + 64]
+            total = np.zeros((len(rows), size, 3))
+            for db in offsets:
+                for da in offsets:
+                    b, a = np.meshgrid(rows + db, centres + da, indexing="ij")
+                    vector = face_vector(face, a, b).reshape(-1, 3)
+                    vector /= np.linalg.norm(vector, axis=1, keepdims=True)
+                    if rotation is not None:
+                        vector = rotation.seen_from(vector)
+                    total += lookup(vector).reshape(len(rows), size, 3)
+            cube[face, row_start : row_start + len(rows)] = total / (steps * steps)
+    return cube.astype(np.float32)
+
+
+def halved(cube: np.ndarray) -> np.ndarray:
+    """The cube at half the size: each texel the solid-angle-weighted mean of its four."""
+    size = cube.shape[1]
+    weights = cube_texel_solid_angles(size)[None, :, :, None]
+    shape = (6, size // 2, 2, size // 2, 2)
+    total = (cube * weights).reshape(*shape, 3).sum(axis=(2, 4))
+    return (total / weights.reshape(1, *shape[1:], 1).sum(axis=(2, 4))).astype(np.float32)
+
+
+class Source:
+    """One level of the filtered map as the sums read it: texel directions, solid angles and
+    radiance times solid angle (with the solid angle as a fourth column), texel by texel and
+    tile by tile."""
+
+    def __init__(self, cube: np.ndarray) -> None:
+        size = cube.shape[1]
+        tile = min(TILE, size)
+        directions = np.stack([cube_face_directions(size, f) for f in range(6)]).astype(np.float32)
+        angles = np.broadcast_to(cube_texel_solid_angles(size)[None, :, :, None], (6, size, size, 1))
+        weighted = np.concatenate([cube * angles, angles], axis=-1).astype(np.float32)
+        tiles = size // tile
+        shape = (6, tiles, tile, tiles, tile)
+        order = (0, 1, 3, 2, 4)  # face, tile row, tile column, then texels within the tile
+        self.directions = directions.reshape(*shape, 3).transpose(*order, 5).reshape(-1, tile * tile, 3)
+        self.weighted = weighted.reshape(*shape, 4).transpose(*order, 5).reshape(-1, tile * tile, 4)
+        self.tile_weighted = self.weighted.sum(axis=1)
+        centroid = (self.directions * self.weighted[:, :, 3:]).sum(axis=1)
+        self.tile_directions = centroid / np.linalg.norm(centroid, axis=1, keepdims=True)
+        cosines = np.einsum("tki,ti->tk", self.directions, self.tile_directions)
+        self.tile_radii = np.arccos(np.clip(cosines.min(axis=1), -1.0, 1.0))
+        self.texel_angle = 0.5 * math.pi / size
+
+
+def _blocks(size: int) -> list[tuple[int, slice, slice]]:
+    """Square blocks of output texels: (face, rows, columns)."""
+    step = min(TILE, size)
+    return [
+        (face, slice(r, r + step), slice(c, c + step))
+        for face in range(6)
+        for r in range(0, size, step)
+        for c in range(0, size, step)
+    ]
+
+
+def prefiltered(source: Source, alpha: float, directions: np.ndarray) -> np.ndarray:
+    """(6, n, n, 3): P at a cube's texel directions (6, n, n, 3), for GGX alpha, a block of
+    outputs at a time."""
+    a, b = (np.float32(v) for v in lobe_constants(alpha))
+    near = NEAR_HALF_WIDTHS * half_width(alpha)
+    result = np.zeros(directions.shape, dtype=np.float64)
+
+    def block_sums(block: tuple[int, slice, slice]) -> None:
+        face, rows, columns = block
+        outputs = directions[face, rows, columns]
+        flat = outputs.reshape(-1, 3)
+        centre = flat.sum(axis=0)
+        centre /= np.linalg.norm(centre)
+        radius = float(np.arccos(np.clip((flat @ centre).min(), -1.0, 1.0)))
+        distance = np.arccos(np.clip(source.tile_directions @ centre, -1.0, 1.0))
+        close = distance < near + radius + source.tile_radii
+        texels = np.concatenate([source.directions[close].reshape(-1, 3), source.tile_directions[~close]])
+        weighted = np.concatenate([source.weighted[close].reshape(-1, 4), source.tile_weighted[~close]])
+        c = flat.astype(np.float32) @ texels.T
+        denominator = c * b
+        denominator += a
+        denominator *= denominator
+        np.divide(c, denominator, out=denominator)
+        np.maximum(denominator, 0.0, out=denominator)
+        sums = denominator @ weighted
+        result[face, rows, columns] = (sums[:, :3] / sums[:, 3:]).reshape(outputs.shape)
+
+    for block in _blocks(directions.shape[1]):
+        block_sums(block)
+    return result
+
+
+def source_size(alpha: float, largest: int) -> int:
+    """The coarsest cube (a power of two, at most `largest`) with FINE_TEXELS_PER_HALF_WIDTH
+    texels across the lobe's half-width at a face's centre."""
+    needed = FINE_TEXELS_PER_HALF_WIDTH * 0.5 * math.pi / half_width(alpha)
+    size = SMALLEST_SOURCE
+    while size < needed and size < largest:
+        size *= 2
+    return min(size, largest)
+
+
+def specular_cube(
+    environment: EnvironmentMap, size: int, frame: np.ndarray, rotation: Rotation | None = None
+) -> list[np.ndarray]:
+    """The mips, each (6, n, n, 3) float32 in CONVENTIONS' face order and orientation, texel
+    (f, i, j) holding P at frame @ (its direction): the cube of an engine that samples
+    direction s where shgen's world has frame @ s. `frame` must permute the axes (with signs),
+    so that mip 0's texels are the box-filtered cube's, moved."""
+    base = base_cube(environment, size, rotation)
+    levels = {size: base}
+    while min(levels) > SMALLEST_MIP // 2:
+        smaller = min(levels)
+        levels[smaller // 2] = halved(levels[smaller])
+    sources: dict[int, Source] = {}
+    mips = []
+    for mip, (n, roughness) in enumerate(zip(mip_sizes(size), mip_roughness(len(mip_sizes(size))), strict=True)):
+        directions = np.stack([cube_face_directions(n, f) for f in range(6)]) @ np.asarray(frame).T
+        if mip == 0:
+            face, row, column = cube_texels(size, directions.reshape(-1, 3))
+            mips.append(base[face, row, column].reshape(6, n, n, 3))
+            continue
+        alpha = roughness * roughness
+        level = source_size(alpha, size)
+        if level not in sources:
+            sources[level] = Source(levels[level])
+        mips.append(prefiltered(sources[level], alpha, directions).astype(np.float32))
+    return mips
