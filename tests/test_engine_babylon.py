@@ -38,20 +38,17 @@ def babylon(tmp_path_factory) -> dict:
     assert result.code == 0, result.stderr
     plain = folder / "plain.json"
     assert run_cli("bake", *files, "-o", plain).code == 0
-    gltf = folder / "gltf.json"
-    assert run_cli("export", *files, "--profile", "gltf", "-o", gltf).code == 0
     normals = reference.check_normals(512)
     rgba = [np.concatenate([face, np.ones((*face.shape[:2], 1), np.float32)], -1) for face in faces]
     payload = {
         "faces": [{"size": SIZE, "rgba": base64.b64encode(face.tobytes()).decode()} for face in rgba],
         "export": json.loads(exported.read_text()),
-        "gltf": json.loads(gltf.read_text())["extensions"]["EXT_lights_image_based"]["lights"][0],
         "normals": normals.tolist(),
     }
     output = run_engine("babylon_probe.mjs", payload)
     coefficients = np.array(json.loads(plain.read_text())["coefficients"])
     output["shgen"] = reference.evaluate(coefficients, normals, "radiance")  # E / pi
-    output["files"], output["coefficients"], output["gltf_file"] = files, coefficients, gltf
+    output["files"], output["coefficients"] = files, coefficients
     return output
 
 
@@ -131,13 +128,3 @@ def test_a_function_emitted_for_babylon_is_babylons_shader(babylon, tmp_path: Pa
     assert result.code == 0, result.stderr
     output = LANGUAGES["glsl"].run(snippet.read_text(), "shRadiance", reference.check_normals(512), None)
     assert _peak_deviation(output, babylon["irradiance"]["harmonicsGenerated"]) <= 1e-5
-
-
-def test_babylons_gltf_loader_on_the_gltf_export_is_shgens_function(babylon, tmp_path: Path) -> None:
-    """EXT_lights_image_based as Babylon's loader reads it: irradiance with the Condon-Shortley
-    phase, divided by pi into Lambertian radiance; the shader then gives shgen's E / pi."""
-    assert _peak_deviation(babylon["gltf"], babylon["shgen"]) <= 1e-5
-    back = tmp_path / "back.json"
-    assert run_cli("import", babylon["gltf_file"], "--profile", "gltf", "-o", back).code == 0
-    values = np.array(json.loads(back.read_text())["coefficients"])
-    assert np.abs(values - babylon["coefficients"][:9]).max() <= 1e-12 * np.abs(values).max()

@@ -163,7 +163,7 @@ def test_a_surface_facing_the_disc_gets_the_disc(exported) -> None:
         assert np.abs(lit - truth).max() <= 0.05 * truth.max()
     mirrored = reference.evaluate(exported["coefficients"], (DISC * [-1, 1, 1])[None], "radiance")[0]
     opposite = reference.evaluate(exported["coefficients"], (DISC * [1, 1, -1])[None], "radiance")[0]
-    assert mirrored.max() < 0.6 * truth.max() and opposite.max() < 0.6 * truth.max(), (mirrored, opposite, truth)
+    assert mirrored.max() < 0.4 * truth.max() and opposite.max() < 0.4 * truth.max(), (mirrored, opposite, truth)
 
 
 def test_without_the_half_turn_only_the_left_handed_scene_is_right(exported) -> None:
@@ -276,6 +276,18 @@ def test_each_specular_mip_is_the_ggx_integral_of_the_map(exported, case) -> Non
             values.append(expected.max())
         deviations, values = np.array(deviations), np.array(values)
         assert (deviations <= 0.01 * values + 0.003 * values.max()).all(), (level, (deviations / values).max())
+
+
+def test_the_mips_are_the_levels_babylon_reads_for_their_roughness_with_linear_specular_lod(exported) -> None:
+    """With the texture's linearSpecularLOD (LINEARSPECULARREFLECTION) Babylon reads mip k at
+    roughness k / (mips - 1), the extension's mapping. The loader leaves the default,
+    getLodFromAlphaG: log2(size alpha) times the scale, so with three mips of 64 a roughness-0.5
+    surface reads level 4/3, not 1."""
+    babylon = exported["babylon"][("both", False)]
+    lods = babylon["lods"]
+    assert not lods["linearSpecularLOD"]
+    assert np.allclose(lods["linear"], [0.0, 1.0, 2.0], atol=1e-12)
+    assert np.allclose(lods["byAlpha"][1:], [2.0 + 2.0 * math.log2(0.5) / 3.0, 2.0], atol=1e-12)
 
 
 # --- the files ---------------------------------------------------------------------------------

@@ -508,19 +508,28 @@ def test_light_directions_normalize_without_overflow_and_irradiance_is_bounded(t
     refused(run_cli("emit", source, "--lang", "glsl", "-o", tmp_path / "big.glsl"), "irradiance")
 
 
-def test_gltf_intensity_scales_and_a_rotation_is_refused(tmp_path) -> None:
+def test_gltf_intensity_scales_and_a_rotation_turns(tmp_path) -> None:
+    """Intensity multiplies; a quarter-turn q about +Y turns the light as Babylon's left-handed
+    scene shows it: E_q(n) = E(n.z, n.y, -n.x), the loader's inverted q seen through the x
+    mirror; a quaternion that is not of unit length is refused."""
+    import reference
+
     rows = [[0.5 + 0.1 * k, 0.4, 0.3] for k in range(9)]
     imported = []
-    for intensity in (1.0, 2.5):
-        source = tmp_path / f"ibl{intensity}.json"
-        light = {"intensity": intensity, "rotation": [0, 0, 0, 1], "irradianceCoefficients": rows}
+    for intensity, rotation in ((1.0, [0, 0, 0, 1]), (2.5, [0, 0, 0, 1]), (1.0, [0, 0.7071068, 0, 0.7071068])):
+        source = tmp_path / "ibl.json"
+        light = {"intensity": intensity, "rotation": rotation, "irradianceCoefficients": rows}
         source.write_text(json.dumps({"extensions": {"EXT_lights_image_based": {"lights": [light]}}}))
         imported.append(shgen.import_coefficients(source, profile="gltf").coefficients)
     assert np.allclose(imported[1], 2.5 * imported[0], rtol=1e-15, atol=0)
-    turned = tmp_path / "turned.json"
-    light = {"rotation": [0, 0.7071068, 0, 0.7071068], "irradianceCoefficients": rows}
-    turned.write_text(json.dumps({"extensions": {"EXT_lights_image_based": {"lights": [light]}}}))
-    refused(run_cli("import", turned, "--profile", "gltf", "-o", tmp_path / "t.json"), "rotation")
+    normals = reference.check_normals(64)
+    turned = reference.evaluate(imported[2], normals, "radiance")
+    expected = reference.evaluate(imported[0], normals[:, [2, 1, 0]] * [1, 1, -1], "radiance")
+    assert np.abs(turned - expected).max() <= 1e-6 * np.abs(expected).max()
+    stretched = tmp_path / "stretched.json"
+    light = {"rotation": [0, 0.8, 0, 0.8], "irradianceCoefficients": rows}
+    stretched.write_text(json.dumps({"extensions": {"EXT_lights_image_based": {"lights": [light]}}}))
+    refused(run_cli("import", stretched, "--profile", "gltf", "-o", tmp_path / "t.json"), "rotation")
 
 
 # Smaller ones.

@@ -98,12 +98,26 @@ async function lightOf(given) {
       (sum, f, i) => sum + [sh[f].x, sh[f].y, sh[f].z][c] * terms[i], 0)));
   }
 
+  // pbrBlockReflection.fx's level of detail for a roughness, by its two formulas
+  // (pbrIBLFunctions.fx): getLodFromAlphaG(size, roughness^2) by default, getLinearLodFromRoughness
+  // where the texture's linearSpecularLOD is set; then * lodGenerationScale + lodGenerationOffset.
+  const size = environment.getSize().width;
+  const scaled = (lod) => lod * environment.lodGenerationScale + environment.lodGenerationOffset;
+  const mips = new Set(uploads.filter((u) => u.texture === environment._texture).map((u) => u.level)).size;
+  const roughness = Array.from({ length: mips }, (_, k) => (mips > 1 ? k / (mips - 1) : 0));
+  const lods = {
+    byAlpha: roughness.map((r) => scaled(Math.log2(size * r * r))),
+    linear: roughness.map((r) => scaled(Math.log2(size) * r)),
+    linearSpecularLOD: Boolean(environment.linearSpecularLOD),
+  };
+
   return {
+    lods,
     normals,
     lookups,
     irradiance,
     uploads: uploads.filter((u) => u.texture === environment._texture).map(({ texture, ...rest }) => rest),
-    size: environment.getSize().width,
+    size,
     level: environment.level,
     lodGenerationScale: environment.lodGenerationScale,
     reflectionMatrix: Array.from(reflection),

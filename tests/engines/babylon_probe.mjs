@@ -2,12 +2,8 @@
 // (linear float RGBA, as a float cube texture hands them over), SphericalHarmonics.FromArray and
 // SphericalPolynomial.FromArray on shgen's export, and the two irradiance formulas of Babylon's
 // shader include harmonicsFunctions.fx (pre-scaled harmonics; the polynomial's Horner form),
-// written out below as that include spells them. With "gltf", also the steps of Babylon's loader
-// of EXT_lights_image_based (loaders/src/glTF/2.0/Extensions/EXT_lights_image_based.ts):
-// SphericalHarmonics.FromArray(irradianceCoefficients), scaleInPlace(intensity),
-// convertIrradianceToLambertianRadiance(), SphericalPolynomial.FromHarmonics, and the shader's
-// pre-scaled harmonics of that polynomial.
-// stdin: {"faces": [{"size": N, "rgba": base64 float32} x 6], "export": {...}, "gltf": {light},
+// written out below as that include spells them. (The glTF loader: babylon_gltf.mjs.)
+// stdin: {"faces": [{"size": N, "rgba": base64 float32} x 6], "export": {...},
 //         "normals": [[x, y, z], ...]}
 import { CubeMapToSphericalPolynomialTools } from '@babylonjs/core/Misc/HighDynamicRange/cubemapToSphericalPolynomial.js';
 import { SphericalHarmonics, SphericalPolynomial } from '@babylonjs/core/Maths/sphericalPolynomial.js';
@@ -57,18 +53,7 @@ const exportedRows = rows(exported);
 exported.preScaleForRendering();
 const polynomial = SphericalPolynomial.FromArray(input.export.polynomial);
 
-let gltf = null;
-if (input.gltf) {
-  const harmonics = SphericalHarmonics.FromArray(input.gltf.irradianceCoefficients);
-  harmonics.scaleInPlace(input.gltf.intensity);
-  harmonics.convertIrradianceToLambertianRadiance();
-  const loaded = SphericalPolynomial.FromHarmonics(harmonics);
-  const scaled = loaded.preScaledHarmonics;
-  gltf = input.normals.map((n) => fromHarmonics(scaled, n));
-}
-
 process.stdout.write(JSON.stringify({
-  gltf,
   generatedHarmonics: generatedRows,
   exportedHarmonics: exportedRows,
   irradiance: {
