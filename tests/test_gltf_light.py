@@ -404,3 +404,63 @@ def test_a_bad_rotation_is_refused(tmp_path: Path, rotation: list) -> None:
     result = run_cli("import", path, "--profile", "gltf", "-o", tmp_path / "out.json")
     assert result.code == 2 and "rotation" in result.stderr and result.stderr.count("\n") == 1
     assert not (tmp_path / "out.json").exists()
+
+
+def test_a_turned_export_is_the_export_of_the_turned_map(tmp_path: Path) -> None:
+    """--rotate turns the specular cube with the irradiance: a quarter yaw of an equirect is its
+    columns rolled by a quarter, so the two exports agree (to RGBD's last bit at mip 0, where a
+    texel may land on the other side of a column edge, and to 1e-6 for the irradiance)."""
+    pixels = _sky()
+    plain = write_exr(tmp_path / "sky.exr", pixels)
+    rolled = write_exr(tmp_path / "rolled.exr", np.roll(pixels, -pixels.shape[1] // 4, axis=1))
+    documents = []
+    for source, extra in ((plain, ["--rotate", "90,0,0"]), (rolled, [])):
+        out = tmp_path / f"{source.stem}-{len(extra)}.json"
+        command = ["export", source, "--profile", "gltf", "--specular-size", "32", "--specular-images", "embedded"]
+        result = run_cli(*command, *extra, "-o", out)
+        assert result.code == 0, result.stderr
+        documents.append(json.loads(out.read_text()))
+    lights = [d["extensions"][EXTENSION]["lights"][0] for d in documents]
+    a, b = (np.array(light["irradianceCoefficients"]) for light in lights)
+    assert np.abs(a - b).max() <= 1e-6 * np.abs(b).max()
+    for first, second in zip(documents[0]["images"], documents[1]["images"], strict=True):
+        decoded = [
+            np.stack([_from_rgbd(px) for px in _png_rgba(base64.b64decode(d["uri"].split(",", 1)[1])).reshape(-1, 4)])
+            for d in (first, second)
+        ]
+        assert np.abs(decoded[0] - decoded[1]).max() <= 0.01 * decoded[1].max()
+
+
+def test_the_api_embeds_without_an_output_and_refuses_what_has_no_texels(tmp_path: Path) -> None:
+    import shgen
+
+    sky = write_exr(tmp_path / "sky.exr", _sky())
+    text = shgen.export(sky, profile="gltf", specular_size=16)
+    document = json.loads(text)
+    assert [image["uri"][:22] for image in document["images"]] == ["data:image/png;base64,"] * 6
+    assert list(tmp_path.iterdir()) == [sky]
+    coefficients = shgen.bake(sky)
+    with pytest.raises(shgen.ShgenError, match="texels"):
+        shgen.export(coefficients, profile="gltf")
+    with pytest.raises(shgen.ShgenError, match="specular"):
+        shgen.export(sky, profile="gltf", specular_size=48)
+
+
+@pytest.mark.parametrize(
+    "options",
+    [
+        ["--profile", "three", "--specular-size", "64"],
+        ["--profile", "gltf", "--specular-size", "2048"],
+        ["--profile", "gltf", "--specular-size", "x"],
+        ["--profile", "gltf", "--gltf-scene", "scene.txt"],
+        ["--profile", "gltf", "--gltf-scene", "OUT"],
+        ["--profile", "gltf", "--lights", "1"],
+    ],
+)
+def test_export_options_that_cannot_apply_are_refused_before_any_work(tmp_path: Path, options: list) -> None:
+    sky = write_exr(tmp_path / "sky.exr", _sky())
+    out = tmp_path / "light.json"
+    options = [str(out) if o == "OUT" else (str(tmp_path / o) if o.startswith("scene") else o) for o in options]
+    result = run_cli("export", sky, *options, "-o", out)
+    assert result.code == 2 and result.stderr.count("\n") == 1, result.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sky.exr"]

@@ -21,6 +21,8 @@ TAKES = {  # the kinds of texture each engine's profile is for
     "gltf": ("equirect", "cube"),
 }
 EXTENSIONS = {"filament": ".txt"}
+# cmgen's default window is not undone by import; glTF's specular cube is not read back.
+EXTRA = {"filament": ["--window", "none"], "gltf": ["--specular-size", "16"]}
 
 
 def test_every_profile_is_listed_here() -> None:
@@ -44,8 +46,7 @@ def _inputs(folder: Path, kind: str) -> list[Path]:
 def test_import_of_export_is_the_baked_coefficients(tmp_path: Path, profile: str, kind: str) -> None:
     inputs = _inputs(tmp_path, kind)
     exported = tmp_path / f"engine{EXTENSIONS.get(profile, '.json')}"
-    unwindowed = ["--window", "none"] if profile == "filament" else []  # cmgen's default window is not undone
-    result = run_cli("export", *inputs, "--profile", profile, *unwindowed, "-o", exported)
+    result = run_cli("export", *inputs, "--profile", profile, *EXTRA.get(profile, []), "-o", exported)
     assert result.code == 0, result.stderr
     back, baked = tmp_path / "back.json", tmp_path / "baked.json"
     assert run_cli("import", exported, "--profile", profile, "--texture", kind, "-o", back).code == 0
