@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import os
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, TypeVar
@@ -64,6 +65,8 @@ class Option:
             raise ShgenError(f"{where}: {self.key} takes a value, got {value!r}")
         if isinstance(value, list | tuple):
             value = ",".join(str(item) for item in value)
+        if isinstance(value, os.PathLike):
+            value = os.fspath(value)
         if not isinstance(value, str | int | float):
             raise ShgenError(f"{where}: {self.key}: expected a string or a number, got {type(value).__name__}")
         try:
@@ -208,6 +211,8 @@ class OptionSet:
         for declared in self.declared():
             value = values[declared.dest]
             if value is None:
+                if declared.default is not None:
+                    raise ShgenError(f"{where}: {declared.key} takes a value, got None")
                 continue
             if declared.switch:
                 if not isinstance(value, bool):

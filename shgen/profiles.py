@@ -384,8 +384,8 @@ def _gltf_rotation(light: dict, where: str) -> tuple[float, float, float, float]
     """The light's `rotation`, a unit quaternion [x, y, z, w] ([0, 0, 0, 1] by default),
     normalised; one further than 1e-3 from unit length is refused, not guessed at."""
     rotation = light.get("rotation", [0.0, 0.0, 0.0, 1.0])
-    if not finite_numbers(rotation, 4) or not all(-1.0 <= v <= 1.0 for v in rotation):
-        raise ShgenError(f"{where}: the light's 'rotation' must be a quaternion [x, y, z, w] of numbers from -1 to 1")
+    if not finite_numbers(rotation, 4):
+        raise ShgenError(f"{where}: the light's 'rotation' must be a quaternion [x, y, z, w] of four numbers")
     length = math.sqrt(sum(v * v for v in rotation))
     if abs(length - 1.0) > 1e-3:
         raise ShgenError(f"{where}: the light's 'rotation' is not a unit quaternion (its length is {length:.6g})")

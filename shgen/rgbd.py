@@ -3,8 +3,9 @@ Babylon.js decodes it (helperFunctions.fx fromRGBD: rgb^2.2 / a), is the linear 
 
 The divisor a = A / 255 is the largest A (at most 255) with max(rgb) A / 255 <= 1, as Babylon's
 toRGBD chooses it, so the brightest channel uses the whole 8-bit range: radiance up to 255 is
-kept, brighter is clipped (`clipped` counts it). The PNG is written here, uncompressed rows in
-one zlib stream at a fixed level, so that the same pixels give the same bytes.
+kept, brighter is clipped (`clipped` counts it). The PNG is written here, unfiltered rows in
+one zlib stream at a fixed level, so that the same pixels give the same bytes (with the same
+zlib: another build of it may deflate differently).
 """
 
 from __future__ import annotations

@@ -12,29 +12,39 @@ n = r, (n.h)^2 = (1 + r.l) / 2, so a texel's weight depends on c = r.l alone:
 c / (a + b c)^2 with a = (1 + alpha^2) / 2 and b = (alpha^2 - 1) / 2. Mip 0 (alpha 0) is the map.
 
 The sums run over a box-filtered cube of the map whose texels are a few times finer than the
-lobe. Source texels far from a block of outputs (beyond NEAR_HALF_WIDTHS half-widths of the lobe,
-where the weight changes slowly) enter a tile of TILE x TILE at a time, at the tile's centroid
-with its mean radiance and whole solid angle; near ones one by one. Every texel is counted once,
-so the far tiles only move a slowly varying weight to their centroid.
+lobe. Source texels near a block of outputs (within NEAR_HALF_WIDTHS half-widths of the lobe)
+count one by one; beyond, where the weight changes slowly, a tile of a face's quadtree counts as
+one texel at its centroid, with its whole solid angle and radiance, once it looks small from the
+block (Barnes and Hut's criterion). Every texel is counted once, so a tile only moves a slowly
+varying weight to its centroid.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import numpy as np
 
 from shgen.frames import Rotation
 from shgen.layouts import CubeMap, EnvironmentMap, Equirect
-from shgen.sphere import cube_face_directions, cube_texel_solid_angles, face_vector
+from shgen.sphere import (
+    cube_face_directions,
+    cube_face_row_directions,
+    cube_row_solid_angles,
+    cube_texel_solid_angles,
+    equirect_directions,
+    equirect_row_solid_angles,
+    face_vector,
+)
 
 SMALLEST_MIP = 16  # the extension's "say, 16x16" for roughness 1
-SPECULAR_SIZES = tuple(1 << k for k in range(4, 11))  # what --specular-size accepts: 16 .. 1024
+SPECULAR_SIZES = tuple(1 << k for k in range(5, 11))  # --specular-size: 32 (a sharp and a rough mip) .. 1024
 FINE_TEXELS_PER_HALF_WIDTH = 6.0  # source texels across the lobe's half-width, at least
-NEAR_HALF_WIDTHS = 4.0  # beyond this many half-widths a source tile enters as one texel
-TILE = 4  # source texels per side of a far tile, and outputs per side of a block
-MOST_SUPERSAMPLES = 8  # per side of a mip-0 texel, when the map is much finer than mip 0
+NEAR_HALF_WIDTHS = 4.0  # within this many half-widths of the lobe every texel counts alone
+OPENING = 0.12  # beyond, a tile counts as one texel where its radius is at most this of its distance
+BLOCK = 8  # outputs per side of a block that shares its source terms
+STRIP_ROWS = 64  # rows of the map (or of a face) read at a time
 SMALLEST_SOURCE = 32  # even the widest lobe is summed over texels this fine (at most mip 0's)
 
 
@@ -125,16 +135,64 @@ def _texels_per_quarter_turn(environment: EnvironmentMap) -> int:
 
 
 def base_cube(environment: EnvironmentMap, size: int, rotation: Rotation | None = None) -> np.ndarray:
-    """(6, N, N, 3) float32: the (turned) map box-filtered into the texels of a size-N cube,
-    each the mean of s x s points on it, s enough to reach every texel of a finer map."""
+    """(6, N, N, 3) float32: the (turned) map box-filtered into the texels of a size-N cube."""
+    if _texels_per_quarter_turn(environment) >= 2 * size:
+        return _splatted(environment, size, rotation)
+    return _supersampled(environment, size, rotation)
+
+
+def _texel_strips(environment: EnvironmentMap) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(directions, solid angles, radiance) of every texel, a strip of rows at a time."""
+    if isinstance(environment, Equirect):
+        height, width = environment.pixels.shape[:2]
+        angles = equirect_row_solid_angles(height, width)
+        for top in range(0, height, STRIP_ROWS):
+            rows = slice(top, min(top + STRIP_ROWS, height))
+            yield (
+                equirect_directions(height, width, rows).reshape(-1, 3),
+                np.repeat(angles[rows], width),
+                environment.pixels[rows].reshape(-1, 3),
+            )
+        return
+    size = environment.size
+    for face, pixels in enumerate(environment.faces):
+        for top in range(0, size, STRIP_ROWS):
+            stop = min(top + STRIP_ROWS, size)
+            yield (
+                cube_face_row_directions(size, face, top, stop).reshape(-1, 3),
+                cube_row_solid_angles(size, top, stop).reshape(-1),
+                pixels[top:stop].reshape(-1, 3),
+            )
+
+
+def _splatted(environment: EnvironmentMap, size: int, rotation: Rotation | None) -> np.ndarray:
+    """Each texel of a map finer than the cube added, by its solid angle, into the cube texel
+    its (turned) direction falls in: the box filter, every texel counted once."""
+    count = 6 * size * size
+    totals = np.zeros((4, count))
+    for directions, angles, radiance in _texel_strips(environment):
+        turned = directions if rotation is None else directions @ rotation.matrix.T  # seen at R d
+        face, row, column = cube_texels(size, turned)
+        index = (face * size + row) * size + column
+        for channel in range(3):
+            totals[channel] += np.bincount(index, weights=radiance[:, channel] * angles, minlength=count)
+        totals[3] += np.bincount(index, weights=angles, minlength=count)
+    if (totals[3] <= 0.0).any():  # not reached at twice the cube's density; kept whole regardless
+        return _supersampled(environment, size, rotation)
+    return (totals[:3] / totals[3]).T.reshape(6, size, size, 3).astype(np.float32)
+
+
+def _supersampled(environment: EnvironmentMap, size: int, rotation: Rotation | None) -> np.ndarray:
+    """A map at most twice as fine as the cube: each cube texel the mean of s x s points on it,
+    s = 2 x the map's density over the cube's (at most 4), each point's texel looked up."""
     lookup = _lookup(environment)
-    steps = int(np.clip(math.ceil(2.0 * _texels_per_quarter_turn(environment) / size), 1, MOST_SUPERSAMPLES))
+    steps = int(np.clip(math.ceil(2.0 * _texels_per_quarter_turn(environment) / size), 1, 4))
     offsets = ((np.arange(steps) + 0.5) / steps - 0.5) * (2.0 / size)
     centres = 2.0 * (np.arange(size) + 0.5) / size - 1.0
     cube = np.zeros((6, size, size, 3), dtype=np.float64)
     for face in range(6):
-        for row_start in range(0, size, 64):
-            rows = centres[row_start : row_start + 64]
+        for row_start in range(0, size, STRIP_ROWS):
+            rows = centres[row_start : row_start + STRIP_ROWS]
             total = np.zeros((len(rows), size, 3))
             for db in offsets:
                 for da in offsets:
@@ -158,32 +216,71 @@ def halved(cube: np.ndarray) -> np.ndarray:
 
 
 class Source:
-    """One level of the filtered map as the sums read it: texel directions, solid angles and
-    radiance times solid angle (with the solid angle as a fourth column), texel by texel and
-    tile by tile."""
+    """The filtered map as the sums read it: a quadtree on each face, level 0 the texels and
+    level k tiles of 2^k x 2^k of them (the top one the whole face), each node with its
+    direction (the solid-angle centroid), a radius (at least the angle to any of its texels) and
+    its radiance times solid angle, the solid angle itself as a fourth column."""
 
     def __init__(self, cube: np.ndarray) -> None:
         size = cube.shape[1]
-        tile = min(TILE, size)
-        directions = np.stack([cube_face_directions(size, f) for f in range(6)]).astype(np.float32)
+        directions = np.stack([cube_face_directions(size, f) for f in range(6)])
         angles = np.broadcast_to(cube_texel_solid_angles(size)[None, :, :, None], (6, size, size, 1))
-        weighted = np.concatenate([cube * angles, angles], axis=-1).astype(np.float32)
-        tiles = size // tile
-        shape = (6, tiles, tile, tiles, tile)
-        order = (0, 1, 3, 2, 4)  # face, tile row, tile column, then texels within the tile
-        self.directions = directions.reshape(*shape, 3).transpose(*order, 5).reshape(-1, tile * tile, 3)
-        self.weighted = weighted.reshape(*shape, 4).transpose(*order, 5).reshape(-1, tile * tile, 4)
-        self.tile_weighted = self.weighted.sum(axis=1)
-        centroid = (self.directions * self.weighted[:, :, 3:]).sum(axis=1)
-        self.tile_directions = centroid / np.linalg.norm(centroid, axis=1, keepdims=True)
-        cosines = np.einsum("tki,ti->tk", self.directions, self.tile_directions)
-        self.tile_radii = np.arccos(np.clip(cosines.min(axis=1), -1.0, 1.0))
-        self.texel_angle = 0.5 * math.pi / size
+        weighted = np.concatenate([cube * angles, angles], axis=-1)
+        moment = directions * angles
+        radii = np.zeros((6, size, size))
+        self.directions = [directions.reshape(-1, 3).astype(np.float32)]
+        self.weighted = [weighted.reshape(-1, 4).astype(np.float32)]
+        self.radii = [radii.reshape(-1)]
+        while size > 1:
+            size //= 2
+            weighted = weighted.reshape(6, size, 2, size, 2, 4).sum(axis=(2, 4))
+            moment = moment.reshape(6, size, 2, size, 2, 3).sum(axis=(2, 4))
+            centroid = moment / np.linalg.norm(moment, axis=-1, keepdims=True)
+            children = directions.reshape(6, size, 2, size, 2, 3)
+            cosines = np.einsum("fiajbk,fijk->fiajb", children, centroid)
+            spread = np.arccos(np.clip(cosines, -1.0, 1.0)) + radii.reshape(6, size, 2, size, 2)
+            radii = spread.max(axis=(2, 4))
+            directions = centroid
+            self.directions.append(directions.reshape(-1, 3).astype(np.float32))
+            self.weighted.append(weighted.reshape(-1, 4).astype(np.float32))
+            self.radii.append(radii.reshape(-1))
+
+    @staticmethod
+    def children(nodes: np.ndarray, level: int, top: int) -> np.ndarray:
+        """The four nodes one level down of each node (flat indices) at `level` of a quadtree
+        whose level 0 is `top` texels wide."""
+        width = top >> level
+        face, rest = np.divmod(nodes, width * width)
+        row, column = np.divmod(rest, width)
+        below = 2 * width
+        first = face * below * below + 2 * row * below + 2 * column
+        return (first[:, None] + np.array([0, 1, below, below + 1])[None, :]).reshape(-1)
+
+    def terms(self, centre: np.ndarray, radius: float, near: float) -> tuple[np.ndarray, np.ndarray]:
+        """(directions, weighted) of the nodes that stand for the whole map as seen from a block
+        of outputs (its centre and radius): from the faces down, a node is taken whole when no
+        texel of it can be within `near` of an output and it looks small from there (its radius
+        at most OPENING times its distance), and opened into its four otherwise; within `near`
+        that goes down to the texels. Each texel is in exactly one node taken."""
+        top = len(self.directions) - 1
+        size = 1 << top
+        nodes = np.arange(6)
+        directions, weighted = [], []
+        for level in range(top, 0, -1):
+            distance = np.arccos(np.clip(self.directions[level][nodes] @ centre, -1.0, 1.0)) - radius
+            node_radii = self.radii[level][nodes]
+            whole = (distance - node_radii >= near) & (node_radii <= OPENING * distance)
+            directions.append(self.directions[level][nodes[whole]])
+            weighted.append(self.weighted[level][nodes[whole]])
+            nodes = self.children(nodes[~whole], level, size)
+        directions.append(self.directions[0][nodes])
+        weighted.append(self.weighted[0][nodes])
+        return np.concatenate(directions), np.concatenate(weighted)
 
 
 def _blocks(size: int) -> list[tuple[int, slice, slice]]:
     """Square blocks of output texels: (face, rows, columns)."""
-    step = min(TILE, size)
+    step = min(BLOCK, size)
     return [
         (face, slice(r, r + step), slice(c, c + step))
         for face in range(6)
@@ -198,18 +295,13 @@ def prefiltered(source: Source, alpha: float, directions: np.ndarray) -> np.ndar
     a, b = (np.float32(v) for v in lobe_constants(alpha))
     near = NEAR_HALF_WIDTHS * half_width(alpha)
     result = np.zeros(directions.shape, dtype=np.float64)
-
-    def block_sums(block: tuple[int, slice, slice]) -> None:
-        face, rows, columns = block
+    for face, rows, columns in _blocks(directions.shape[1]):
         outputs = directions[face, rows, columns]
         flat = outputs.reshape(-1, 3)
         centre = flat.sum(axis=0)
         centre /= np.linalg.norm(centre)
         radius = float(np.arccos(np.clip((flat @ centre).min(), -1.0, 1.0)))
-        distance = np.arccos(np.clip(source.tile_directions @ centre, -1.0, 1.0))
-        close = distance < near + radius + source.tile_radii
-        texels = np.concatenate([source.directions[close].reshape(-1, 3), source.tile_directions[~close]])
-        weighted = np.concatenate([source.weighted[close].reshape(-1, 4), source.tile_weighted[~close]])
+        texels, weighted = source.terms(centre.astype(np.float32), radius, near)
         c = flat.astype(np.float32) @ texels.T
         denominator = c * b
         denominator += a
@@ -218,9 +310,6 @@ def prefiltered(source: Source, alpha: float, directions: np.ndarray) -> np.ndar
         np.maximum(denominator, 0.0, out=denominator)
         sums = denominator @ weighted
         result[face, rows, columns] = (sums[:, :3] / sums[:, 3:]).reshape(outputs.shape)
-
-    for block in _blocks(directions.shape[1]):
-        block_sums(block)
     return result
 
 
@@ -242,6 +331,11 @@ def specular_cube(
     direction s where shgen's world has frame @ s. `frame` must permute the axes (with signs),
     so that mip 0's texels are the box-filtered cube's, moved."""
     base = base_cube(environment, size, rotation)
+    # The sums are linear in the radiance: they run on the map over its brightest texel, so that
+    # float32 never overflows however bright it is, and the mips are scaled back.
+    peak = float(base.max())
+    scale = peak if math.isfinite(peak) and peak > 0.0 else 1.0
+    base = (base / np.float32(scale)).astype(np.float32)
     levels = {size: base}
     while min(levels) > SMALLEST_MIP // 2:
         smaller = min(levels)
@@ -252,11 +346,11 @@ def specular_cube(
         directions = np.stack([cube_face_directions(n, f) for f in range(6)]) @ np.asarray(frame).T
         if mip == 0:
             face, row, column = cube_texels(size, directions.reshape(-1, 3))
-            mips.append(base[face, row, column].reshape(6, n, n, 3))
+            mips.append((base[face, row, column].reshape(6, n, n, 3) * np.float64(scale)).astype(np.float32))
             continue
         alpha = roughness * roughness
         level = source_size(alpha, size)
         if level not in sources:
             sources[level] = Source(levels[level])
-        mips.append(prefiltered(sources[level], alpha, directions).astype(np.float32))
+        mips.append((prefiltered(sources[level], alpha, directions) * scale).astype(np.float32))
     return mips

@@ -435,15 +435,24 @@ def test_the_api_embeds_without_an_output_and_refuses_what_has_no_texels(tmp_pat
     import shgen
 
     sky = write_exr(tmp_path / "sky.exr", _sky())
-    text = shgen.export(sky, profile="gltf", specular_size=16)
+    text = shgen.export(sky, profile="gltf", specular_size=32, gltf_scene=tmp_path / "s.gltf")
     document = json.loads(text)
-    assert [image["uri"][:22] for image in document["images"]] == ["data:image/png;base64,"] * 6
+    assert [image["uri"][:22] for image in document["images"]] == ["data:image/png;base64,"] * 12
+    assert json.loads((tmp_path / "s.gltf").read_text())["extensions"] == document["extensions"]
+    (tmp_path / "s.gltf").unlink()
     assert list(tmp_path.iterdir()) == [sky]
     coefficients = shgen.bake(sky)
     with pytest.raises(shgen.ShgenError, match="texels"):
         shgen.export(coefficients, profile="gltf")
     with pytest.raises(shgen.ShgenError, match="specular"):
         shgen.export(sky, profile="gltf", specular_size=48)
+    from shgen.commands.profiles import ExportOptions
+
+    for unset in ("specular_size", "specular_images", "gltf_handedness"):
+        options = ExportOptions(profile="gltf", **{unset: None})
+        with pytest.raises(shgen.ShgenError, match="takes a value"):
+            shgen.export(sky, options=options, output=tmp_path / "light.json")
+    assert list(tmp_path.iterdir()) == [sky]
 
 
 @pytest.mark.parametrize(
@@ -451,6 +460,7 @@ def test_the_api_embeds_without_an_output_and_refuses_what_has_no_texels(tmp_pat
     [
         ["--profile", "three", "--specular-size", "64"],
         ["--profile", "gltf", "--specular-size", "2048"],
+        ["--profile", "gltf", "--specular-size", "16"],
         ["--profile", "gltf", "--specular-size", "x"],
         ["--profile", "gltf", "--gltf-scene", "scene.txt"],
         ["--profile", "gltf", "--gltf-scene", "OUT"],
@@ -464,3 +474,28 @@ def test_export_options_that_cannot_apply_are_refused_before_any_work(tmp_path: 
     result = run_cli("export", sky, *options, "-o", out)
     assert result.code == 2 and result.stderr.count("\n") == 1, result.stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == ["sky.exr"]
+
+
+def test_a_map_much_finer_than_the_cube_keeps_its_energy(tmp_path: Path) -> None:
+    """One bright texel of a 1024-wide map, 32 times finer than a 32 cube: mip 0 holds its
+    energy (radiance times solid angle) whole, as a box filter does, not a sample's luck; and a
+    map brighter than float32 sums (3e38 everywhere) gives the same, clipped, with one note."""
+    height = 512
+    pixels = np.zeros((height, 2 * height, 3), np.float32)
+    pixels[200, 333] = 5000.0
+    sky = write_exr(tmp_path / "sun.exr", pixels)
+    out = tmp_path / "sun.json"
+    result = run_cli("export", sky, "--profile", "gltf", "--specular-size", "32", "-o", out)
+    assert result.code == 0, result.stderr
+    solid = reference.equirect_solid_angles(height, 2 * height)
+    energy = float(pixels[..., 0].astype(np.float64).ravel() @ solid.ravel())
+    document = json.loads(out.read_text())
+    faces = [_png_rgba((tmp_path / image["uri"]).read_bytes()) for image in document["images"][:6]]
+    total = sum(
+        float(_from_rgbd(face.reshape(-1, 4).T)[0] @ reference.face_solid_angles(32).ravel()) for face in faces
+    )
+    assert abs(total - energy) <= 0.01 * energy, (total, energy)  # RGBD's 8 bits there: 0.5 to 1%
+    huge = write_exr(tmp_path / "huge.exr", np.full((16, 32, 3), 3e38, np.float32))
+    result = run_cli("export", huge, "--profile", "gltf", "--specular-size", "32", "-o", tmp_path / "huge.json")
+    assert result.code == 0 and result.stderr.count("\n") == 1 and "clipped" in result.stderr, result.stderr
+    assert "inf" not in result.stderr and "Warning" not in result.stderr

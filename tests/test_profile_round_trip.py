@@ -22,7 +22,7 @@ TAKES = {  # the kinds of texture each engine's profile is for
 }
 EXTENSIONS = {"filament": ".txt"}
 # cmgen's default window is not undone by import; glTF's specular cube is not read back.
-EXTRA = {"filament": ["--window", "none"], "gltf": ["--specular-size", "16"]}
+EXTRA = {"filament": ["--window", "none"], "gltf": ["--specular-size", "32"]}
 
 
 def test_every_profile_is_listed_here() -> None:

@@ -53,7 +53,7 @@ class ExportOptions(OptionSet):
     specular_size: int = option(
         Option(
             "--specular-size",
-            "glTF: the faces of the specular cube's mip 0, a power of two from 16 to 1024; its mips halve down to"
+            "glTF: the faces of the specular cube's mip 0, a power of two from 32 to 1024; its mips halve down to"
             " 16 x 16, mip k filtered for roughness k / (mips - 1)",
             default=256,
             parse=specular_size,
@@ -93,7 +93,7 @@ class ExportOptions(OptionSet):
         planned = []
         if self.profile == "gltf" and target is not None and self.specular_images == "beside":
             names = gltf.image_names(target.stem, self.specular_size)
-            planned += [Output(target.with_name(name), "-o") for name in names]
+            planned += [Output(target.with_name(name), "the specular image beside -o") for name in names]
         if self.gltf_scene is not None:
             planned.append(Output(Path(self.gltf_scene), "--gltf-scene", (".gltf",)))
         return planned
