@@ -6,40 +6,31 @@ against baking the same map's coefficients (both in one process, the image decod
 
 from __future__ import annotations
 
-import statistics
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+
+from bake_speed import median_seconds  # noqa: E402  (benchmarks/ is the script's folder)
 
 from shgen.inputs import ImageOptions, load_coefficients, load_environment  # noqa: E402
 from shgen.profiles import PROFILES  # noqa: E402
 from shgen.specular import mip_sizes, specular_cube  # noqa: E402
 
 
-def _median_seconds(work, runs: int) -> float:
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        work()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
-
 def main() -> None:
     path = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "samples" / "forest.exr")
     options = ImageOptions(negative="clamp")
     environment, _ = load_environment([path], options)
-    bake = _median_seconds(lambda: load_coefficients([path], 3, options), 5)
+    bake = median_seconds(lambda: load_coefficients([path], 3, options), 5)
     frame = PROFILES["gltf"].stored_frame("both")  # type: ignore[attr-defined]
     print(f"{path}: bake {bake * 1000:.0f} ms (median of 5)")
     print("| --specular-size | mips | prefilter | prefilter / bake |")
     print("|---|---|---|---|")
     for size in (64, 128, 256, 512):
         runs = 3 if size <= 256 else 1
-        seconds = _median_seconds(lambda size=size: specular_cube(environment, size, frame), runs)
+        seconds = median_seconds(lambda size=size: specular_cube(environment, size, frame), runs)
         print(f"| {size} | {len(mip_sizes(size))} | {seconds:.2f} s | {seconds / bake:.0f} |")
 
 

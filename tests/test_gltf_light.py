@@ -491,9 +491,7 @@ def test_a_map_much_finer_than_the_cube_keeps_its_energy(tmp_path: Path) -> None
     energy = float(pixels[..., 0].astype(np.float64).ravel() @ solid.ravel())
     document = json.loads(out.read_text())
     faces = [_png_rgba((tmp_path / image["uri"]).read_bytes()) for image in document["images"][:6]]
-    total = sum(
-        float(_from_rgbd(face.reshape(-1, 4).T)[0] @ reference.face_solid_angles(32).ravel()) for face in faces
-    )
+    total = sum(float(_from_rgbd(face.reshape(-1, 4).T)[0] @ reference.face_solid_angles(32).ravel()) for face in faces)
     assert abs(total - energy) <= 0.01 * energy, (total, energy)  # RGBD's 8 bits there: 0.5 to 1%
     huge = write_exr(tmp_path / "huge.exr", np.full((16, 32, 3), 3e38, np.float32))
     result = run_cli("export", huge, "--profile", "gltf", "--specular-size", "32", "-o", tmp_path / "huge.json")
