@@ -18,6 +18,7 @@ the nearest valid key. Options given on the command line override the file.
 
 from __future__ import annotations
 
+import shlex
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
@@ -66,7 +67,9 @@ class Project:
         return Path(given) if Path(given).is_absolute() else self.folder / given
 
     def fix_command(self) -> str:
-        return f"shgen build --config {self.path}"
+        """The command that rewrites the drifted files, quoted for a POSIX shell (a path with a
+        space stays one word)."""
+        return shlex.join(["shgen", "build", "--config", str(self.path)])
 
 
 def find_config(given: str | None) -> Path:

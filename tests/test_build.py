@@ -85,6 +85,27 @@ def test_check_reports_drift_with_a_diff_and_the_fix(project) -> None:
     assert _outputs(project) == before  # check writes nothing
 
 
+def test_the_fix_command_runs_as_printed_for_a_config_path_with_a_space(project) -> None:
+    """The printed fix is one shell command: a config path with a space stays one word."""
+    import shlex
+
+    folder = project / "my probes"
+    folder.mkdir()
+    (folder / "maps").mkdir()
+    (folder / "out").mkdir()
+    for name in ("p0.exr", "p1.exr"):
+        (folder / "maps" / name).write_bytes((project / "maps" / name).read_bytes())
+    (folder / "sky config.toml").write_text(_probes(2))
+    config = "my probes/sky config.toml"
+    assert run_cli("build", "--config", config, "--quiet").code == 0
+    (folder / "out" / "p1.hlsl").unlink()
+    report = json.loads(run_cli("check", "--config", config, "--format", "json").stdout)
+    words = shlex.split(report["fix"])
+    assert words == ["shgen", "build", "--config", config]
+    assert run_cli(*words[1:], "--quiet").code == 0
+    assert run_cli("check", "--config", config).code == 0
+
+
 def test_command_line_options_override_the_file(project) -> None:
     assert run_cli("build", "--quiet", "--order", "2", "--name", "probeLight").code == 0
     text = Path("out/p0.glsl").read_text()

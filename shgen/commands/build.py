@@ -12,7 +12,6 @@ from __future__ import annotations
 import difflib
 import json
 import os
-import shlex
 import signal
 import sys
 import time
@@ -430,7 +429,7 @@ def run_check(
     results = list(probe_results(project, 1, True, None))
     failures = [r for r in results if not r.ok]
     drift = list(drifted_files(r for r in results if r.ok))
-    fix = " ".join(shlex.quote(word) for word in project.fix_command().split(" "))
+    fix = project.fix_command()
     if output_format == "json":
         report = {
             "config": str(project.path),

@@ -11,7 +11,7 @@ import numpy as np
 
 from shgen import cmgen_window, gltf
 from shgen.atomic import Output
-from shgen.coefficients import CoefficientSet, coefficient_file_text
+from shgen.coefficients import CoefficientSet
 from shgen.errors import ShgenError
 from shgen.inputs import ImageOptions, load_coefficients, load_map
 from shgen.optionset import Option, OptionSet, nested, option
@@ -172,7 +172,3 @@ def import_set(path: str, options: ImportOptions) -> CoefficientSet:
     profile = PROFILES[str(options.profile)]
     text = read_text(path, what="engine file")
     return profile.import_set(profile.parse(text, path), path, options.texture)
-
-
-def import_text(path: str, options: ImportOptions) -> str:
-    return coefficient_file_text(import_set(path, options))
