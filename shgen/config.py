@@ -18,6 +18,7 @@ the nearest valid key. Options given on the command line override the file.
 
 from __future__ import annotations
 
+import contextlib
 import shlex
 import tomllib
 from dataclasses import dataclass
@@ -160,11 +161,41 @@ def planned(project: Project, output: ProbeOutput) -> list[Output]:
 
 
 def check_writable(project: Project) -> None:
-    """Before a build: every input path is safe, every output's folder exists and is writable,
-    and no output is an input or another output."""
+    """Before a build: every input path is safe, every output's folder exists (the build makes
+    the ones its outputs name, as build tools do, and takes them away again if the check fails)
+    and is writable, and no output is an input or another output."""
     inputs = [project.path, *(project.at(given) for probe in project.probes for given in probe.inputs)]
     files = [file for probe in project.probes for output in probe.outputs for file in planned(project, output)]
-    check_outputs(files, inputs)
+    made = _make_folders(sorted({file.path.parent for file in files if str(file.path.parent)}))
+    try:
+        check_outputs(files, inputs)
+    except ShgenError:
+        for folder in reversed(made):
+            with contextlib.suppress(OSError):
+                folder.rmdir()  # only while still empty
+        raise
+
+
+def _make_folders(folders: list[Path]) -> list[Path]:
+    """Make each missing folder (and its missing parents); the ones made, parents first."""
+    made: list[Path] = []
+    for folder in folders:
+        missing = [folder, *folder.parents]
+        missing = [path for path in missing if str(path) not in ("", ".") and not path.exists()]
+        for path in reversed(missing):
+            try:
+                path.mkdir()
+            except FileExistsError:
+                continue
+            except OSError as error:
+                for earlier in reversed(made):
+                    with contextlib.suppress(OSError):
+                        earlier.rmdir()
+                raise ShgenError(
+                    f"cannot make the output folder {shown(str(path))}: {error.strerror or error}"
+                ) from None
+            made.append(path)
+    return made
 
 
 def _check_paths(project: Project) -> None:

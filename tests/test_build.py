@@ -106,6 +106,36 @@ def test_the_fix_command_runs_as_printed_for_a_config_path_with_a_space(project)
     assert run_cli("check", "--config", config).code == 0
 
 
+def _two_probes(first: str, second: str, input_of_second: str = "maps/p1.exr") -> str:
+    return "\n".join(
+        [
+            "[defaults]",
+            "order = 3",
+            "[[probe]]",
+            'inputs = ["maps/p0.exr"]',
+            f'outputs = [{{ lang = "glsl", path = "{first}" }}]',
+            "[[probe]]",
+            f'inputs = ["{input_of_second}"]',
+            f'outputs = [{{ lang = "glsl", path = "{second}" }}]',
+            "",
+        ]
+    )
+
+
+def test_build_makes_the_output_folders_its_config_names_and_nothing_else(project) -> None:
+    (project / "shgen.toml").write_text(_two_probes("gen/shaders/p0.glsl", "gen/other/p1.glsl"))
+    result = run_cli("build", "--quiet")
+    assert result.code == 0, result.stderr
+    assert [p.name for p in (project / "gen" / "shaders").iterdir()] == ["p0.glsl"]
+    assert [p.name for p in (project / "gen" / "other").iterdir()] == ["p1.glsl"]
+    # A config the check refuses (an output that is another probe's input) leaves no folder.
+    (project / "shgen.toml").write_text(_two_probes("made/here/p0.glsl", "made/there/p1.glsl", "made/here/p0.glsl"))
+    before = sorted(str(p.relative_to(project)) for p in project.rglob("*"))
+    refused = run_cli("build", "--quiet")
+    assert refused.code == 2 and refused.stderr.count("\n") == 1, refused.stderr
+    assert sorted(str(p.relative_to(project)) for p in project.rglob("*")) == before
+
+
 def test_command_line_options_override_the_file(project) -> None:
     assert run_cli("build", "--quiet", "--order", "2", "--name", "probeLight").code == 0
     text = Path("out/p0.glsl").read_text()
