@@ -5,6 +5,9 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 mkdir -p out
 shgen=.venv/bin/shgen
+# Every command reads the same sample, so each would repeat its warnings (forest.exr's few
+# texels a hair below zero): the demo says each line once.
+exec 2> >(awk '!seen[$0]++' >&2)
 "$shgen" bake samples/forest.exr --order 3 -o out/forest.json
 "$shgen" emit samples/forest.exr --lang glsl -o out/forest.glsl
 "$shgen" emit samples/forest.exr --lang glsl-es -o out/forest_es.glsl
