@@ -6,4 +6,4 @@
   entry: shgen check
   language: python
   pass_filenames: false
-  files: (shgen\.toml|pyproject\.toml|\.(exr|hdr|png|jpe?g|tiff?|json|glsl|hlsl|metal|h|inc))$
+  files: (shgen\.toml|pyproject\.toml|\.(exr|hdr|png|jpe?g|tiff?|json|glsl|glslinc|frag|vert|comp|fs|vs|fsh|vsh|hlsl|hlsli|fx|fxh|cginc|metal|h|hpp|inc|wgsl))$

@@ -1,10 +1,11 @@
-"""Outputs that lose nothing: every path is checked before any work, and a command's files
-appear all together or not at all.
+"""Outputs that lose nothing: every path is checked before any work, and every file is at
+every moment either old or new, never half-written.
 
 Each file is first written to an anonymous file in its target folder (O_TMPFILE: it has no
 name, so a process killed while writing leaves nothing behind), and only when every file of
-the command is complete is each one given a name and renamed over its target. A failure before
-that leaves every existing output byte for byte as it was.
+the command is complete is each one given a name and renamed over its target, one after the
+other. A failure before the renames leaves every existing output byte for byte as it was; a
+kill during them can leave some files new and the rest old, each whole.
 """
 
 from __future__ import annotations
@@ -187,7 +188,8 @@ class _Pending:
 
 
 def write_files(files: Sequence[tuple[Path, str | bytes]]) -> None:
-    """Write every file, then name them all: all appear, or none changes."""
+    """Write every file whole, then rename each over its target: a failure while writing changes
+    none; each file is old or new."""
     pending: list[_Pending] = []
     try:
         for path, content in files:

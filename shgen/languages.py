@@ -1,6 +1,7 @@
 """Every target language is one record: its printer, its templates, how its snippets run, and
 the names it reserves. Adding a language is one record, one printer, its harness template and
-its runner; nothing else changes."""
+its runner, and outside shgen/: its batch size in tests/test_matrix.py (PACKED_BATCH) and its
+file endings in .pre-commit-hooks.yaml."""
 
 from __future__ import annotations
 
