@@ -1,6 +1,7 @@
-"""`bake`'s options, what every command's options share, and the parser that reads options
-from a command line. The other commands declare theirs next to them (commands/emit.py, whose
-declarations commands/tradeoff.py shares), so a bake imports none of the model."""
+"""`bake`'s options, the declarations several commands share (--order, --quantity, --window,
+--prune: emit, tradeoff and preview), and the parser that reads options from a command line.
+Each command declares its own next to it (commands/emit.py ...), so a bake imports none of the
+model."""
 
 from __future__ import annotations
 
@@ -9,7 +10,9 @@ from dataclasses import dataclass
 
 from shgen.errors import ShgenError
 from shgen.inputs import ImageOptions
+from shgen.kernels import QUANTITIES
 from shgen.optionset import Option, OptionSet, nested, option, positive_integer
+from shgen.windows import WINDOWS
 
 DEFAULT_NAMES = {"radiance": "shRadiance", "irradiance": "shIrradiance", "sky": "shSky"}
 
@@ -23,6 +26,18 @@ def fraction(text: str) -> float:
         raise argparse.ArgumentTypeError(f"expected a fraction from 0 up to 1, got {text}")
     return value
 
+
+QUANTITY = Option("--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance")
+WINDOW = Option(
+    "--window", "band window against ringing; auto: the mildest that keeps the result non-negative", WINDOWS, "none"
+)
+PRUNE = Option(
+    "--prune",
+    "drop SH terms whose largest contribution is below this fraction of the maximum",
+    parse=fraction,
+    default=0.0,
+    metavar="TOL",
+)
 
 ORDER = Option(
     "--order",

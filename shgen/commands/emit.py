@@ -21,7 +21,6 @@ from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, PRECISIONS, UNIFORM_FORMS
 from shgen.frames import FRAME_NAMES, FRAME_WORDS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
-from shgen.kernels import QUANTITIES
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
 from shgen.lights import LightSearch
 from shgen.literals import float32_number, float_literal
@@ -34,25 +33,20 @@ from shgen.model import (
     check_variant,
     negativity_warning,
 )
-from shgen.options import DEFAULT_NAMES, ORDER, ArgumentParser, add_command_arguments, fraction
+from shgen.options import (
+    DEFAULT_NAMES,
+    ORDER,
+    PRUNE,
+    QUANTITY,
+    WINDOW,
+    ArgumentParser,
+    add_command_arguments,
+    fraction,
+)
 from shgen.optionset import Option, OptionSet, nested, option
 from shgen.profiles import PROFILE_NAMES, PROFILES
 from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.version import __version__
-from shgen.windows import WINDOWS
-
-QUANTITY = Option("--quantity", "what the function returns: E/pi, E, or the radiance field", QUANTITIES, "radiance")
-WINDOW = Option(
-    "--window", "band window against ringing; auto: the mildest that keeps the result non-negative", WINDOWS, "none"
-)
-PRUNE = Option(
-    "--prune",
-    "drop SH terms whose largest contribution is below this fraction of the maximum",
-    parse=fraction,
-    default=0.0,
-    metavar="TOL",
-)
-
 
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*\Z")
 # GLSL ES 3.00 allows identifiers of 1024 characters; the include guard and the uniform array's

@@ -17,7 +17,6 @@ import numpy as np
 
 from shgen import measure
 from shgen.coefficients import CoefficientSet
-from shgen.commands.emit import PRUNE, WINDOW
 from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST
 from shgen.cost import TARGETS
 from shgen.errors import ShgenError
@@ -26,6 +25,7 @@ from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, Projector, TexelStrips, is_coefficient_file, load_environment, turned
 from shgen.languages import LANGUAGES
 from shgen.layouts import HCROSS_CELLS, EnvironmentMap, Equirect
+from shgen.options import PRUNE, WINDOW
 from shgen.optionset import OptionSet, nested, option
 from shgen.projection import point_irradiance
 from shgen.rendering import render, template_root

@@ -11,10 +11,11 @@ from pathlib import Path
 
 from shgen import measure
 from shgen.basis import MAX_ORDER
-from shgen.commands.emit import PRUNE, QUANTITY, WINDOW, target_list
+from shgen.commands.emit import target_list
 from shgen.cost import TARGETS
 from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
+from shgen.options import PRUNE, QUANTITY, WINDOW
 from shgen.optionset import Option, OptionSet, nested, option
 
 
