@@ -154,7 +154,15 @@ def _run_validate(arguments: argparse.Namespace) -> int:
 
 
 def _build_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--jobs", type=int, default=1, metavar="N", help="probes built at once (processes)")
+    from shgen.optionset import positive_integer
+
+    parser.add_argument(
+        "--jobs",
+        type=positive_integer("the number of jobs"),
+        default=1,
+        metavar="N",
+        help="probes built at once (processes)",
+    )
     parser.add_argument("--scheduler", metavar="ADDRESS", help="a dask.distributed scheduler to build on")
     parser.add_argument(
         "--scheduler-timeout",
@@ -171,8 +179,6 @@ def _build_arguments(parser: argparse.ArgumentParser) -> None:
 def _run_build(arguments: argparse.Namespace) -> int:
     from shgen.commands.build import run_build
 
-    if arguments.jobs < 1:
-        raise ShgenError(f"--jobs must be at least 1, got {arguments.jobs}")
     return run_build(
         arguments.config,
         _overrides(arguments),
