@@ -220,24 +220,65 @@ def rewritten(node: Node, rewrite: Callable[[Node], Node | None]) -> Node:
     return replace(node, **changes)  # type: ignore[arg-type]
 
 
-def width(node: Node) -> int:
-    if isinstance(node, Input | Dot | Greater):
+class UnhandledNode(TypeError):
+    """A walker met a node type it has no rule for: a new node type needs a rule in every
+    walker (the printers, `interpret`, `width`), and until it has one, using it is this error
+    rather than some other node's meaning."""
+
+
+def rule(walker: object, verb: str, node: Node) -> Callable[..., object]:
+    """The walker's rule for this node: its method `_{verb}_{type name}`. The one way shgen's
+    walkers dispatch (as SymPy's printers do)."""
+    method = getattr(walker, f"_{verb}_{type(node).__name__}", None)
+    if method is None:
+        raise UnhandledNode(f"{type(walker).__name__} has no rule for a {type(node).__name__} node")
+    return method  # type: ignore[no-any-return]
+
+
+class _Widths:
+    """The width of each node type's value: 1 for a scalar, 3 or 4 for a vector."""
+
+    def _width_Input(self, node: Input) -> int:
         return 1
-    if isinstance(node, Parameter | Normal):
+
+    _width_Dot = _width_Greater = _width_Input
+
+    def _width_Parameter(self, node: Parameter) -> int:
         return 3
-    if isinstance(node, Const):
+
+    _width_Normal = _width_Parameter
+
+    def _width_Const(self, node: Const) -> int:
         return len(node.values)
-    if isinstance(node, Uniform):
+
+    def _width_Uniform(self, node: Uniform) -> int:
         return 4
-    if isinstance(node, Ref):
+
+    def _width_Ref(self, node: Ref) -> int:
         return node.width
-    if isinstance(node, Construct):
+
+    def _width_Construct(self, node: Construct) -> int:
         return len(node.items)
-    if isinstance(node, Swizzle):
+
+    def _width_Swizzle(self, node: Swizzle) -> int:
         return len(node.components)
-    if isinstance(node, Select):
+
+    def _width_Select(self, node: Select) -> int:
         return width(node.value)
-    return max(width(child) for child in children(node))
+
+    def _widest_operand(self, node: Node) -> int:
+        """Componentwise operations broadcast a scalar: the widest operand's width."""
+        return max(width(child) for child in children(node))
+
+    _width_Add = _width_Sub = _width_Mul = _width_Sum = _width_Max = _widest_operand
+    _width_Rsqrt = _width_Convert = _widest_operand
+
+
+_WIDTHS = _Widths()
+
+
+def width(node: Node) -> int:
+    return int(rule(_WIDTHS, "width", node)(node))  # type: ignore[arg-type]
 
 
 def referenced(node: Node) -> Iterator[str]:
@@ -345,74 +386,114 @@ def interpret(
     What runs at full precision rounds to float32 (float64 when the body does), as a medium
     body inside a full-precision signature does; the result is returned as float64.
     """
-    count = len(normals)
-    full_dtype = np.float64 if dtype == np.float64 else np.float32
-    parameter = np.asarray(normals, dtype=np.float64).astype(full_dtype)
-    constants = np.asarray(function.uniforms if uniforms is None else uniforms, dtype=np.float32)
-    env: dict[str, np.ndarray] = {}
-    source: list[np.ndarray] = []
+    return _Interpreter(function, normals, dtype, uniforms, observe).run()
 
-    def value(node: Node, kind: type) -> np.ndarray:
-        computed = compute(node, kind)
-        if observe is not None:
-            observe(node, computed)
+
+class _Interpreter:
+    """`interpret`'s walk: a rule per node type, each operation rounded to the kind it runs in."""
+
+    def __init__(
+        self,
+        function: Function,
+        normals: np.ndarray,
+        dtype: type,
+        uniforms: np.ndarray | None,
+        observe: Callable[[Node, np.ndarray], None] | None,
+    ) -> None:
+        self.function = function
+        self.count = len(normals)
+        self.dtype = dtype
+        self.full_dtype = np.float64 if dtype == np.float64 else np.float32
+        self.parameter = np.asarray(normals, dtype=np.float64).astype(self.full_dtype)
+        self.constants = np.asarray(function.uniforms if uniforms is None else uniforms, dtype=np.float32)
+        self.observe = observe
+        self.env: dict[str, np.ndarray] = {}
+        self.source: list[np.ndarray] = []
+
+    def run(self) -> np.ndarray:
+        function = self.function
+        with np.errstate(over="ignore", invalid="ignore", under="ignore", divide="ignore"):
+            if not isinstance(function.source, Ref):
+                self.source.append(self.parameter.astype(self.dtype))
+            for let in function.lets:
+                self.env[let.name] = self.value(let.value, self.full_dtype if let.full else self.dtype)
+                if isinstance(function.source, Ref) and let.name == function.source.name:
+                    self.source.append(self.env[let.name])
+            # A medium function's result is its full-precision part; any other's is the body's.
+            result = self.value(function.result, self.full_dtype if function.medium else self.dtype)
+        return np.broadcast_to(result, (self.count, 3)).astype(np.float64)
+
+    def value(self, node: Node, kind: type) -> np.ndarray:
+        computed: np.ndarray = rule(self, "value", node)(node, kind)  # type: ignore[assignment]
+        if self.observe is not None:
+            self.observe(node, computed)
         return computed
 
-    def compute(node: Node, kind: type) -> np.ndarray:
-        if isinstance(node, Input):
-            return source[0][:, node.component : node.component + 1]
-        if isinstance(node, Normal):
-            return source[0]
-        if isinstance(node, Parameter):
-            return parameter
-        if isinstance(node, Const):
-            return np.array([literal_value(v, kind) for v in node.values], dtype=kind)[None, :]
-        if isinstance(node, Uniform):
-            return constants[node.index].astype(kind)[None, :]
-        if isinstance(node, Ref):
-            return env[node.name]
-        if isinstance(node, Convert):
-            return value(node.value, dtype if node.to_full else full_dtype).astype(
-                full_dtype if node.to_full else dtype
-            )
-        if isinstance(node, Construct):
-            return np.concatenate([np.broadcast_to(value(item, kind), (count, 1)) for item in node.items], axis=1)
-        if isinstance(node, Swizzle):
-            return value(node.vector, kind)[:, [_SWIZZLE_INDEX[c] for c in node.components]]
-        if isinstance(node, Rsqrt):
-            return (kind(1.0) / np.sqrt(value(node.value, kind))).astype(kind)
-        if isinstance(node, Select):
-            condition = value(node.condition, kind)
-            return np.where(condition, value(node.value, kind), value(node.fallback, kind))
-        if isinstance(node, Sum):
-            total = value(node.terms[0], kind)
-            for term in node.terms[1:]:
-                total = (total + value(term, kind)).astype(kind)
-            return total
-        left, right = (value(child, kind) for child in children(node))
-        if isinstance(node, Greater):
-            return left > right
-        if isinstance(node, Dot):
-            products = (left * right).astype(kind)
-            total = products[:, :1]
-            for k in range(1, products.shape[1]):
-                total = (total + products[:, k : k + 1]).astype(kind)
-            return total
-        if isinstance(node, Add):
-            return (left + right).astype(kind)
-        if isinstance(node, Sub):
-            return (left - right).astype(kind)
-        if isinstance(node, Max):
-            return np.maximum(left, right).astype(kind)
-        return (left * right).astype(kind)
+    def _value_Input(self, node: Input, kind: type) -> np.ndarray:
+        return self.source[0][:, node.component : node.component + 1]
 
-    with np.errstate(over="ignore", invalid="ignore", under="ignore", divide="ignore"):
-        if not isinstance(function.source, Ref):
-            source.append(parameter.astype(dtype))
-        for let in function.lets:
-            env[let.name] = value(let.value, full_dtype if let.full else dtype)
-            if isinstance(function.source, Ref) and let.name == function.source.name:
-                source.append(env[let.name])
-        # A medium function's result is its full-precision part; any other's is the body's.
-        result = value(function.result, full_dtype if function.medium else dtype)
-    return np.broadcast_to(result, (count, 3)).astype(np.float64)
+    def _value_Normal(self, node: Normal, kind: type) -> np.ndarray:
+        return self.source[0]
+
+    def _value_Parameter(self, node: Parameter, kind: type) -> np.ndarray:
+        return self.parameter
+
+    def _value_Const(self, node: Const, kind: type) -> np.ndarray:
+        return np.array([literal_value(v, kind) for v in node.values], dtype=kind)[None, :]
+
+    def _value_Uniform(self, node: Uniform, kind: type) -> np.ndarray:
+        return self.constants[node.index].astype(kind)[None, :]
+
+    def _value_Ref(self, node: Ref, kind: type) -> np.ndarray:
+        return self.env[node.name]
+
+    def _value_Convert(self, node: Convert, kind: type) -> np.ndarray:
+        inner = self.dtype if node.to_full else self.full_dtype
+        return self.value(node.value, inner).astype(self.full_dtype if node.to_full else self.dtype)
+
+    def _value_Construct(self, node: Construct, kind: type) -> np.ndarray:
+        return np.concatenate([np.broadcast_to(self.value(item, kind), (self.count, 1)) for item in node.items], axis=1)
+
+    def _value_Swizzle(self, node: Swizzle, kind: type) -> np.ndarray:
+        return self.value(node.vector, kind)[:, [_SWIZZLE_INDEX[c] for c in node.components]]
+
+    def _value_Rsqrt(self, node: Rsqrt, kind: type) -> np.ndarray:
+        return (kind(1.0) / np.sqrt(self.value(node.value, kind))).astype(kind)
+
+    def _value_Select(self, node: Select, kind: type) -> np.ndarray:
+        condition = self.value(node.condition, kind)
+        return np.where(condition, self.value(node.value, kind), self.value(node.fallback, kind))
+
+    def _value_Sum(self, node: Sum, kind: type) -> np.ndarray:
+        total = self.value(node.terms[0], kind)
+        for term in node.terms[1:]:
+            total = (total + self.value(term, kind)).astype(kind)
+        return total
+
+    def _value_Greater(self, node: Greater, kind: type) -> np.ndarray:
+        left = self.value(node.left, kind)
+        return left > self.value(node.right, kind)
+
+    def _value_Dot(self, node: Dot, kind: type) -> np.ndarray:
+        left = self.value(node.left, kind)
+        products = (left * self.value(node.right, kind)).astype(kind)
+        total = products[:, :1]
+        for k in range(1, products.shape[1]):
+            total = (total + products[:, k : k + 1]).astype(kind)
+        return total
+
+    def _value_Add(self, node: Add, kind: type) -> np.ndarray:
+        left = self.value(node.left, kind)
+        return (left + self.value(node.right, kind)).astype(kind)
+
+    def _value_Sub(self, node: Sub, kind: type) -> np.ndarray:
+        left = self.value(node.left, kind)
+        return (left - self.value(node.right, kind)).astype(kind)
+
+    def _value_Mul(self, node: Mul, kind: type) -> np.ndarray:
+        left = self.value(node.left, kind)
+        return (left * self.value(node.right, kind)).astype(kind)
+
+    def _value_Max(self, node: Max, kind: type) -> np.ndarray:
+        value = self.value(node.value, kind)
+        return np.maximum(value, self.value(node.floor, kind)).astype(kind)

@@ -28,6 +28,7 @@ from shgen.expr import (
     Sum,
     Swizzle,
     Uniform,
+    rule,
     width,
 )
 from shgen.literals import float_literal
@@ -156,9 +157,9 @@ class Printer:
         finally:
             self._kind = outer
 
-    # Dispatch on the node's type name.
+    # Dispatch on the node's type name (expr.rule: a node without a rule is an UnhandledNode).
     def expression(self, node: Node, context: int = 0) -> str:
-        return getattr(self, f"_print_{type(node).__name__}")(node, context)
+        return str(rule(self, "print", node)(node, context))
 
     def _print_Input(self, node: Input, context: int) -> str:
         return f"{self.expression(self._function.source, _POSTFIX)}.{AXES[node.component]}"
