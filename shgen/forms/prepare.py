@@ -83,30 +83,32 @@ def prepare(
     peak_loss = 1.0 - windowed_peak / unwindowed_peak if unwindowed_peak > 0 else 0.0
     normals = check_normals()
     full = evaluate(scaled, normals, "sky")
-    peak = max(float(np.abs(full).max()), np.finfo(float).tiny)
+    # The largest |value| at the check normals: what pruning and the chroma collapse are relative
+    # to (the record's `peak` is the window's peak over the whole sphere).
+    largest_at_normals = max(float(np.abs(full).max()), np.finfo(float).tiny)
     dropped: tuple[int, ...] = ()
     pruning_error = 0.0
     if prune > 0.0:
         contribution = np.abs(scaled).max(axis=1) * _largest_basis_values(order)
-        mask = (contribution < prune * peak) & (contribution > 0.0)
+        mask = (contribution < prune * largest_at_normals) & (contribution > 0.0)
         dropped = tuple(int(i) for i in np.flatnonzero(mask))
         scaled = scaled.copy()
         scaled[mask] = 0.0
-        pruning_error = float(np.abs(evaluate(scaled, normals, "sky") - full).max() / peak)
-    colour, values = _collapse_chroma(scaled, normals, peak, max(prune, EXACT_CHROMA))
+        pruning_error = float(np.abs(evaluate(scaled, normals, "sky") - full).max() / largest_at_normals)
+    colour, values = _collapse_chroma(scaled, normals, largest_at_normals, max(prune, EXACT_CHROMA))
     return Prepared(
-        order,
-        quantity,
-        values,
-        colour,
-        dropped,
-        pruning_error,
-        choice,
-        peak_loss,
-        windows.minimum(scaled),
-        windowed_peak,
-        window,
-        light_terms(lights, quantity),
+        order=order,
+        quantity=quantity,
+        values=values,
+        colour=colour,
+        dropped=dropped,
+        pruning_error=pruning_error,
+        window=choice,
+        peak_loss=peak_loss,
+        lowest=windows.minimum(scaled),
+        peak=windowed_peak,
+        requested_window=window,
+        lights=light_terms(lights, quantity),
     )
 
 
