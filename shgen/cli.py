@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import errno
+import importlib
 import os
 import signal
 import sys
@@ -24,6 +25,31 @@ class Command(NamedTuple):
     summary: str
     add_arguments: Callable[[argparse.ArgumentParser], None]
     run: Callable[[argparse.Namespace], int]
+
+
+def _options_class(where: str) -> type:
+    """An options class named "module:Class", imported when a command needs it."""
+    module, _, name = where.partition(":")
+    return getattr(importlib.import_module(module), name)  # type: ignore[no-any-return]
+
+
+def _map_command(name: str, summary: str, options: str) -> Command:
+    """A command that reads INPUT... with one options class and writes -o FILE through the API
+    function of its name (bake, emit, export, preview)."""
+
+    def add_arguments(parser: argparse.ArgumentParser) -> None:
+        from shgen.options import add_command_arguments
+
+        add_command_arguments(parser, _options_class(options), output=True)
+
+    def run(arguments: argparse.Namespace) -> int:
+        from shgen import api
+
+        chosen = _options_class(options).from_values(vars(arguments))  # type: ignore[attr-defined]
+        getattr(api, name)(arguments.inputs, output=arguments.output, options=chosen)
+        return 0
+
+    return Command(name, summary, add_arguments, run)
 
 
 def _formats(parser: argparse.ArgumentParser) -> None:
@@ -45,35 +71,6 @@ def _overrides(arguments: argparse.Namespace) -> dict[str, object]:
     return {o.dest: getattr(arguments, o.dest) for o in EmitOptions.declared() if hasattr(arguments, o.dest)}
 
 
-def _bake_arguments(parser: argparse.ArgumentParser) -> None:
-    from shgen.options import BakeOptions, add_command_arguments
-
-    add_command_arguments(parser, BakeOptions, output=True)
-
-
-def _run_bake(arguments: argparse.Namespace) -> int:
-    from shgen import api
-    from shgen.options import BakeOptions
-
-    api.bake(arguments.inputs, output=arguments.output, options=BakeOptions.from_values(vars(arguments)))
-    return 0
-
-
-def _export_arguments(parser: argparse.ArgumentParser) -> None:
-    from shgen.commands.profiles import ExportOptions
-    from shgen.options import add_command_arguments
-
-    add_command_arguments(parser, ExportOptions, output=True)
-
-
-def _run_export(arguments: argparse.Namespace) -> int:
-    from shgen import api
-    from shgen.commands.profiles import ExportOptions
-
-    api.export(arguments.inputs, output=arguments.output, options=ExportOptions.from_values(vars(arguments)))
-    return 0
-
-
 def _import_arguments(parser: argparse.ArgumentParser) -> None:
     from shgen.commands.profiles import ImportOptions
 
@@ -90,21 +87,6 @@ def _run_import(arguments: argparse.Namespace) -> int:
     return 0
 
 
-def _emit_arguments(parser: argparse.ArgumentParser) -> None:
-    from shgen.commands.emit import EmitOptions
-    from shgen.options import add_command_arguments
-
-    add_command_arguments(parser, EmitOptions, output=True)
-
-
-def _run_emit(arguments: argparse.Namespace) -> int:
-    from shgen import api
-    from shgen.commands.emit import EmitOptions
-
-    api.emit(arguments.inputs, output=arguments.output, options=EmitOptions.from_values(vars(arguments)))
-    return 0
-
-
 def _tradeoff_arguments(parser: argparse.ArgumentParser) -> None:
     from shgen.commands.tradeoff import TradeoffOptions
     from shgen.options import add_command_arguments
@@ -118,21 +100,6 @@ def _run_tradeoff(arguments: argparse.Namespace) -> int:
 
     result = api.tradeoff(arguments.inputs, options=TradeoffOptions.from_values(vars(arguments)))
     sys.stdout.write(result.table())
-    return 0
-
-
-def _preview_arguments(parser: argparse.ArgumentParser) -> None:
-    from shgen.commands.preview import PreviewOptions
-    from shgen.options import add_command_arguments
-
-    add_command_arguments(parser, PreviewOptions, output=True)
-
-
-def _run_preview(arguments: argparse.Namespace) -> int:
-    from shgen import api
-    from shgen.commands.preview import PreviewOptions
-
-    api.preview(arguments.inputs, output=arguments.output, options=PreviewOptions.from_values(vars(arguments)))
     return 0
 
 
@@ -198,16 +165,18 @@ def _run_check(arguments: argparse.Namespace) -> int:
 
 
 COMMANDS = (
-    Command("bake", "project an environment map onto SH and write the coefficients", _bake_arguments, _run_bake),
-    Command("emit", "write a shader function with every constant folded in", _emit_arguments, _run_emit),
-    Command("export", "write the coefficients as an engine stores them", _export_arguments, _run_export),
+    _map_command("bake", "project an environment map onto SH and write the coefficients", "shgen.options:BakeOptions"),
+    _map_command("emit", "write a shader function with every constant folded in", "shgen.commands.emit:EmitOptions"),
+    _map_command("export", "write the coefficients as an engine stores them", "shgen.commands.profiles:ExportOptions"),
     Command("import", "read an engine's coefficients into a coefficient file", _import_arguments, _run_import),
     Command(
         "tradeoff", "measure the cost and the accuracy of every variant on this map", _tradeoff_arguments, _run_tradeoff
     ),
     Command("validate", "compile, run and check emitted snippets", _validate_arguments, _run_validate),
-    Command(
-        "preview", "write an HTML page that shows each variant's lit sphere and error", _preview_arguments, _run_preview
+    _map_command(
+        "preview",
+        "write an HTML page that shows each variant's lit sphere and error",
+        "shgen.commands.preview:PreviewOptions",
     ),
     Command("build", "write every output of a project config", _build_arguments, _run_build),
     Command(
