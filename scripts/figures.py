@@ -12,8 +12,6 @@ figure that is missing; tests/test_docs.py fails where docs/cli.md differs from 
 
 from __future__ import annotations
 
-import argparse
-import os
 import subprocess
 import sys
 import tempfile
@@ -24,33 +22,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from shgen.cli import COMMANDS, build_parser  # noqa: E402
+from shgen.cli import command_reference  # noqa: E402
 
 FIGURES = ROOT / "docs" / "figures"
 SAMPLES = ("forest", "courtyard", "studio")
 ERROR_ORDERS = (1, 2, 3, 4, 5, 6)
-
-
-def command_reference() -> str:
-    """docs/cli.md: `shgen --help` and every command's help, as the parser prints them (at a
-    fixed width, so that the page does not depend on the terminal)."""
-    os.environ["COLUMNS"] = "100"
-    lines = [
-        "# Command reference",
-        "",
-        "Generated from the argument parser by `scripts/figures.py --cli`; do not edit.",
-        "tests/test_docs.py fails when this page and the parser disagree.",
-        "",
-        "```text",
-        build_parser().format_help().rstrip(),
-        "```",
-    ]
-    for command in COMMANDS:
-        parser = build_parser(command.name)
-        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-        lines += ["", f"## shgen {command.name}", "", command.summary[0].upper() + command.summary[1:] + ".", ""]
-        lines += ["```text", sub.choices[command.name].format_help().rstrip(), "```"]
-    return "\n".join(lines) + "\n"
 
 
 def _plt():

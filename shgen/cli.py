@@ -200,6 +200,28 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def command_reference() -> str:
+    """docs/cli.md: `shgen --help` and every command's help, as the parser prints them (at a
+    fixed width, so that the page does not depend on the terminal)."""
+    os.environ["COLUMNS"] = "100"
+    lines = [
+        "# Command reference",
+        "",
+        "Generated from the argument parser by `scripts/figures.py --cli`; do not edit.",
+        "tests/test_docs.py fails when this page and the parser disagree.",
+        "",
+        "```text",
+        build_parser().format_help().rstrip(),
+        "```",
+    ]
+    for command in COMMANDS:
+        parser = build_parser(command.name)
+        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        lines += ["", f"## shgen {command.name}", "", command.summary[0].upper() + command.summary[1:] + ".", ""]
+        lines += ["```text", sub.choices[command.name].format_help().rstrip(), "```"]
+    return "\n".join(lines) + "\n"
+
+
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT)
 
 

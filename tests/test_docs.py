@@ -8,10 +8,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
+from shgen.cli import command_reference
 
-from figures import command_reference  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_the_command_reference_is_the_parsers_help() -> None:
