@@ -17,7 +17,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import MOBILE_TARGETS, TARGETS, CostTarget, Figures, check_targets
 from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
-from shgen.forms import ALL_FORMS, FORM_ORDERS, PRECISIONS, form_coefficients, prepare
+from shgen.forms import ALL_FORMS, FORM_ORDERS, FORM_RECORDS, FORM_TABLE, PRECISIONS, form_coefficients, prepare
 from shgen.forms.prepare import light_terms
 from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment, turned
@@ -184,7 +184,7 @@ def check_budget(orders: Sequence[int], forms: Sequence[str], precisions: Sequen
     expanded = [o for o in orders if o <= EXPANDED_ORDER_LIMIT]
     seconds = 0.0
     for form in forms:
-        for order in orders if form == "recurrence" else expanded:
+        for order in expanded if FORM_RECORDS[form].expands else orders:
             seconds += len(precisions) * (0.05 + MEASURE_SECONDS_AT_60 * (order / 60.0) ** 3)
     if seconds > MEASURE_BUDGET:
         raise ShgenError(
@@ -368,7 +368,6 @@ def plot(measured: list[Measured], title: str) -> bytes:
     return buffer.getvalue()
 
 
-_MARKERS = {"folded": "o", "folded-uniform": "P", "packed": "s", "recurrence": "^", "zh3": "D", "zh3-hallucinated": "d"}
 _COLOURS = {"high": "tab:blue", "medium": "tab:orange"}
 
 
@@ -383,7 +382,7 @@ def _panel(axes: Any, measured: list[Measured], target: CostTarget, legend: bool
         axes.scatter(
             cost(m),
             m.max_error,
-            marker=_MARKERS[m.form],
+            marker=FORM_RECORDS[m.form].marker,
             color=_COLOURS[m.precision],
             edgecolors="black" if target.name in m.front else "none",
             linewidths=1.0,
@@ -417,8 +416,8 @@ def _panel(axes: Any, measured: list[Measured], target: CostTarget, legend: bool
     axes.grid(True, which="both", linewidth=0.3)
     if not legend:
         return
-    for form, marker in _MARKERS.items():
-        axes.scatter([], [], marker=marker, color="grey", label=form)
+    for form in FORM_TABLE:
+        axes.scatter([], [], marker=form.marker, color="grey", label=form.name)
     for precision, colour in _COLOURS.items():
         axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")
     if any(m.lights for m in measured):

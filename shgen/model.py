@@ -16,7 +16,16 @@ from shgen import ranges
 from shgen.basis import order_of
 from shgen.errors import ShgenError
 from shgen.expr import Function, interpret, with_full_precision_parts
-from shgen.forms import FORM_ORDERS, Prepared, build_function, form_coefficients, prepare
+from shgen.forms import (
+    DEFAULT_FORM,
+    FORM_ORDERS,
+    FORM_RECORDS,
+    UNEXPANDED_FORM,
+    Prepared,
+    build_function,
+    form_coefficients,
+    prepare,
+)
 from shgen.forms.prepare import LightTerm, scaled
 from shgen.frames import in_frame, lights_in_frame
 from shgen.lights import Light, clamped_cosines
@@ -36,7 +45,7 @@ class Variant:
     """How a snippet turns coefficients into a function: everything but the language."""
 
     quantity: str = "radiance"
-    form: str = "folded"
+    form: str = DEFAULT_FORM
     precision: str = "high"
     prune: float = 0.0
     window: str = "none"
@@ -81,10 +90,10 @@ def check_variant(order: int, variant: Variant) -> None:
         raise ShgenError(f"the {variant.form} form is built from SH order {wanted}: use --order {wanted}")
     if wanted is not None and variant.prune > 0.0:
         raise ShgenError(f"--prune is not for the {variant.form} form: it keeps one zonal term for band 2 already")
-    if variant.form != "recurrence" and order > EXPANDED_ORDER_LIMIT:
+    if FORM_RECORDS[variant.form].expands and order > EXPANDED_ORDER_LIMIT:
         raise ShgenError(
             f"the {variant.form} form expands the SH sum into monomials, which cancel beyond float32 above"
-            f" order {EXPANDED_ORDER_LIMIT}: use --form recurrence at order {order}"
+            f" order {EXPANDED_ORDER_LIMIT}: use --form {UNEXPANDED_FORM} at order {order}"
         )
 
 
@@ -139,7 +148,7 @@ def make_function(prepared: Prepared, form: str, precision: str, normalize: bool
     run-time constant must stay in the constants."""
     offset = (0.0, 0.0, 0.0)
     body = prepared
-    if precision == "medium" and form != "packed" and np.any(prepared.values[0]):
+    if precision == "medium" and not FORM_RECORDS[form].medium_band_zero and np.any(prepared.values[0]):
         offset = band_zero_value(prepared)
         values = prepared.values.copy()
         values[0] = 0.0

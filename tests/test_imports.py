@@ -67,3 +67,23 @@ def test_an_upward_import_is_found(tmp_path) -> None:
     assert layering_violations(graph, layers_from_design(table)) == ["pkg.low (layer 1) imports pkg.high (layer 2)"]
     graph["pkg.low"].clear()
     assert layering_violations(graph, layers_from_design(table)) == []
+
+
+def test_what_shgen_knows_of_a_form_is_in_its_record() -> None:
+    """No module names a form in a string literal but the one that holds the Form records: a
+    new form is its module and one line there (its plot marker, banner words, order ...)."""
+    import ast
+
+    from shgen.forms import ALL_FORMS, FORM_TABLE
+
+    records = ROOT / "shgen" / "forms" / "__init__.py"
+    found = []
+    for path in (ROOT / "shgen").rglob("*.py"):
+        if path == records:
+            continue
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Constant) and node.value in ALL_FORMS:
+                found.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.value!r}")
+    assert found == []
+    assert len({form.marker for form in FORM_TABLE}) == len(FORM_TABLE)
+    assert all(form.description.startswith(form.name + " (") for form in FORM_TABLE)

@@ -18,7 +18,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import TARGETS, check_targets, parse_targets
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.forms import ALL_FORMS, PRECISIONS, UNIFORM_FORMS
+from shgen.forms import ALL_FORMS, DEFAULT_FORM, FORM_RECORDS, PRECISIONS, UNEXPANDED_FORM, UNIFORM_FORMS
 from shgen.frames import FRAME_NAMES, FRAME_WORDS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
@@ -86,7 +86,7 @@ class EmitOptions(OptionSet):
             "folded literals, folded with run-time constants (folded-uniform), packed run-time vec4 constants,"
             " recurrences, or ZH3 (order 3; its estimate from order 2)",
             ALL_FORMS,
-            "folded",
+            DEFAULT_FORM,
         )
     )
     precision: str = option(
@@ -189,16 +189,6 @@ _RETURNS = {
     "irradiance": "irradiance E(n) = integral L(w) max(0, n.w) dw",
     "sky": "the radiance field sum L_lm Y_lm(n) itself (for sky and background use)",
 }
-_FORMS = {
-    "folded": "folded (Horner's rule, every constant multiplied in)",
-    "folded-uniform": "folded-uniform (Horner's rule, its vector constants read from run-time vec4 constants)",
-    "packed": "packed (run-time vec4 constants, dot products)",
-    "recurrence": "recurrence (Legendre recurrence in z, complex powers of x + iy)",
-    "zh3": "zh3 (bands 0-1 and one zonal band-2 term per channel about the luminance's band-1 axis;"
-    " Roughton et al. 2024)",
-    "zh3-hallucinated": "zh3-hallucinated (bands 0-1, and a zonal band-2 term estimated from them alone;"
-    " Roughton et al. 2024)",
-}
 
 
 @dataclass(frozen=True)
@@ -246,7 +236,8 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
     lines.append(f"Returns {_RETURNS[options.quantity]}, linear RGB,")
     normal = LANGUAGES[str(options.lang)].printer.parameter
     lines.append(f"for a unit world-space normal {normal} ({FRAME_WORDS[built.variant.frame]}).")
-    lines.append(f"Form: {_FORMS[options.form]}, SH order {prepared.order}, {options.precision} precision.")
+    form = FORM_RECORDS[str(options.form)]
+    lines.append(f"Form: {form.description}, SH order {prepared.order}, {options.precision} precision.")
     lines += [f"The arrangement {note}." for note in shaped.function.notes]
     if options.normalize:
         lines.append("The normal is normalized on entry; a zero or NaN normal returns the band-0 value.")
@@ -397,10 +388,10 @@ def check_accuracy(coefficients: CoefficientSet, built: Built) -> None:
         return
     variant, order = built.variant, built.prepared.order
     advice = f"no form reaches it at order {order}; a lower --order may"
-    if variant.form != "recurrence":
-        other = build(coefficients.values, replace(variant, form="recurrence"), coefficients.lights)
+    if FORM_RECORDS[variant.form].expands:
+        other = build(coefficients.values, replace(variant, form=UNEXPANDED_FORM), coefficients.lights)
         if other.float32_error <= HIGH_PRECISION_TOLERANCE:
-            advice = f"--form recurrence at order {order} measures {other.float32_error:.2e}"
+            advice = f"--form {UNEXPANDED_FORM} at order {order} measures {other.float32_error:.2e}"
     raise ShgenError(
         f"the {variant.form} form at order {order} loses digits to cancellation in float32: measured max error"
         f" {built.float32_error:.2e} of the maximum, above the {HIGH_PRECISION_TOLERANCE:g} that validate"

@@ -20,7 +20,7 @@ from shgen.coefficients import CoefficientSet
 from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST
 from shgen.cost import TARGETS
 from shgen.errors import ShgenError
-from shgen.forms import ALL_FORMS, PRECISIONS
+from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS
 from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, Projector, TexelStrips, is_coefficient_file, load_environment, turned
 from shgen.languages import LANGUAGES
@@ -394,7 +394,7 @@ def asked_for(
     measured them, else the nearest order and the first form and precision asked for; with
     --lights, of that order, form and precision the light count measured most accurate."""
     order = min(orders, key=lambda o: (abs(o - OPENING_ORDER), o))
-    form = "folded" if "folded" in forms else forms[0]
+    form = DEFAULT_FORM if DEFAULT_FORM in forms else forms[0]
     precision = "high" if "high" in precisions else precisions[0]
     matching = [
         k for k, v in enumerate(variants) if (v["order"], v["form"], v["precision"]) == (order, form, precision)

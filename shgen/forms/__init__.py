@@ -1,9 +1,16 @@
-"""The forms an emitted function can take, all built on the shared expression representation."""
+"""The forms an emitted function can take, all built on the shared expression representation.
+
+Each form is one record (`Form`), as each language is: what builds its body, how the banner
+describes it, its marker in `tradeoff --plot`, the one order it takes (if it takes only one)
+and the coefficients it stands for, whether it expands the SH sum into monomials (and so
+cancels in float32 at high orders), and whether it reads run-time constants. Everything that
+knows a form reads its record; a new form is its module and one line in FORM_TABLE.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -17,29 +24,78 @@ from shgen.forms.runtime import with_runtime_constants
 from shgen.forms.zh3 import zh3_function
 from shgen.zh3 import hallucinated, zonal_projection
 
-BUILDERS: dict[str, Callable[[Prepared], Function]] = {
-    "folded": folded_function,
-    "folded-uniform": folded_function,  # then its literals lifted into uniforms (forms/runtime.py)
-    "packed": packed_function,
-    "recurrence": recurrence_function,
-    "zh3": zh3_function,  # of shgen.zh3.zonal_projection's coefficients
-    "zh3-hallucinated": zh3_function,  # of shgen.zh3.hallucinated's
-}
-ALL_FORMS = tuple(BUILDERS)
-FORMS = ("folded", "folded-uniform", "packed", "recurrence")  # the forms of a whole SH sum, at any order
+
+@dataclass(frozen=True)
+class Form:
+    name: str
+    builder: Callable[[Prepared], Function]
+    description: str  # the banner's "Form:" line
+    marker: str  # its matplotlib marker in tradeoff --plot
+    order: int | None = None  # the one SH order it is built from, where it takes only one
+    coefficients: Callable[[np.ndarray], np.ndarray] | None = None  # what it stands for, if not the input's
+    expands: bool = True  # into monomials of x, y, z: float32 cancels them at high orders
+    runtime_constants: bool = False  # reads vec4 run-time constants, written to a constants file
+    lifts_literals: bool = False  # its body's vector literals become run-time constants (forms/runtime.py)
+    medium_band_zero: bool = False  # a medium body keeps band 0 (in the packed layout's constants)
+
+
+FORM_TABLE = (
+    Form("folded", folded_function, "folded (Horner's rule, every constant multiplied in)", "o"),
+    Form(
+        "folded-uniform",
+        folded_function,
+        "folded-uniform (Horner's rule, its vector constants read from run-time vec4 constants)",
+        "P",
+        runtime_constants=True,
+        lifts_literals=True,
+    ),
+    Form(
+        "packed",
+        packed_function,
+        "packed (run-time vec4 constants, dot products)",
+        "s",
+        runtime_constants=True,
+        medium_band_zero=True,
+    ),
+    Form(
+        "recurrence",
+        recurrence_function,
+        "recurrence (Legendre recurrence in z, complex powers of x + iy)",
+        "^",
+        expands=False,
+    ),
+    Form(
+        "zh3",
+        zh3_function,
+        "zh3 (bands 0-1 and one zonal band-2 term per channel about the luminance's band-1 axis; Roughton et al. 2024)",
+        "D",
+        order=3,
+        coefficients=zonal_projection,
+    ),
+    Form(
+        "zh3-hallucinated",
+        zh3_function,
+        "zh3-hallucinated (bands 0-1, and a zonal band-2 term estimated from them alone; Roughton et al. 2024)",
+        "d",
+        order=2,
+        coefficients=hallucinated,
+    ),
+)
+FORM_RECORDS = {form.name: form for form in FORM_TABLE}
+DEFAULT_FORM = FORM_TABLE[0].name  # emit's, and the variant the preview opens on
+ALL_FORMS = tuple(FORM_RECORDS)
+FORMS = tuple(f.name for f in FORM_TABLE if f.order is None)  # the forms of a whole SH sum, at any order
 # The forms whose function reads run-time constants, which emit writes to a constants file.
-UNIFORM_FORMS = ("folded-uniform", "packed")
+UNIFORM_FORMS = tuple(f.name for f in FORM_TABLE if f.runtime_constants)
 # The order a form takes, where it takes only one: ZH3 reads bands 0-2, its estimate 0-1.
-FORM_ORDERS = {"zh3": 3, "zh3-hallucinated": 2}
-COEFFICIENTS_FOR: dict[str, Callable[[np.ndarray], np.ndarray]] = {
-    "zh3": zonal_projection,
-    "zh3-hallucinated": hallucinated,
-}
+FORM_ORDERS = {f.name: f.order for f in FORM_TABLE if f.order is not None}
+# The form that stays accurate where expanded polynomials cancel: what emit suggests instead.
+UNEXPANDED_FORM = next(f.name for f in FORM_TABLE if not f.expands)
 
 
 def form_coefficients(coefficients: np.ndarray, form: str) -> np.ndarray:
     """The SH coefficients a form's function stands for: the input's, or ZH3's order-3 set."""
-    transform = COEFFICIENTS_FOR.get(form)
+    transform = FORM_RECORDS[form].coefficients
     return coefficients if transform is None else transform(coefficients)
 
 
@@ -48,19 +104,25 @@ PRECISIONS = ("high", "medium")
 
 def build_function(prepared: Prepared, form: str) -> Function:
     """The form's function, keeping only the temporaries its result reads."""
-    body = BUILDERS[form](prepared)
-    if form == "folded-uniform":
+    record = FORM_RECORDS[form]
+    body = record.builder(prepared)
+    if record.lifts_literals:
         body = with_runtime_constants(body)
-    function = with_light_terms(body, prepared.lights, packed=form in UNIFORM_FORMS)
+    function = with_light_terms(body, prepared.lights, packed=record.runtime_constants)
     return replace(function, lets=live_lets(list(function.lets), function.result))
 
 
 __all__ = [
     "ALL_FORMS",
+    "DEFAULT_FORM",
     "FORMS",
     "FORM_ORDERS",
+    "FORM_RECORDS",
+    "FORM_TABLE",
     "PRECISIONS",
+    "UNEXPANDED_FORM",
     "UNIFORM_FORMS",
+    "Form",
     "Prepared",
     "build_function",
     "form_coefficients",
