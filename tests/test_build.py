@@ -201,6 +201,21 @@ def test_pyproject_tool_shgen_is_a_config(project) -> None:
     assert result.code == 0, result.stderr
 
 
+@pytest.mark.parametrize("setting", ['rotate = "90,0,0"', "lights = 1"])
+def test_an_image_option_changed_in_the_config_is_never_served_from_the_cache(project, setting: str) -> None:
+    """The cache key holds every image option: after a build, the same config with one image
+    option changed builds what a build without the cache builds, not the stale coefficients."""
+    assert run_cli("build", "--quiet").code == 0
+    stale = _outputs(project)
+    config = project / "shgen.toml"
+    config.write_text(config.read_text().replace("order = 3", f"order = 3\n{setting}", 1))
+    result = run_cli("build", "--quiet")
+    assert result.code == 0, result.stderr
+    cached = _outputs(project)
+    assert run_cli("build", "--quiet", "--no-cache").code == 0
+    assert cached == _outputs(project) != stale
+
+
 def test_the_cache_skips_projections_and_changes_no_byte(project) -> None:
     assert run_cli("build", "--quiet").code == 0
     first = _outputs(project)

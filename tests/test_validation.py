@@ -169,3 +169,22 @@ def test_cube_inputs_emit_and_validate(tmp_path) -> None:
         assert text.count("// Source: ") == len(inputs)
         validated = run_cli("validate", output)
         assert validated.code == 0, validated.stdout
+
+
+def test_a_half_backend_is_held_to_two_half_steps(inputs, tmp_path) -> None:
+    """The Metal stand-in evaluates a medium body in half and is compared with the float16
+    emulation within 2^-9 of the maximum: a literal nudged so that the result moves by about 1%
+    (five times that, and far inside a loose 2^-3) fails."""
+    snippet = tmp_path / "forest-half.metal"
+    result = run_cli("emit", inputs["forest"], "--lang", "metal", "--precision", "medium", "-o", snippet)
+    assert result.code == 0, result.stderr
+    text = snippet.read_text()
+    assert run_cli("validate", snippet).code == 0
+    literal = text.split("m.z * half3(", 1)[1].split(",", 1)[0]  # the first of z's factor
+    nudged = f"{float(literal.rstrip('h')) * 1.04:.6f}h"
+    edited = tmp_path / "edited.metal"
+    edited.write_text(text.replace(literal, nudged, 1))
+    (outcome,) = json.loads(run_cli("validate", edited, "--format", "json").stdout)["snippets"]
+    assert outcome["compared_with"] == "float16" and outcome["tolerance"] == 2.0**-9
+    assert 4 * 2.0**-9 < outcome["max_deviation"] < 2.0**-4, outcome
+    assert not outcome["ok"]
