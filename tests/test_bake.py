@@ -40,3 +40,20 @@ def test_emit_from_a_baked_file_keeps_its_order_and_function(tmp_path, monkeypat
     assert body("from_json.hlsl") == body("from_image.hlsl")
     assert run_cli("emit", "c.json", "--order", "3", "--lang", "hlsl", "-o", "lower.hlsl").code == 0
     assert "SH order 3" in Path("lower.hlsl").read_text()
+
+
+def test_a_map_whose_strip_is_a_whole_number_of_alignments_bakes_exactly(tmp_path) -> None:
+    """254 x 127: the rows a strip holds (2^25 bytes over 12 x 254) are exactly 43 alignments of
+    256 rows, so the strip stays that size, and the bake is the brute-force projection."""
+    import reference
+    from conftest import write_exr
+
+    rng = np.random.default_rng(11)
+    pixels = rng.uniform(0.1, 2.0, (127, 254, 3)).astype(np.float32)
+    image = write_exr(tmp_path / "odd.exr", pixels)
+    output = tmp_path / "odd.json"
+    result = run_cli("bake", image, "-o", output)
+    assert result.code == 0, result.stderr
+    values = np.array(json.loads(output.read_text())["coefficients"])
+    expected = reference.project(pixels, 3)
+    assert np.abs(values - expected).max() <= 1e-12 * np.abs(expected).max()
