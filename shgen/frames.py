@@ -48,15 +48,6 @@ FRAMES["unity-cube"] = FRAMES["gl"]
 # direction d is Babylon's (d.z, d.y, d.x).
 FRAMES["babylon-equirect"] = ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (1.0, 0.0, 0.0))
 
-# Babylon.js's glTF loader samples an EXT_lights_image_based light, for a model whose glTF normal
-# is n, at R(q)^T (-x, y, z) in its default left-handed scene (the root node mirrors x; the loader
-# inverts the light's rotation q) and at R(q) n with z negated in a right-handed one (the shader's
-# REFLECTIONMAP_OPPOSITEZ). With q a half-turn about (1, 0, 1) / sqrt 2 both are (z, -y, -x): what
-# the light holds at s is shgen's direction (-s.z, -s.y, s.x). Without a rotation, the left-handed
-# scene's (-x, y, z) alone.
-FRAMES["gltf-babylon"] = ((0.0, 0.0, -1.0), (0.0, -1.0, 0.0), (1.0, 0.0, 0.0))
-FRAMES["gltf-babylon-left"] = FRAMES["three-cube"]
-
 # Each frame in words, for the banner of a function written for it.
 FRAME_WORDS = {
     "gl": "right-handed, +Y up; see shgen CONVENTIONS",
@@ -74,10 +65,6 @@ FRAME_WORDS = {
     " shgen's direction is (-x, y, z)",
     "filament-equirect": "Filament's world for this equirect as cmgen reads it (u = 0.5 + atan2(x, z) / 2 pi,"
     " then mirrored in x); shgen's direction is (z, y, -x)",
-    "gltf-babylon": "the cube Babylon.js's glTF loader samples, in left- and right-handed scenes alike, with the"
-    " light's half-turn; shgen's direction is (-z, -y, x)",
-    "gltf-babylon-left": "the cube Babylon.js's glTF loader samples in a left-handed scene, unturned;"
-    " shgen's direction is (-x, y, z)",
 }
 
 

@@ -282,8 +282,13 @@ class FilamentProfile(EngineProfile):
 
 
 GLTF_HANDEDNESS = ("both", "left")
-# The light's rotation for each (x, y, z, w): a half-turn about (1, 0, 1) / sqrt 2, whose four
-# components lie in the schema's [0, 1], or none (shgen.frames says what each does in Babylon).
+# Babylon.js's glTF loader samples an EXT_lights_image_based light, for a model whose glTF normal
+# is n, at R(q)^T (-x, y, z) in its default left-handed scene (the root node mirrors x; the loader
+# inverts the light's rotation q) and at R(q) n with z negated in a right-handed one (the shader's
+# REFLECTIONMAP_OPPOSITEZ). With q a half-turn about (1, 0, 1) / sqrt 2 both are (z, -y, -x), so
+# what the light holds at s is shgen's direction (-s.z, -s.y, s.x); without a rotation, the
+# left-handed scene's (-x, y, z) alone. The rotation for each (x, y, z, w); the half-turn's four
+# components lie in the schema's [0, 1].
 GLTF_ROTATIONS = {"both": (math.sqrt(0.5), 0.0, math.sqrt(0.5), 0.0), "left": (0.0, 0.0, 0.0, 1.0)}
 MIRROR_X = np.diag([-1.0, 1.0, 1.0])
 

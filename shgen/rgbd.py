@@ -29,12 +29,6 @@ def encoded(radiance: np.ndarray) -> np.ndarray:
     return np.concatenate([rgb, divisor[..., None]], axis=-1).astype(np.uint8)
 
 
-def decoded(rgbd: np.ndarray) -> np.ndarray:
-    """(H, W, 3) linear radiance of (H, W, 4) uint8 RGBD: what Babylon's shader reads."""
-    values = np.asarray(rgbd, dtype=np.float64) / 255.0
-    return values[..., :3] ** GAMMA / values[..., 3:]
-
-
 def clipped(radiance: np.ndarray) -> int:
     """How many texels are brighter than RGBD keeps."""
     return int((np.asarray(radiance).max(axis=-1) > RGBD_RANGE).sum())

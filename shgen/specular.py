@@ -27,7 +27,7 @@ from collections.abc import Callable, Iterator
 import numpy as np
 
 from shgen.frames import Rotation
-from shgen.layouts import CubeMap, EnvironmentMap, Equirect
+from shgen.layouts import EnvironmentMap, Equirect
 from shgen.sphere import (
     cube_face_directions,
     cube_face_row_directions,
@@ -119,7 +119,7 @@ def _lookup(environment: EnvironmentMap) -> Callable[[np.ndarray], np.ndarray]:
             return pixels[row, column]
 
         return equirect
-    faces = np.stack(environment.faces) if isinstance(environment, CubeMap) else environment
+    faces = np.stack(environment.faces)
 
     def cube(directions: np.ndarray) -> np.ndarray:
         face, row, column = cube_texels(faces.shape[1], directions)
@@ -336,13 +336,14 @@ def specular_cube(
     peak = float(base.max())
     scale = peak if math.isfinite(peak) and peak > 0.0 else 1.0
     base = (base / np.float32(scale)).astype(np.float32)
-    levels = {size: base}
-    while min(levels) > SMALLEST_MIP // 2:
+    levels = {size: base}  # the cubes the sums may run over: mip 0's, halved down to SMALLEST_SOURCE
+    while min(levels) > SMALLEST_SOURCE:
         smaller = min(levels)
         levels[smaller // 2] = halved(levels[smaller])
     sources: dict[int, Source] = {}
     mips = []
-    for mip, (n, roughness) in enumerate(zip(mip_sizes(size), mip_roughness(len(mip_sizes(size))), strict=True)):
+    sizes = mip_sizes(size)
+    for mip, (n, roughness) in enumerate(zip(sizes, mip_roughness(len(sizes)), strict=True)):
         directions = np.stack([cube_face_directions(n, f) for f in range(6)]) @ np.asarray(frame).T
         if mip == 0:
             face, row, column = cube_texels(size, directions.reshape(-1, 3))

@@ -112,11 +112,6 @@ class ImportOptions(OptionSet):
     )
 
 
-def export_text(inputs: list[str], options: ExportOptions, given: CoefficientSet | None = None) -> str:
-    """The engine's file for these inputs, or for coefficients `given` already (the API's)."""
-    return export_files(inputs, options, None, given)[0]
-
-
 def export_files(
     inputs: list[str], options: ExportOptions, target: Path | None, given: CoefficientSet | None = None
 ) -> tuple[str, list[tuple[Path, str | bytes]]]:
