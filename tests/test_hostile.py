@@ -143,6 +143,8 @@ COMMANDS = {
     "bake": lambda p, o: ("bake", p, "-o", o / "b.json"),
     "emit": lambda p, o: ("emit", p, "--lang", "glsl", "-o", o / "e.glsl"),
     "export": lambda p, o: ("export", p, "--profile", "three", "-o", o / "x.json"),
+    # glTF reads the whole map in memory (the specular cube), not a strip at a time.
+    "export gltf": lambda p, o: ("export", p, "--profile", "gltf", "--specular-size", "32", "-o", o / "g.json"),
     "import": lambda p, o: ("import", p, "--profile", "three", "-o", o / "i.json"),
     "tradeoff": lambda p, o: ("tradeoff", p, "--orders", "1-2", "--forms", "folded"),
     "preview": lambda p, o: ("preview", p, "--orders", "1", "--forms", "folded", "-o", o / "p.html"),
