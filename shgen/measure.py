@@ -178,19 +178,20 @@ MEASURE_SECONDS_AT_60 = 12.6
 MEASURE_BUDGET = 600.0  # seconds of measuring a command takes on before it refuses
 
 
-def check_budget(orders: Sequence[int], forms: Sequence[str], precisions: Sequence[str]) -> None:
-    """Refuse, before any work, a request that would measure for many minutes (orders 1-101 in
-    every form): say how long it would take and what to ask for instead."""
+def budget_problem(orders: Sequence[int], forms: Sequence[str], precisions: Sequence[str]) -> str | None:
+    """Why a request would measure for many minutes (orders 1-101 in every form), saying how long
+    it would take and what to ask for instead; None when it is within the bound."""
     expanded = [o for o in orders if o <= EXPANDED_ORDER_LIMIT]
     seconds = 0.0
     for form in forms:
         for order in expanded if FORM_RECORDS[form].expands else orders:
             seconds += len(precisions) * (0.05 + MEASURE_SECONDS_AT_60 * (order / 60.0) ** 3)
-    if seconds > MEASURE_BUDGET:
-        raise ShgenError(
-            f"measuring orders {min(orders)}-{max(orders)} in {len(forms)} form(s) would take about"
-            f" {seconds / 60:.0f} minutes (the bound is {MEASURE_BUDGET / 60:.0f}); ask for fewer or lower --orders"
-        )
+    if seconds <= MEASURE_BUDGET:
+        return None
+    return (
+        f"measuring orders {min(orders)}-{max(orders)} in {len(forms)} form(s) would take about"
+        f" {seconds / 60:.0f} minutes (the bound is {MEASURE_BUDGET / 60:.0f}); ask for fewer or lower --orders"
+    )
 
 
 def chosen_targets(asked: tuple[str, ...] | None) -> tuple[str, ...]:

@@ -83,18 +83,26 @@ EXPANDED_ORDER_LIMIT = 20
 FLOAT32_LIMIT = float(np.finfo(np.float32).max) / 4.0
 
 
-def check_variant(order: int, variant: Variant) -> None:
-    """Refuse at once what cannot pass (before any projection)."""
+def variant_problem(order: int, variant: Variant) -> str | None:
+    """Why a variant cannot be built at this order (before any projection), or None."""
     wanted = FORM_ORDERS.get(variant.form)
     if wanted is not None and order != wanted:
-        raise ShgenError(f"the {variant.form} form is built from SH order {wanted}: use --order {wanted}")
+        return f"the {variant.form} form is built from SH order {wanted}: use --order {wanted}"
     if wanted is not None and variant.prune > 0.0:
-        raise ShgenError(f"--prune is not for the {variant.form} form: it keeps one zonal term for band 2 already")
+        return f"--prune is not for the {variant.form} form: it keeps one zonal term for band 2 already"
     if FORM_RECORDS[variant.form].expands and order > EXPANDED_ORDER_LIMIT:
-        raise ShgenError(
+        return (
             f"the {variant.form} form expands the SH sum into monomials, which cancel beyond float32 above"
             f" order {EXPANDED_ORDER_LIMIT}: use --form {UNEXPANDED_FORM} at order {order}"
         )
+    return None
+
+
+def check_variant(order: int, variant: Variant) -> None:
+    """Refuse at once what cannot pass."""
+    problem = variant_problem(order, variant)
+    if problem is not None:
+        raise ShgenError(problem)
 
 
 def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] = ()) -> Built:

@@ -9,7 +9,7 @@ import difflib
 import os
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, fields, replace
-from typing import Any, TypeVar
+from typing import Any, ClassVar, TypeVar
 
 from shgen.errors import ShgenError
 
@@ -88,6 +88,15 @@ class Option:
         return [self.flag, str(value)]
 
 
+@dataclass(frozen=True)
+class Rule:
+    """A rule that joins options, declared beside them in their set's RULES: `broken` says
+    why a set of values breaks it, or None. `OptionSet.consistent` checks every rule."""
+
+    joins: tuple[str, ...]  # the flags it joins, as the reference lists them
+    broken: Callable[[Any], str | None]
+
+
 def positive_integer(noun: str) -> Callable[[str], int]:
     """A parser for a whole number of at least 1, its messages naming what it counts."""
 
@@ -129,6 +138,8 @@ _KEYS: dict[type, dict[str, Option]] = {}
 
 class OptionSet:
     """Base of the frozen dataclasses whose fields are options (or nested sets of them)."""
+
+    RULES: ClassVar[tuple[Rule, ...]] = ()
 
     @classmethod
     def declared(cls) -> Iterator[Option]:
@@ -223,6 +234,18 @@ class OptionSet:
                 continue
             if declared.read(words[1], where) != value:
                 raise ShgenError(f"{where}: {declared.key}: {str(value)[:60]!r} is not a value it takes")
+        return self
+
+    def consistent(self: Self) -> Self:
+        """The options themselves, when they keep every rule of their set and of the sets
+        nested in it: the one place a rule joining options is checked."""
+        for item in fields(self):  # type: ignore[arg-type]
+            if "nested" in item.metadata:
+                getattr(self, item.name).consistent()
+        for rule in self.RULES:
+            reason = rule.broken(self)
+            if reason is not None:
+                raise ShgenError(reason)
         return self
 
     def with_values(self: Self, **changes: object) -> Self:

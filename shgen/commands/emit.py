@@ -30,8 +30,8 @@ from shgen.model import (
     Variant,
     build,
     build_cached,
-    check_variant,
     negativity_warning,
+    variant_problem,
 )
 from shgen.options import (
     DEFAULT_NAMES,
@@ -43,7 +43,7 @@ from shgen.options import (
     add_command_arguments,
     fraction,
 )
-from shgen.optionset import Option, OptionSet, nested, option
+from shgen.optionset import Option, OptionSet, Rule, nested, option
 from shgen.profiles import PROFILE_NAMES, PROFILES
 from shgen.sphere import ACCURACY_NORMALS, check_normals
 from shgen.version import __version__
@@ -145,21 +145,57 @@ class EmitOptions(OptionSet):
         )
     )
 
+    RULES = (
+        Rule(
+            ("--constants", "--form", "--max-error"),
+            lambda o: (
+                None
+                if not o.constants or o.form in UNIFORM_FORMS or o.max_error is not None
+                else f"--constants is for the forms with run-time constants: {', '.join(UNIFORM_FORMS)}"
+            ),
+        ),
+        Rule(
+            ("--lang", "--profile"),
+            lambda o: (
+                None
+                if o.language_profile in (None, o.profile) or o.profile is None
+                else f"--lang {o.lang} takes normals in the world of --profile {o.language_profile}:"
+                f" --profile {o.profile} cannot apply"
+            ),
+        ),
+        Rule(
+            ("--frame", "--profile", "--lang"),
+            lambda o: (
+                None
+                if o.frame == "gl" or (o.profile or o.language_profile) is None
+                else f"{o.world_setting} sets the world of the normals itself: give --frame or {o.world_setting},"
+                " not both"
+            ),
+        ),
+        # --max-error chooses the order, form and precision itself; an order not given is the
+        # coefficient file's, checked when the function is built.
+        Rule(
+            ("--order", "--form", "--prune"),
+            lambda o: None if o.order is None or o.max_error is not None else variant_problem(o.order, o.variant),
+        ),
+    )
+
+    @property
+    def language_profile(self) -> str | None:
+        """The engine profile whose world the language's functions take normals in, if any."""
+        return LANGUAGES[str(self.lang)].profile if self.lang is not None else None
+
+    @property
+    def world_setting(self) -> str:
+        """The option that sets the world of the normals, where one does."""
+        return f"--lang {self.lang}" if self.profile is None else "--profile"
+
     def variant_for(self, coefficients: CoefficientSet) -> Variant:
         """The variant, its frame the engine profile's for these coefficients where one is named
         (or where the language is one engine's)."""
-        fixed = LANGUAGES[str(self.lang)].profile
-        if fixed is not None and self.profile not in (None, fixed):
-            raise ShgenError(
-                f"--lang {self.lang} takes normals in the world of --profile {fixed}:"
-                f" --profile {self.profile} cannot apply"
-            )
-        profile = self.profile or fixed
+        profile = self.profile or self.language_profile
         if profile is None:
             return self.variant
-        if self.frame != "gl":
-            setting = f"--lang {self.lang}" if self.profile is None else "--profile"
-            raise ShgenError(f"{setting} sets the world of the normals itself: give --frame or {setting}, not both")
         return replace(self.variant, frame=PROFILES[profile].frame(coefficients))
 
     @property
@@ -424,11 +460,6 @@ class Emitted:
         return files
 
 
-def _check_constants(options: EmitOptions) -> None:
-    if options.constants and options.form not in UNIFORM_FORMS and options.max_error is None:
-        raise ShgenError(f"--constants is for the forms with run-time constants: {', '.join(UNIFORM_FORMS)}")
-
-
 def emit_files(
     inputs: list[str],
     output: str,
@@ -439,30 +470,52 @@ def emit_files(
     """What `emit` writes, in memory. `inputs` and `output` are as the banner records them;
     `read_from` are the inputs' paths from here where they differ (a config file's folder), and
     `coefficients`, when given, are theirs, loaded at least to the order asked for."""
-    _check_constants(options)
-    if options.gpu:
-        check_targets(options.gpu)  # before any work: the compilers it names must be there
+    refuse_before_work(options)
     sources = read_from or inputs
     chosen_by = ""
     if options.max_error is not None:
         options, chosen_by = choose_variant(sources, options)
-    if options.order is not None:
-        check_variant(options.order, options.variant)
-    # An automatic light count is chosen for the order: another order's set may hold others.
-    rechoose = options.image.lights == "auto" and coefficients is not None and options.order != coefficients.order
-    if coefficients is None or rechoose or (options.order is not None and options.order > coefficients.order):
-        # Projected again at the chosen order, as the regenerate command will: the same bytes.
-        coefficients = load_coefficients(sources, options.order, options.image)
-    elif options.order is not None and options.order < coefficients.order:
-        coefficients = coefficients.truncated(options.order)
-    if options.image.lights == "auto" and not coefficients.lights:  # then --lights 0, byte for byte
-        options = options.with_values(image=options.image.with_values(lights=0))
+        options.consistent()
+    coefficients = coefficients_at_order(sources, options, coefficients)
+    options = settled_light_count(options, coefficients)
     request = EmitRequest(tuple(inputs), output, options.resolved(coefficients.order, output), chosen_by)
-    resolved = request.options
-    built = build_cached(coefficients.values, resolved.variant_for(coefficients), coefficients.lights)
-    warning = negativity_warning(built.prepared, resolved.quantity)
+    built = build_checked(request.options, coefficients)
+    constants = constants_text(request, built) if request.options.form in UNIFORM_FORMS else None
+    return Emitted(request, snippet_text(request, coefficients, built), constants)
+
+
+def refuse_before_work(options: EmitOptions) -> None:
+    """The options' rules, and the compilers --gpu names: all checked before any projection."""
+    options.consistent()
+    if options.gpu:
+        check_targets(options.gpu)
+
+
+def coefficients_at_order(sources: list[str], options: EmitOptions, given: CoefficientSet | None) -> CoefficientSet:
+    """The coefficients at the order asked for: `given` truncated, or projected again where
+    they hold too few bands or lights chosen for another order."""
+    # An automatic light count is chosen for the order: another order's set may hold others.
+    rechoose = options.image.lights == "auto" and given is not None and options.order != given.order
+    if given is None or rechoose or (options.order is not None and options.order > given.order):
+        # Projected again at the chosen order, as the regenerate command will: the same bytes.
+        return load_coefficients(sources, options.order, options.image)
+    if options.order is not None and options.order < given.order:
+        return given.truncated(options.order)
+    return given
+
+
+def settled_light_count(options: EmitOptions, coefficients: CoefficientSet) -> EmitOptions:
+    """--lights auto that took no light is recorded as --lights 0, so both write the same bytes."""
+    if options.image.lights == "auto" and not coefficients.lights:
+        return options.with_values(image=options.image.with_values(lights=0))
+    return options
+
+
+def build_checked(options: EmitOptions, coefficients: CoefficientSet) -> Built:
+    """The function, once its negativity is reported and its float32 accuracy holds."""
+    built = build_cached(coefficients.values, options.variant_for(coefficients), coefficients.lights)
+    warning = negativity_warning(built.prepared, options.quantity)
     if warning:
         warn(warning)
     check_accuracy(coefficients, built)
-    constants = constants_text(request, built) if resolved.form in UNIFORM_FORMS else None
-    return Emitted(request, snippet_text(request, coefficients, built), constants)
+    return built

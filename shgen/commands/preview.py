@@ -17,7 +17,7 @@ import numpy as np
 
 from shgen import measure
 from shgen.coefficients import CoefficientSet
-from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST
+from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST, budget_rule
 from shgen.cost import TARGETS
 from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS
@@ -63,6 +63,8 @@ class PreviewOptions(OptionSet):
     window: str = option(WINDOW)
     prune: float = option(PRUNE)
     image: ImageOptions = nested(ImageOptions)
+
+    RULES = (budget_rule(PREVIEW_ORDERS),)
 
 
 def sphere_normals(size: int = SIZE) -> np.ndarray:
@@ -314,8 +316,8 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
     """Everything the page shows, as the data its script reads."""
     if is_coefficient_file(inputs[0]):
         raise ShgenError("shgen preview shows the map and integrates its texels: give the image, not coefficients")
+    options.consistent()
     orders = options.orders or PREVIEW_ORDERS
-    measure.check_budget(orders, options.forms or ALL_FORMS, options.precisions or PRECISIONS)
     targets = measure.chosen_targets(options.gpu)
     needed = _what_the_page_needs(inputs, options, max(orders))
     fine, coarse = needed.gathered

@@ -14,7 +14,7 @@ from shgen.atomic import Output
 from shgen.coefficients import CoefficientSet
 from shgen.errors import ShgenError
 from shgen.inputs import ImageOptions, load_coefficients, load_map
-from shgen.optionset import Option, OptionSet, nested, option
+from shgen.optionset import Option, OptionSet, Rule, nested, option
 from shgen.profiles import GLTF_HANDEDNESS, LAMBERTIAN, PROFILE_NAMES, PROFILES
 from shgen.reading import read_text
 from shgen.specular import SPECULAR_SIZES
@@ -87,6 +87,42 @@ class ExportOptions(OptionSet):
     )
     image: ImageOptions = nested(ImageOptions)
 
+    RULES = (
+        Rule(
+            ("--window", "--profile"),
+            lambda o: (
+                None
+                if o.chosen_window != "cmgen" or o.profile == "filament"
+                else f"--window cmgen is Filament's cmgen window; --profile {o.profile} exports unwindowed"
+            ),
+        ),
+        Rule(
+            ("--specular-size", "--specular-images", "--gltf-scene", "--gltf-handedness", "--profile"),
+            lambda o: (
+                None
+                if o.profile == "gltf" or not o.gltf_options_given
+                else f"{' '.join(o.gltf_options_given)} applies to --profile gltf only"
+            ),
+        ),
+        Rule(
+            ("--lights", "--profile"),
+            lambda o: (
+                None
+                if o.image.lights == 0
+                else f"--profile {o.profile} stores SH only: export without --lights, so the lights stay in it"
+            ),
+        ),
+    )
+
+    @property
+    def chosen_window(self) -> str:
+        return self.window or ("cmgen" if self.profile == "filament" else "none")
+
+    @property
+    def gltf_options_given(self) -> list[str]:
+        """The glTF-only options set to other than their defaults."""
+        return [o.flag for o in self.declared() if o.dest in GLTF_ONLY and getattr(self, o.dest) != o.default]
+
     def outputs(self, target: Path | None) -> list[Output]:
         """The files besides `target` itself that this export writes: the glTF scene and the
         specular PNGs beside the light file."""
@@ -116,24 +152,17 @@ def export_files(
     inputs: list[str], options: ExportOptions, target: Path | None, given: CoefficientSet | None = None
 ) -> tuple[str, list[tuple[Path, str | bytes]]]:
     """The engine's file's text, and every file to write for it at `target` (none without one)."""
+    options.consistent()
     profile = PROFILES[str(options.profile)]
-    window = options.window or ("cmgen" if profile.name == "filament" else "none")
-    if window == "cmgen" and profile.name != "filament":
-        raise ShgenError(f"--window cmgen is Filament's cmgen window; --profile {profile.name} exports unwindowed")
-    if profile.name != "gltf":
-        declared = ExportOptions.declared()
-        changed = [o.flag for o in declared if o.dest in GLTF_ONLY and getattr(options, o.dest) != o.default]
-        if changed:
-            raise ShgenError(f"{' '.join(changed)} applies to --profile gltf only")
-    if options.image.lights != 0 or (given is not None and given.lights):
-        raise ShgenError(f"--profile {profile.name} stores SH only: export without --lights, so the lights stay in it")
+    if given is not None and given.lights:
+        raise ShgenError(f"--profile {profile.name} stores SH only: export coefficients without lights")
     if profile.name == "gltf":
         return _gltf_files(inputs, options, target, given)
     if given is not None:
         coefficients = given.truncated(profile.order)
     else:
         coefficients = load_coefficients(inputs, profile.order, options.image)
-    if window == "cmgen":
+    if options.chosen_window == "cmgen":
         coefficients = cmgen_windowed(coefficients)
     text = profile.export_text(coefficients)
     return text, ([(target, text)] if target is not None else [])

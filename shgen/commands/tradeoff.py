@@ -16,7 +16,7 @@ from shgen.cost import TARGETS
 from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
 from shgen.options import PRUNE, QUANTITY, WINDOW
-from shgen.optionset import Option, OptionSet, nested, option
+from shgen.optionset import Option, OptionSet, Rule, nested, option
 
 
 def _order_list(text: str) -> tuple[int, ...]:
@@ -63,6 +63,15 @@ PRECISION_LIST = Option(
 )
 
 
+def budget_rule(default_orders: tuple[int, ...]) -> Rule:
+    """Refuse, before any work, a measurement of many minutes (the orders, forms and
+    precisions asked for together; `default_orders` where none are)."""
+    return Rule(
+        ("--orders", "--forms", "--precisions"),
+        lambda o: measure.budget_problem(o.orders or default_orders, o.forms or ALL_FORMS, o.precisions or PRECISIONS),
+    )
+
+
 @dataclass(frozen=True)
 class TradeoffOptions(OptionSet):
     orders: tuple[int, ...] | None = option(ORDERS)
@@ -75,6 +84,8 @@ class TradeoffOptions(OptionSet):
     json: str | None = option(Option("--json", "also write the measurements as JSON", metavar="FILE"))
     plot: str | None = option(Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png"))
     image: ImageOptions = nested(ImageOptions)
+
+    RULES = (budget_rule(measure.DEFAULT_ORDERS),)
 
 
 @dataclass(frozen=True)
@@ -100,8 +111,8 @@ class TradeoffResult:
 
 
 def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffResult:
+    options.consistent()
     orders = options.orders or measure.DEFAULT_ORDERS
-    measure.check_budget(orders, options.forms or ALL_FORMS, options.precisions or PRECISIONS)
     targets = measure.chosen_targets(options.gpu)
     sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(orders))
     measured = measure.measure(
