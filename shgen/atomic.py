@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import errno
 import os
+import re
 import stat
 import unicodedata
 from collections.abc import Sequence
@@ -23,6 +24,7 @@ from shgen.errors import ShgenError
 # Characters that must never reach a generated file's comments or a terminal line: controls,
 # format characters (bidirectional overrides), undecodable bytes, line and paragraph separators.
 _UNSAFE_CATEGORIES = {"Cc", "Cf", "Cs", "Co", "Cn", "Zl", "Zp"}
+_ASCII_CONTROL = re.compile(r"[\x00-\x1f\x7f]")
 _TEMPORARY_PREFIX = ".shgen-"
 
 
@@ -40,6 +42,8 @@ def escaped(text: str) -> str:
 
 
 def is_safe_text(text: str) -> bool:
+    if text.isascii():  # the usual case, at C speed: in ASCII only the C0 controls and DEL are unsafe
+        return _ASCII_CONTROL.search(text) is None
     return not any(unicodedata.category(c) in _UNSAFE_CATEGORIES for c in text)
 
 

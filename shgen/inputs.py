@@ -4,14 +4,16 @@ from __future__ import annotations
 
 import argparse
 import math
-from collections.abc import Iterator
+import os
+from collections import OrderedDict
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import NamedTuple
+from typing import NamedTuple, TypeVar
 
 import numpy as np
 
-from shgen import projection
+from shgen import diagnostics, projection
 from shgen.atomic import is_safe_text
 from shgen.coefficients import CoefficientSet, SourceFile, read_coefficient_file
 from shgen.diagnostics import warn
@@ -325,6 +327,10 @@ def load_coefficients(
         return stored if options.rotate is None else turned(stored, options.rotate)
     _check_count(paths, options)
     order = DEFAULT_ORDER if order is None else order
+    return remembered(("coefficients", order, options), paths, lambda: _load_images(paths, order, options, digests))
+
+
+def _load_images(paths: list[str], order: int, options: ImageOptions, digests: list[str] | None) -> CoefficientSet:
     if options.lights != 0 or options.rotate is not None:
         return _load_in_memory(paths, order, options, digests)
     hashes = [BackgroundHash(Path(p)) for p in paths] if digests is None else []
@@ -334,6 +340,57 @@ def load_coefficients(
         raise ShgenError(str(error)) from None
     found = digests if digests is not None else [digest.result() for digest in hashes]
     return _coefficient_set(paths, order, projected, found)
+
+
+T = TypeVar("T")
+# Results computed from image files, remembered for the rest of the process: small ones only (a
+# coefficient set, the texels' irradiance at the accuracy normals), never a map's texels.
+_REMEMBERED: OrderedDict[tuple[object, ...], tuple[object, tuple[str, ...]]] = OrderedDict()
+REMEMBERED_MOST = 32
+
+
+def _file_state(path: str) -> tuple[int, ...]:
+    """What changes whenever a file's bytes may have: its inode, size and change times."""
+    found = os.stat(path)
+    return (found.st_dev, found.st_ino, found.st_size, found.st_mtime_ns, found.st_ctime_ns)
+
+
+def _read_only(value: object) -> None:
+    """Make the arrays of a remembered result read-only, so that no user of it can change
+    what the next one gets."""
+    if isinstance(value, np.ndarray):
+        value.setflags(write=False)
+    elif isinstance(value, tuple | list):
+        for item in value:
+            _read_only(item)
+    elif hasattr(value, "__dataclass_fields__"):
+        for name in value.__dataclass_fields__:
+            _read_only(getattr(value, name))
+
+
+def remembered(what: tuple[object, ...], paths: list[str], compute: Callable[[], T]) -> T:
+    """compute(), whose result depends only on `what` and the files' bytes, remembered while
+    the files stay as they were (the same inode, size and change times): emitting one map in
+    five languages, or measuring it for tradeoff and then for --max-error, reads it once. Each
+    later use says again what computing it said (a warning about the map's texels). A path
+    that cannot be looked at is computed, to fail as it would."""
+    try:
+        key = (what, tuple(paths), tuple(_file_state(path) for path in paths))
+    except (OSError, ValueError):
+        return compute()
+    found = _REMEMBERED.get(key)
+    if found is not None:
+        _REMEMBERED.move_to_end(key)
+        value, said = found
+        diagnostics.say_again(said)
+        return value  # type: ignore[return-value]
+    with diagnostics.recording() as said:
+        value = compute()
+    _read_only(value)
+    _REMEMBERED[key] = (value, tuple(said))
+    while len(_REMEMBERED) > REMEMBERED_MOST:
+        _REMEMBERED.popitem(last=False)
+    return value
 
 
 def _coefficient_set(

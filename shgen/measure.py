@@ -20,7 +20,14 @@ from shgen.expr import Construct, Function, Input, interpret
 from shgen.forms import ALL_FORMS, FORM_ORDERS, FORM_RECORDS, FORM_TABLE, PRECISIONS, form_coefficients, prepare
 from shgen.forms.prepare import light_terms
 from shgen.frames import Rotation
-from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients, load_environment, turned
+from shgen.inputs import (
+    ImageOptions,
+    is_coefficient_file,
+    load_coefficients,
+    load_environment,
+    remembered,
+    turned,
+)
 from shgen.languages import LANGUAGES
 from shgen.layouts import EnvironmentMap
 from shgen.lights import AUTO_MOST, each_count, find_lights
@@ -137,12 +144,23 @@ def load_for_measuring(
     them against."""
     if is_coefficient_file(inputs[0]):
         return [load_coefficients(inputs, None, image)], ground_truth(inputs, image, quantity)
+    sets, truth = remembered(
+        ("measuring", image, quantity, highest_order),
+        inputs,
+        lambda: _images_for_measuring(inputs, image, quantity, highest_order),
+    )
+    return list(sets), truth
+
+
+def _images_for_measuring(
+    inputs: list[str], image: ImageOptions, quantity: str, highest_order: int
+) -> tuple[tuple[CoefficientSet, ...], GroundTruth]:
     if image.lights == 0:
-        return [load_coefficients(inputs, highest_order, image)], ground_truth(inputs, image, quantity)
+        return (load_coefficients(inputs, highest_order, image),), ground_truth(inputs, image, quantity)
     _check_quantity(quantity)
     environment, _ = load_environment(inputs, image)
     truth = truth_from_texels(environment, quantity, image.rotate)
-    return measuring_sets(inputs, image, highest_order, environment), truth
+    return tuple(measuring_sets(inputs, image, highest_order, environment)), truth
 
 
 def measuring_sets(

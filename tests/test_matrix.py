@@ -41,8 +41,9 @@ TOLERANCE = 1e-5  # of the peak, float32 evaluation
 HALF_UNIT = 2.0**-11  # unit roundoff of IEEE binary16
 BATCH = 48  # functions per program
 # llvmpipe's shader compiler slows down more than linearly with each packed function's uniform
-# array in one program, so on GL each packed snippet runs in a program of its own.
-PACKED_BATCH = {"glsl": 1, "glsl-es": 1, "hlsl": 1, "metal": BATCH, "wgsl": 12}  # wgsl: 12 uniform buffers
+# array in one program: on GL packed snippets run eight to a program (with LLVM's optimising
+# passes off, as shgen.toolchain runs llvmpipe, eight took 40% less time than one at a time).
+PACKED_BATCH = {"glsl": 8, "glsl-es": 8, "hlsl": 8, "metal": BATCH, "wgsl": 12}  # wgsl: 12 uniform buffers
 
 UNIT_NORMALS = reference.check_normals(256)
 ODD_LENGTHS = (1e-6, 1e15)  # very short and very long normals, still normalizable in float32
@@ -188,44 +189,49 @@ def _rows(coefficients: np.ndarray, case: Case) -> Rows:
     return Rows(expected, magnitude, dropped, peak)
 
 
-def _run_language(
-    lang: str, files: dict[str, list[Path]], folder: Path, cases: list[Case] | None = None
-) -> dict[Case, tuple[np.ndarray, str]]:
-    """Emit every case of one language (or the cases given) from the files, then run them in
-    batches."""
+def _emitted(case: Case, number: int, files: dict[str, list[Path]], folder: Path) -> tuple[str, str, np.ndarray | None]:
+    """Emit one case from the files: (its snippet, its function name, its packed constants)."""
+    lang, form, precision, normalize, prune, window, quantity, source = case
+    name = f"variant{number}"
+    output = folder / f"{lang}-{name}{LANGUAGES[lang].extensions[0]}"
+    shgen.emit(
+        files[source],
+        output=output,
+        lang=lang,
+        order=ORDER,
+        form=form,
+        precision=precision,
+        window=window,
+        quantity=quantity,
+        name=name,
+        normalize=normalize,
+        prune=PRUNE if prune else 0.0,
+    )
+    constants = None
+    if form == "packed":
+        document = json.loads(output.with_name(output.name + ".json").read_text())
+        constants = np.array([vector["value"] for vector in document["vectors"]])
+    return output.read_text(), name, constants
+
+
+def _run_cases(files: dict[str, list[Path]], folder: Path, cases: list[Case]) -> dict[Case, tuple[np.ndarray, str]]:
+    """Emit the cases from the files, each variant in every language in turn (so that the
+    languages after the first reuse its model, as one probe's outputs do), then run each
+    language's snippets in batches."""
     normals = _normals()
-    batch = []
-    for number, case in enumerate(case for case in cases or CASES if case[0] == lang):
-        _, form, precision, normalize, prune, window, quantity, source = case
-        name = f"variant{number}"
-        output = folder / f"{lang}-{name}{LANGUAGES[lang].extensions[0]}"
-        shgen.emit(
-            files[source],
-            output=output,
-            lang=lang,
-            order=ORDER,
-            form=form,
-            precision=precision,
-            window=window,
-            quantity=quantity,
-            name=name,
-            normalize=normalize,
-            prune=PRUNE if prune else 0.0,
-        )
-        constants = None
-        if form == "packed":
-            document = json.loads(output.with_name(output.name + ".json").read_text())
-            constants = np.array([vector["value"] for vector in document["vectors"]])
-        batch.append((case, output.read_text(), name, constants))
-    packed = [item for item in batch if item[0][1] == "packed"]
-    others = [item for item in batch if item[0][1] != "packed"]
-    parts = [packed[k : k + PACKED_BATCH[lang]] for k in range(0, len(packed), PACKED_BATCH[lang])]
-    parts += [others[k : k + BATCH] for k in range(0, len(others), BATCH)]
+    batches: dict[str, list[tuple[Case, str, str, np.ndarray | None]]] = {lang: [] for lang in WORLD_LANGUAGES}
+    for number, case in enumerate(sorted(cases, key=lambda case: (case[1:], case[0]))):
+        batches[case[0]].append((case, *_emitted(case, number, files, folder)))
     results = {}
-    for part in parts:
-        outputs = LANGUAGES[lang].run_batch([(text, name, constants) for _, text, name, constants in part], normals)
-        for (case, text, _, _), output in zip(part, outputs, strict=True):
-            results[case] = (output, text)
+    for lang, batch in batches.items():
+        packed = [item for item in batch if item[0][1] == "packed"]
+        others = [item for item in batch if item[0][1] != "packed"]
+        parts = [packed[k : k + PACKED_BATCH[lang]] for k in range(0, len(packed), PACKED_BATCH[lang])]
+        parts += [others[k : k + BATCH] for k in range(0, len(others), BATCH)]
+        for part in parts:
+            outputs = LANGUAGES[lang].run_batch([(text, name, constants) for _, text, name, constants in part], normals)
+            for (case, text, _, _), output in zip(part, outputs, strict=True):
+                results[case] = (output, text)
     return results
 
 
@@ -236,13 +242,12 @@ def _in_half(case: Case) -> bool:
 
 @pytest.fixture(scope="module")
 def executed(files, tmp_path_factory) -> dict[Case, tuple[np.ndarray, str]]:
-    # Two fresh interpreters (the machine's two cores), two languages each: a forked child
-    # would inherit this process's GL context.
+    # Two fresh interpreters (the machine's two cores), one input each: a forked child would
+    # inherit this process's GL context.
     folder = tmp_path_factory.mktemp("snippets")
+    shares = [[case for case in CASES if case[-1] == source] for source in INPUTS]
     with ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("spawn")) as pool:
-        parts = pool.map(
-            _run_language, WORLD_LANGUAGES, [files] * len(WORLD_LANGUAGES), [folder] * len(WORLD_LANGUAGES)
-        )
+        parts = pool.map(_run_cases, [files] * len(shares), [folder] * len(shares), shares)
         return {case: value for part in parts for case, value in part.items()}
 
 
@@ -269,10 +274,9 @@ def test_the_matrix_is_complete() -> None:
 def test_each_language_form_and_precision_quickly(files, expected_coefficients, tmp_path) -> None:
     """A slice of the matrix in one process (radiance, no window, no pruning, from the equirect),
     with and without --normalize: the quick check mutation testing runs."""
-    for lang in WORLD_LANGUAGES:
-        chosen = [c for c in CASES if c[0] == lang and c[4:] == (False, "none", "radiance", "equirect")]
-        results = _run_language(lang, files, tmp_path, chosen)
-        for case in chosen:
-            output, _ = results[case]
-            deviation = _rows(expected_coefficients["equirect"], case).deviation(output, _in_half(case))
-            assert deviation <= 1.0, _case_id(case)
+    chosen = [c for c in CASES if c[4:] == (False, "none", "radiance", "equirect")]
+    results = _run_cases(files, tmp_path, chosen)
+    for case in chosen:
+        output, _ = results[case]
+        deviation = _rows(expected_coefficients["equirect"], case).deviation(output, _in_half(case))
+        assert deviation <= 1.0, _case_id(case)

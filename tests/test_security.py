@@ -113,6 +113,21 @@ def test_the_last_gate_refuses_a_banner_line_that_would_leave_its_comment() -> N
             check_banner([line])
 
 
+def test_safe_text_is_what_the_unicode_categories_say() -> None:
+    """Every character below U+3000 (ASCII takes a fast path), alone and inside ASCII text:
+    unsafe exactly when its category is a control, format, surrogate, private, unassigned or
+    line or paragraph separator."""
+    import unicodedata
+
+    from shgen.atomic import is_safe_text
+
+    unsafe = {"Cc", "Cf", "Cs", "Co", "Cn", "Zl", "Zp"}
+    for code in range(0x3000):
+        character = chr(code)
+        expected = unicodedata.category(character) not in unsafe
+        assert is_safe_text(character) == expected == is_safe_text(f"Source: a{character}b.exr"), hex(code)
+
+
 def test_a_layer_name_must_be_one_printable_line(tmp_path) -> None:
     source = write_exr(tmp_path / "map.exr", np.ones((8, 16, 3), np.float32))
     refused(run_cli("bake", source, "--layer", "a\nb", "-o", tmp_path / "x.json"), "layer name")

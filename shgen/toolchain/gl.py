@@ -9,7 +9,7 @@ from functools import lru_cache
 import numpy as np
 
 from shgen.errors import ShgenError
-from shgen.toolchain.tools import ToolFailure
+from shgen.toolchain.tools import ToolFailure, quick_software_compiles
 
 GRID_WIDTH = 64
 _GL_SAMPLER_2D = 0x8B5E
@@ -27,6 +27,7 @@ def context():
         import moderngl
     except ImportError as error:
         raise ShgenError(f"moderngl is not installed (pip install moderngl): {error}") from None
+    quick_software_compiles()
     try:
         return moderngl.create_standalone_context(require=330, backend="egl")
     except Exception as error:  # moderngl raises plain Exceptions for context failures

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import os
 import shutil
 import subprocess
 from collections.abc import Callable
@@ -19,6 +20,15 @@ INSTALL_HINTS = {
     "g++": "apt-get install g++",
     "bwrap": "apt-get install bubblewrap",
 }
+
+
+def quick_software_compiles() -> None:
+    """Before a software driver loads (llvmpipe for GL, lavapipe for Vulkan): compile shaders
+    without LLVM's optimising passes. A check runs each program once over a few hundred
+    normals, so compiling is nearly all its cost, and the passes made it three times longer
+    (a packed snippet's program: 0.39 s with them, 0.12 s without). The values are float32
+    either way; a GALLIVM_PERF the user set stays, and a hardware driver ignores it."""
+    os.environ.setdefault("GALLIVM_PERF", "nopt")
 
 
 class ToolFailure(Exception):

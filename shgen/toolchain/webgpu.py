@@ -24,7 +24,7 @@ import numpy as np
 
 from shgen.errors import ShgenError
 from shgen.toolchain import gl
-from shgen.toolchain.tools import ToolFailure, close_at_exit
+from shgen.toolchain.tools import ToolFailure, close_at_exit, quick_software_compiles
 
 INSTALL = "pip install wgpu (and apt-get install mesa-vulkan-drivers for lavapipe)"
 WORKGROUP = 64
@@ -33,6 +33,7 @@ WORKGROUP = 64
 @functools.cache
 def _adapter() -> Any:
     os.environ.setdefault("XDG_RUNTIME_DIR", "/tmp")  # Mesa's Vulkan WSI asks for one
+    quick_software_compiles()
     try:
         import wgpu
     except ImportError as error:
