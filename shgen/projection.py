@@ -124,23 +124,31 @@ def texel_irradiance(environment: EnvironmentMap, normals: np.ndarray) -> np.nda
     return total
 
 
+# point_irradiance's tiles: cosines of this many normals by this many sources, 1 MB in float64,
+# stay in the cache between the product that makes them and the one that sums them: four times
+# as fast as a 32 MB tile (the accuracy normals over a 512 x 1024 map: 0.7 s, not 2.8 s).
+NORMALS_PER_TILE = 512
+SOURCES_PER_TILE = 256
+
+
 def point_irradiance(
     normals: np.ndarray, directions: np.ndarray, flux: np.ndarray, dtype: type = np.float64
 ) -> np.ndarray:
     """E(n) = sum of flux max(0, n . d) over point sources (texels, or blocks of them). (K, 3).
 
-    The cosines of one chunk are a normals x chunk matrix of at most 32 MB, whatever the number
-    of normals (a preview asks at 14,500 of them). `dtype` float32 (the preview's gathered
-    blocks) computes each chunk in float32 and sums the chunks in float64: three times as fast,
-    its rounding 1e-7 of the peak on a 2048 x 1024 map, far below the gathering's own error."""
+    `dtype` float32 (the preview's gathered blocks) computes each tile in float32 and sums the
+    tiles in float64: its rounding 1e-7 of the peak on a 2048 x 1024 map, far below the
+    gathering's own error."""
     total = np.zeros((len(normals), 3))
     normals, directions, flux = (np.asarray(a, dtype=dtype) for a in (normals, directions, flux))
-    chunk = max(64, (1 << 22 if dtype == np.float64 else 1 << 19) // max(1, len(normals)))
-    for start in range(0, len(directions), chunk):
-        part = slice(start, start + chunk)
-        cosines = normals @ directions[part].T
-        np.maximum(cosines, 0.0, out=cosines)
-        total += cosines @ flux[part]
+    for first in range(0, len(normals), NORMALS_PER_TILE):
+        block = normals[first : first + NORMALS_PER_TILE]
+        sums = total[first : first + NORMALS_PER_TILE]
+        for start in range(0, len(directions), SOURCES_PER_TILE):
+            part = slice(start, start + SOURCES_PER_TILE)
+            cosines = block @ directions[part].T
+            np.maximum(cosines, 0.0, out=cosines)
+            sums += cosines @ flux[part]
     return total
 
 
