@@ -197,9 +197,11 @@ def brute_force_irradiance(pixels: np.ndarray | Sequence[np.ndarray], normals: n
     directions, weights, radiance = texels(pixels)
     weighted = radiance * weights[:, None]
     total = np.zeros((len(normals), 3))
-    for start in range(0, len(directions), 1 << 16):
-        block = slice(start, start + (1 << 16))
-        total += np.maximum(normals @ directions[block].T, 0.0) @ weighted[block]
+    # Tiles of 1024 normals by 128 texels (1 MB), which stay in the cache between the two products.
+    for row in range(0, len(normals), 1024):
+        for start in range(0, len(directions), 128):
+            block = slice(start, start + 128)
+            total[row : row + 1024] += np.maximum(normals[row : row + 1024] @ directions[block].T, 0.0) @ weighted[block]
     return total
 
 

@@ -193,7 +193,7 @@ def _emitted(case: Case, number: int, files: dict[str, list[Path]], folder: Path
     """Emit one case from the files: (its snippet, its function name, its packed constants)."""
     lang, form, precision, normalize, prune, window, quantity, source = case
     name = f"variant{number}"
-    output = folder / f"{lang}-{name}{LANGUAGES[lang].extensions[0]}"
+    output = folder / f"{source}-{lang}-{name}{LANGUAGES[lang].extensions[0]}"  # the two processes share a folder
     shgen.emit(
         files[source],
         output=output,

@@ -17,7 +17,10 @@ def build_and_run(source: str, include: Path, stdin: bytes) -> bytes:
         workdir = Path(temporary)
         (workdir / "harness.cpp").write_text(source, encoding="utf-8")
         # -ffp-contract=off: no fused multiply-adds, each operation rounds as the snippet reads.
-        flags = ["-std=c++17", "-O1", "-ffp-contract=off", "-Wall", "-Werror"]
+        # -O0: a program that runs once over a few hundred normals; optimising it took longer
+        # than the run (a batch of 48 functions: 1.9 s to build at -O1, 0.9 s at -O0). On x86-64
+        # every float operation is an SSE one that rounds to its type at either level.
+        flags = ["-std=c++17", "-O0", "-ffp-contract=off", "-Wall", "-Werror"]
         program, harness = f"{INSIDE}/harness", f"{INSIDE}/harness.cpp"
         run_sandboxed(
             [compiler, *flags, "-I", INCLUDE, "-o", program, harness], workdir, COMPILE, processes=True, include=include
