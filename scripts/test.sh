@@ -7,4 +7,6 @@ bash scripts/setup.sh
 .venv/bin/ruff check shgen tests benchmarks
 .venv/bin/ruff format --check shgen tests benchmarks
 .venv/bin/shgen check --config samples/shgen.toml
-.venv/bin/python -m pytest -q "$@"
+# One worker per core; each test file stays on one worker, so a module's GL, WebGPU and
+# browser contexts and its fixtures are made once.
+.venv/bin/python -m pytest -q -n auto --dist loadfile "$@"

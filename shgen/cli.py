@@ -186,7 +186,8 @@ COMMANDS = (
 
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
-    """The parser; with `command`, only that command's arguments are declared (and imported)."""
+    """The parser; with `command`, only that command is declared (and its modules imported):
+    a run needs no other, and declaring them all took most of a short command's time."""
     from shgen.options import ArgumentParser
 
     parser = ArgumentParser(prog="shgen", description="Bake SH lighting from environment maps into shader snippets.")
@@ -194,9 +195,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     parser.add_argument("--debug", action="store_true", help="show the traceback of an internal error")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=ArgumentParser)
     for entry in COMMANDS:
-        sub = commands.add_parser(entry.name, help=entry.summary, description=entry.summary)
         if command is None or entry.name == command:
-            entry.add_arguments(sub)
+            entry.add_arguments(commands.add_parser(entry.name, help=entry.summary, description=entry.summary))
     return parser
 
 
@@ -289,6 +289,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     sys.stdout = _GuardedOutput(given_stdout)  # type: ignore[assignment]
     debug = "--debug" in words
     named = next((w for w in words if w in {c.name for c in COMMANDS}), None)
+    if {"-h", "--help"} & set(words[: words.index(named)] if named else words):
+        named = None  # the tool's own help lists every command
     previous = _catch_stop_signals()
     try:
         # --debug may stand anywhere (before or after the command), like the tool's own flag.
