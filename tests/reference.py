@@ -201,7 +201,9 @@ def brute_force_irradiance(pixels: np.ndarray | Sequence[np.ndarray], normals: n
     for row in range(0, len(normals), 1024):
         for start in range(0, len(directions), 128):
             block = slice(start, start + 128)
-            total[row : row + 1024] += np.maximum(normals[row : row + 1024] @ directions[block].T, 0.0) @ weighted[block]
+            total[row : row + 1024] += (
+                np.maximum(normals[row : row + 1024] @ directions[block].T, 0.0) @ weighted[block]
+            )
     return total
 
 

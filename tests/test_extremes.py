@@ -229,16 +229,18 @@ def test_normalize_handles_zero_nan_and_unnormalized_normals(tmp_path, lang: str
     peak = np.abs(reference).max()
     band_zero = coefficients[0] * (1.0 / math.sqrt(4 * math.pi))  # radiance: A_0 / pi = 1
     odd = np.array([[0.0, 0.0, 0.0], [np.nan, 0.2, 0.3]])
-    result = run_snippet(lang, normalized.read_text(), "shRadiance", odd)
-    np.testing.assert_allclose(result, np.stack([band_zero, band_zero]), rtol=1e-6)
-    for length in (0.9, 1.1):
-        off = run_snippet(lang, plain.read_text(), "shRadiance", unit * length)
-        fixed = run_snippet(lang, normalized.read_text(), "shRadiance", unit * length)
-        assert np.abs(off - reference).max() > 0.01 * peak  # the error an unnormalized normal makes
-        assert np.abs(fixed - reference).max() < 1e-6 * peak  # and none with --normalize
     axes = np.concatenate([np.eye(3), -np.eye(3)])
-    on_axes = run_snippet(lang, plain.read_text(), "shRadiance", axes)
-    np.testing.assert_allclose(on_axes, evaluate(coefficients, axes, "radiance"), rtol=2e-7, atol=1e-7 * peak)
+    # Each snippet runs once, over all the normals: the odd ones, the unit ones scaled by 0.9
+    # and by 1.1, and the axes.
+    normals = np.concatenate([odd, unit * 0.9, unit * 1.1, axes])
+    ends = np.cumsum([len(odd), len(unit), len(unit), len(axes)])
+    off = np.split(run_snippet(lang, plain.read_text(), "shRadiance", normals), ends[:-1])
+    fixed = np.split(run_snippet(lang, normalized.read_text(), "shRadiance", normals), ends[:-1])
+    np.testing.assert_allclose(fixed[0], np.stack([band_zero, band_zero]), rtol=1e-6)
+    for part in (1, 2):
+        assert np.abs(off[part] - reference).max() > 0.01 * peak  # the error an unnormalized normal makes
+        assert np.abs(fixed[part] - reference).max() < 1e-6 * peak  # and none with --normalize
+    np.testing.assert_allclose(off[3], evaluate(coefficients, axes, "radiance"), rtol=2e-7, atol=1e-7 * peak)
 
 
 # Texels and resolutions ----------------------------------------------------------------------

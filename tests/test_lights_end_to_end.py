@@ -80,11 +80,11 @@ def test_every_language_form_and_precision_is_within_half_a_percent(
     normals = reference.check_normals(512)
     truth = reference.brute_force_irradiance(pixels, normals)
     language = LANGUAGES[lang]
-    snippets = []
-    for form, precision in VARIANTS:
+    snippets, batch = [], []
+    for number, (form, precision) in enumerate(VARIANTS):
         snippet = tmp_path / f"sun-{form}-{precision}{language.extensions[0]}"
         options = ["--lang", lang, "--form", form, "--precision", precision, "--quantity", "irradiance"]
-        result = run_cli("emit", baked, *options, "--name", "sunlit", "-o", snippet)
+        result = run_cli("emit", baked, *options, "--name", f"sunlit{number}", "-o", snippet)
         assert result.code == 0, result.stderr
         text = snippet.read_text()
         assert "max(dot(" in text and "Lights: 1 compact light(s)" in text
@@ -94,10 +94,11 @@ def test_every_language_form_and_precision_is_within_half_a_percent(
             constants = np.array([vector["value"] for vector in document["vectors"]], dtype=np.float32)
             if form == "packed":
                 assert document["vectors"][-2]["multiplies"] == "light 1: direction x y z -"
-        output = language.run(text, "sunlit", normals, constants)
+        batch.append((text, f"sunlit{number}", constants))
+        snippets.append(snippet)
+    for (form, precision), output in zip(VARIANTS, language.run_batch(batch, normals), strict=True):
         deviation = float(np.abs(output - truth).max() / np.abs(truth).max())
         assert deviation <= TOLERANCE[precision], (form, precision, deviation)
-        snippets.append(snippet)
     if layout == "equirect":  # validate checks the light terms too, against its own reference
         checked = run_cli("validate", "--format", "json", *snippets)
         assert checked.code == 0, checked.stdout
