@@ -42,10 +42,33 @@ SLOW = frozenset(
 )
 
 
+# The modules that take longest (their set-ups, or tests that wait on a cluster), run first:
+# pytest-xdist hands each worker whole files in this order, so the last file to start is a
+# short one and neither worker waits long for the other at the end.
+LONGEST_FIRST = (
+    "test_matrix.py",
+    "test_build.py",
+    "test_security.py",
+    "test_orientation.py",
+    "test_zh3.py",
+    "test_variants.py",
+    "test_lights_end_to_end.py",
+    "test_pipeline_safety.py",
+    "test_hostile.py",
+    "test_projection.py",
+)
+
+
+def _start_rank(item: pytest.Item) -> int:
+    name = item.path.name
+    return LONGEST_FIRST.index(name) if name in LONGEST_FIRST else len(LONGEST_FIRST)
+
+
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     for item in items:
         if item.nodeid.split("[", 1)[0] in SLOW:
             item.add_marker(pytest.mark.slow)
+    items.sort(key=_start_rank)  # stable: each file keeps its own order
 
 
 def pytest_sessionstart(session: pytest.Session) -> None:
