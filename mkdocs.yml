@@ -42,5 +42,6 @@ nav:
   - Proof:
       - Testing: testing.md
       - Mutation testing: mutation.md
+      - "Mutation record: second reading": mutation-review.md
       - Benchmarks: benchmarks.md
       - Design: design.md

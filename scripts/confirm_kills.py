@@ -192,9 +192,17 @@ CASES = [
     (
         "shgen.images.xǁImageReaderǁrows__mutmut_79",
         "shgen/images.py",
-        "rgb = pixels[:, columns, picked]",
-        "rgb = None",
+        # The line has moved since the run (rows now returns the picked channels): the same change.
+        "return pixels[:, columns, picked]",
+        "return None",
         "tests/values/test_reader_windows.py",
+    ),
+    (
+        "shgen.images.xǁImageReaderǁstrips__mutmut_11",
+        "shgen/images.py",
+        "step -= step % STRIP_ALIGNMENT",
+        "step = step % STRIP_ALIGNMENT",
+        "tests/test_bake.py::test_a_map_whose_strip_is_a_whole_number_of_alignments_bakes_exactly",
     ),
     (
         "shgen.basis.x_check_order__mutmut_6",

@@ -394,11 +394,11 @@ class TexelCheck:
         if self.first_bad is None:
             row, column = (int(i) for i in np.argwhere(rows)[0])
             self.first_bad = (top + row, column)
-        if self.nonfinite == "error":
-            return pixels
+        # Under --nonfinite error the map is refused once every strip is counted (finish); until
+        # then its bad texels read as 0, so no arithmetic on them speaks before the refusal.
         fixed = pixels.copy()
         fixed[np.isnan(pixels) | np.isneginf(pixels)] = 0.0
-        fixed[np.isposinf(pixels)] = 0.0 if self.nonfinite == "zero" else (self.ceiling or 0.0)
+        fixed[np.isposinf(pixels)] = (self.ceiling or 0.0) if self.nonfinite == "clamp" else 0.0
         return fixed
 
     def finish(self) -> None:
