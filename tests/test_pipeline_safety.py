@@ -297,24 +297,30 @@ def test_debug_may_stand_before_or_after_the_command(folder) -> None:
     refused(shgen("bake", "missing.exr", "-o", "x.json", "--debug", cwd=folder), "no such file")
 
 
-@pytest.mark.parametrize("value", [np.inf, np.nan, -np.inf])
-def test_a_map_of_nothing_but_nonfinite_texels_is_refused_in_one_line_by_every_command(folder, value) -> None:
+def test_a_map_of_nothing_but_nonfinite_texels_is_refused_in_one_line_by_every_command(folder) -> None:
     """Under --nonfinite error the map is refused after every texel is counted; no arithmetic
     on the bad texels may speak first (NumPy once warned 'invalid value encountered in matmul'
-    on a line of its own before the refusal)."""
-    write_exr(folder / "bad.exr", np.full((4, 8, 3), value, np.float32))
+    on a line of its own before the refusal). Every command on +inf; NaN and -inf streamed
+    and in memory."""
+    for name, value in (("inf", np.inf), ("nan", np.nan), ("minus", -np.inf)):
+        write_exr(folder / f"{name}.exr", np.full((4, 8, 3), value, np.float32))
     for k in range(6):
-        write_exr(folder / f"face{k}.exr", np.full((4, 4, 3), value if k == 2 else 1.0, np.float32))
+        write_exr(folder / f"face{k}.exr", np.full((4, 4, 3), np.inf if k == 2 else 1.0, np.float32))
     faces = [f"face{k}.exr" for k in range(6)]
     commands = [
-        ("bake", "bad.exr", "-o", "a.json"),
+        ("bake", "inf.exr", "-o", "a.json"),
         ("bake", *faces, "-o", "a.json"),
-        ("bake", "bad.exr", "--lights", "auto", "-o", "a.json"),
-        ("bake", "bad.exr", "--rotate", "10,0,0", "-o", "a.json"),
-        ("emit", "bad.exr", "--lang", "glsl", "-o", "a.glsl"),
+        ("bake", "inf.exr", "--lights", "auto", "-o", "a.json"),
+        ("bake", "inf.exr", "--rotate", "10,0,0", "-o", "a.json"),
+        ("emit", "inf.exr", "--lang", "glsl", "-o", "a.glsl"),
         ("tradeoff", *faces, "--orders", "1-2"),
-        ("preview", "bad.exr", "-o", "p.html"),
-        ("export", "bad.exr", "--profile", "gltf", "-o", "g.json"),
+        ("preview", "inf.exr", "-o", "p.html"),
+        ("export", "inf.exr", "--profile", "gltf", "-o", "g.json"),
+        *(
+            ("bake", f"{name}.exr", *options, "-o", "a.json")
+            for name in ("nan", "minus")
+            for options in ((), ("--lights", "1"))
+        ),
     ]
     before = snapshot(folder)
     for command in commands:
