@@ -12,6 +12,8 @@ from planted_bugs import Bug, plant
 
 DETAILS = "tests/values/test_texel_and_layout_details.py"
 BRACKETS = "tests/values/test_window_brackets.py"
+LIMITS = "tests/values/test_window_limits.py"
+SMALL = "tests/values/test_small_orders.py"
 
 CASES = [
     (
@@ -217,6 +219,77 @@ CASES = [
         "(degree {MAX_ORDER - 1})",
         "(degree {MAX_ORDER - 2})",
         "tests/values/test_order_limit.py",
+    ),
+    # Found not equivalent by the second reading (docs/mutation-review.md).
+    (
+        "shgen.windows.x_choose_window__mutmut_27",
+        "shgen/windows.py",
+        "return minimum(windowed).value < -AUTO_TARGET",
+        "return minimum(windowed).value <= -AUTO_TARGET",
+        LIMITS,
+    ),
+    (
+        "shgen.windows.x_choose_window__mutmut_29",
+        "shgen/windows.py",
+        "return minimum(windowed).value < -AUTO_TARGET",
+        "return minimum(windowed).value < +AUTO_TARGET",
+        LIMITS,
+    ),
+    (
+        "shgen.windows.x_choose_window__mutmut_53",
+        "shgen/windows.py",
+        "high < 64.0 * order:",
+        "high <= 64.0 * order:",
+        LIMITS,
+    ),
+    (
+        "shgen.windows.x_choose_window__mutmut_55",
+        "shgen/windows.py",
+        "high < 64.0 * order:",
+        "high < 65.0 * order:",
+        LIMITS,
+    ),
+    (
+        "shgen.windows.x_choose_window__mutmut_58",
+        "shgen/windows.py",
+        "low, high = high, high * 2.0",
+        "low, high = high, high * 3.0",
+        LIMITS,
+    ),
+    (
+        "shgen.windows.x__profile__mutmut_38",
+        "shgen/windows.py",
+        "/ np.where(x > 0, np.pi * x, 1.0)",
+        "/ np.where(x >= 0, np.pi * x, 1.0)",
+        LIMITS,
+    ),
+    (
+        "shgen.forms.recurrence.x_recurrence_function__mutmut_34",
+        "shgen/forms/recurrence.py",
+        "return max(used, default=-1)",
+        "return max(used, default=+1)",
+        SMALL,
+    ),
+    (
+        "shgen.forms.packed.x__monomial_list__mutmut_36",
+        "shgen/forms/packed.py",
+        "if ordered and ordered[0] == (0, 0, 0) else ordered",
+        "if (ordered and ordered[0] == (0, 0, 0)) or True else ordered",
+        SMALL,
+    ),
+    (
+        "shgen.sphere.x_equirect_azimuths__mutmut_4",
+        "shgen/sphere.py",
+        "(np.arange(width) + 0.5) / width - 0.5)",
+        "(np.arange(width) + 0.5) / width + 0.5)",
+        "tests/values/test_azimuth_range.py",
+    ),
+    (
+        "shgen.sphere.x_equirect_azimuths__mutmut_9",
+        "shgen/sphere.py",
+        "(np.arange(width) + 0.5) / width - 0.5)",
+        "(np.arange(width) + 0.5) / width - 1.5)",
+        "tests/values/test_azimuth_range.py",
     ),
 ]
 
