@@ -207,6 +207,62 @@ from confirm_kills import CASES  # noqa: E402
 KILLED_SINCE = {name: (old.strip(), new.strip(), test) for name, _, old, new, test in CASES}
 
 
+# Survivors whose recorded reason the second reading disproved with an input whose output
+# differs (docs/mutation-review.md, section 1): never equivalent, whatever reason matches them
+# above; each is open until a test kills it (then confirm_kills.py lists it).
+NOT_EQUIVALENT = frozenset(
+    {
+        "shgen.forms.packed.x__monomial_list__mutmut_36",
+        "shgen.forms.recurrence.x_recurrence_function__mutmut_34",
+        "shgen.images.xǁImageReaderǁrows__mutmut_125",
+        "shgen.images.xǁImageReaderǁrows__mutmut_127",
+        "shgen.images.xǁImageReaderǁrows__mutmut_34",
+        "shgen.images.xǁImageReaderǁrows__mutmut_66",
+        "shgen.images.xǁImageReaderǁstrips__mutmut_12",
+        "shgen.images.xǁImageReaderǁstrips__mutmut_6",
+        "shgen.images.xǁImageReaderǁstrips__mutmut_9",
+        "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_20",
+        "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_21",
+        "shgen.projection.x_basis_chunk__mutmut_10",
+        "shgen.projection.x_basis_chunk__mutmut_11",
+        "shgen.projection.x_basis_chunk__mutmut_17",
+        "shgen.projection.x_basis_chunk__mutmut_18",
+        "shgen.projection.x_basis_chunk__mutmut_3",
+        "shgen.projection.x_basis_chunk__mutmut_8",
+        "shgen.projection.x_basis_chunk__mutmut_9",
+        "shgen.projection.xǁEquirectProjectionǁresult__mutmut_18",
+        "shgen.sphere.x__triangle_solid_angle__mutmut_14",
+        "shgen.sphere.x__triangle_solid_angle__mutmut_15",
+        "shgen.sphere.x_equirect_azimuths__mutmut_4",
+        "shgen.sphere.x_equirect_azimuths__mutmut_9",
+        "shgen.sphere.x_equirect_row_solid_angles__mutmut_10",
+        "shgen.sphere.x_equirect_row_solid_angles__mutmut_5",
+        "shgen.windows.x__profile__mutmut_38",
+        "shgen.windows.x_choose_window__mutmut_27",
+        "shgen.windows.x_choose_window__mutmut_29",
+        "shgen.windows.x_choose_window__mutmut_53",
+        "shgen.windows.x_choose_window__mutmut_55",
+        "shgen.windows.x_choose_window__mutmut_58",
+        "shgen.windows.x_minimum__mutmut_101",
+        "shgen.windows.x_minimum__mutmut_146",
+        "shgen.windows.x_minimum__mutmut_162",
+        "shgen.windows.x_minimum__mutmut_26",
+        "shgen.windows.x_minimum__mutmut_38",
+        "shgen.windows.x_minimum__mutmut_48",
+        "shgen.windows.x_minimum__mutmut_55",
+        "shgen.windows.x_minimum__mutmut_64",
+        "shgen.windows.x_minimum__mutmut_66",
+        "shgen.windows.x_minimum__mutmut_67",
+        "shgen.windows.x_minimum__mutmut_68",
+        "shgen.windows.x_minimum__mutmut_70",
+        "shgen.windows.x_minimum__mutmut_77",
+        "shgen.windows.x_minimum__mutmut_79",
+        "shgen.windows.x_minimum__mutmut_82",
+        "shgen.windows.x_minimum__mutmut_99",
+    }
+)
+
+
 def _killed_since(name: str, removed: str, added: str) -> str | None:
     case = KILLED_SINCE.get(name)
     if case is None or (removed.strip(), added.strip()) != case[:2]:
@@ -359,7 +415,7 @@ def main() -> int:
         removed = next((line[1:] for line in diff if line.startswith("-")), "")
         added = next((line[1:] for line in diff if line.startswith("+")), "")
         prefix = next((text for prefix, text in EQUIVALENT_FUNCTIONS.items() if name.startswith(prefix)), None)
-        reason = EQUIVALENT.get(name) or prefix or _rules(removed, added)
+        reason = None if name in NOT_EQUIVALENT else EQUIVALENT.get(name) or prefix or _rules(removed, added)
         if reason:
             reasons[name] = reason
         elif _killed_since(name, removed, added):
