@@ -278,6 +278,14 @@ CASES = [
         SMALL,
     ),
     (
+        # The line has moved since the run (rows now returns the picked channels): the same change.
+        "shgen.images.xǁImageReaderǁrows__mutmut_66",
+        "shgen/images.py",
+        "if picked == list(range(",
+        "if picked != list(range(",
+        "tests/values/test_luminance_chroma.py",
+    ),
+    (
         "shgen.sphere.x_equirect_azimuths__mutmut_4",
         "shgen/sphere.py",
         "(np.arange(width) + 0.5) / width - 0.5)",
