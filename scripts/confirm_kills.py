@@ -264,6 +264,13 @@ CASES = [
         LIMITS,
     ),
     (
+        "shgen.windows.x_minimum__mutmut_48",
+        "shgen/windows.py",
+        "np.finfo(float).tiny)",
+        "np.finfo(None).tiny)",
+        LIMITS,
+    ),
+    (
         "shgen.forms.recurrence.x_recurrence_function__mutmut_34",
         "shgen/forms/recurrence.py",
         "return max(used, default=-1)",

@@ -60,3 +60,14 @@ def test_the_sinc_windows_are_numpys_sinc_and_warn_of_nothing(name: str, order: 
         warnings.simplefilter("error")  # sin(0) / 0 at band 0 once warned before being masked
         factors = windows.band_window(name, order)
     np.testing.assert_allclose(factors, expected, rtol=1e-15, atol=0)
+
+
+def test_the_minimum_search_warns_of_nothing_and_finds_the_closed_form() -> None:
+    """1 + 1.5 t has its minimum -0.5 at t = -1 (minus the axis); the search refines it with
+    every warning an error (NumPy deprecates finfo(None): minimum_48 in the review)."""
+    values = _channels([1.0, 1.5])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        found = windows.minimum(values)
+    assert found.value == pytest.approx(-0.5, abs=1e-9)
+    assert np.dot(found.direction, AXES[found.channel]) == pytest.approx(-1.0, abs=1e-9)
