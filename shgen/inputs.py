@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import math
 import os
+import threading
 from collections import OrderedDict
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
@@ -346,6 +347,7 @@ T = TypeVar("T")
 # Results computed from image files, remembered for the rest of the process: small ones only (a
 # coefficient set, the texels' irradiance at the accuracy normals), never a map's texels.
 _REMEMBERED: OrderedDict[tuple[object, ...], tuple[object, tuple[str, ...]]] = OrderedDict()
+_REMEMBERING = threading.Lock()  # a dask worker may run several probes in threads
 REMEMBERED_MOST = 32
 
 
@@ -378,18 +380,21 @@ def remembered(what: tuple[object, ...], paths: list[str], compute: Callable[[],
         key = (what, tuple(paths), tuple(_file_state(path) for path in paths))
     except (OSError, ValueError):
         return compute()
-    found = _REMEMBERED.get(key)
+    with _REMEMBERING:
+        found = _REMEMBERED.get(key)
+        if found is not None:
+            _REMEMBERED.move_to_end(key)
     if found is not None:
-        _REMEMBERED.move_to_end(key)
         value, said = found
         diagnostics.say_again(said)
         return value  # type: ignore[return-value]
     with diagnostics.recording() as said:
         value = compute()
     _read_only(value)
-    _REMEMBERED[key] = (value, tuple(said))
-    while len(_REMEMBERED) > REMEMBERED_MOST:
-        _REMEMBERED.popitem(last=False)
+    with _REMEMBERING:
+        _REMEMBERED[key] = (value, tuple(said))
+        while len(_REMEMBERED) > REMEMBERED_MOST:
+            _REMEMBERED.popitem(last=False)
     return value
 
 

@@ -11,7 +11,7 @@ import shlex
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from shgen import diagnostics, measure
+from shgen import diagnostics
 from shgen.atomic import Output
 from shgen.basis import band_of
 from shgen.coefficients import CoefficientSet
@@ -388,6 +388,8 @@ def constants_text(request: EmitRequest, built: Built) -> str:
 def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions, str]:
     """--max-error: measure every variant on the map, keep the cheapest that is good enough.
     Returns the options with that order, form and precision, and the banner's account of it."""
+    from shgen import measure  # only --max-error measures: a plain emit need not import it
+
     assert options.max_error is not None
     targets = options.gpu or ("spirv",)
     sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(measure.DEFAULT_ORDERS))
