@@ -28,12 +28,15 @@ def equirect_row_solid_angles(height: int, width: int) -> np.ndarray:
     """Exact solid angle of one texel in each row: (2 pi / W) (sin b_top - sin b_bottom).
 
     The difference of sines is taken in product form, 2 cos(mean) sin(half-width), so that
-    thin rows near the poles keep their full relative precision.
+    thin rows near the poles keep their full relative precision. The cosine of the row's mean
+    latitude pi/2 - pi (r + 1/2) / H is sin(pi k / H) with k the row centre's distance in rows
+    from the nearer pole, which is exact: the cosine of an angle near pi/2, or the sine of one
+    near pi, would lose the digits the subtraction cancelled (2e-13 of a polar row's solid
+    angle at H = 2048).
     """
     rows = np.arange(height)
-    top = np.pi * (0.5 - rows / height)
-    bottom = np.pi * (0.5 - (rows + 1) / height)
-    band = 2.0 * np.cos(0.5 * (top + bottom)) * np.sin(0.5 * (top - bottom))
+    from_pole = np.minimum(rows + 0.5, height - rows - 0.5)
+    band = 2.0 * np.sin(np.pi * from_pole / height) * np.sin(0.5 * np.pi / height)
     return (2.0 * np.pi / width) * band
 
 
