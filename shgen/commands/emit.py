@@ -158,7 +158,7 @@ class EmitOptions(OptionSet):
             ("--lang", "--profile"),
             lambda o: (
                 None
-                if o.language_profile in (None, o.profile) or o.profile is None
+                if o.profile is None or o.language_profile in (None, o.profile)
                 else f"--lang {o.lang} takes normals in the world of --profile {o.language_profile}:"
                 f" --profile {o.profile} cannot apply"
             ),
@@ -167,7 +167,7 @@ class EmitOptions(OptionSet):
             ("--frame", "--profile", "--lang"),
             lambda o: (
                 None
-                if o.frame == "gl" or (o.profile or o.language_profile) is None
+                if o.frame == "gl" or o.world_profile is None
                 else f"{o.world_setting} sets the world of the normals itself: give --frame or {o.world_setting},"
                 " not both"
             ),
@@ -186,6 +186,11 @@ class EmitOptions(OptionSet):
         return LANGUAGES[str(self.lang)].profile if self.lang is not None else None
 
     @property
+    def world_profile(self) -> str | None:
+        """The engine profile whose world the normals are in: the one named, or the language's."""
+        return self.profile or self.language_profile
+
+    @property
     def world_setting(self) -> str:
         """The option that sets the world of the normals, where one does."""
         return f"--lang {self.lang}" if self.profile is None else "--profile"
@@ -193,10 +198,9 @@ class EmitOptions(OptionSet):
     def variant_for(self, coefficients: CoefficientSet) -> Variant:
         """The variant, its frame the engine profile's for these coefficients where one is named
         (or where the language is one engine's)."""
-        profile = self.profile or self.language_profile
-        if profile is None:
+        if self.world_profile is None:
             return self.variant
-        return replace(self.variant, frame=PROFILES[profile].frame(coefficients))
+        return replace(self.variant, frame=PROFILES[self.world_profile].frame(coefficients))
 
     @property
     def variant(self) -> Variant:
