@@ -42,20 +42,30 @@ SLOW = frozenset(
 )
 
 
-# The modules that take longest (their set-ups, or tests that wait on a cluster), run first:
-# pytest-xdist hands each worker whole files in this order, so the last file to start is a
-# short one and neither worker waits long for the other at the end.
+# The modules that take longest, by their wall time on two workers (set-ups, and tests that
+# wait on a cluster or a browser, included), run first: scripts/test.sh turns off
+# pytest-xdist's own reordering (by number of tests), so each worker takes the next whole file
+# in this order and the last files to start are short ones.
 LONGEST_FIRST = (
     "test_matrix.py",
-    "test_build.py",
+    "test_variants.py",
+    "test_pipeline_safety.py",
     "test_security.py",
+    "test_build.py",
+    "test_hostile.py",
+    "test_lights_end_to_end.py",
+    "test_validation.py",
+    "test_projection.py",
+    "test_extremes.py",
     "test_orientation.py",
     "test_zh3.py",
-    "test_variants.py",
-    "test_lights_end_to_end.py",
-    "test_pipeline_safety.py",
-    "test_hostile.py",
-    "test_projection.py",
+    "test_preview.py",
+    "test_gltf_light.py",
+    "test_wheel.py",
+    "test_mobile.py",
+    "test_emit.py",
+    "test_wgsl.py",
+    "test_printed_grouping.py",
 )
 
 
@@ -134,6 +144,27 @@ def golden(request: pytest.FixtureRequest):
             pytest.fail(f"{name} drifted from its golden file (pytest --update refreshes it):\n{diff}")
 
     return check
+
+
+LARGE = 1 << 20  # files above this are compared by identity, not by content
+
+
+def snapshot(folder: Path) -> dict[str, object]:
+    """Every path below folder and what it holds, to tell whether a command changed anything:
+    a file's bytes, or for a large one (a sparse 80 MB file, say, which reading on every
+    comparison made a test seconds slower) its inode, size and change times, one of which any
+    write, truncation or replacement changes; a link (dangling or not) as a marker."""
+    found: dict[str, object] = {}
+    for path in sorted(folder.rglob("*")):
+        if path.is_symlink() or not path.exists():
+            found[str(path)] = b"<link>"
+        elif path.is_file():
+            status = path.stat()
+            if status.st_size > LARGE:
+                found[str(path)] = (status.st_ino, status.st_size, status.st_mtime_ns, status.st_ctime_ns)
+            else:
+                found[str(path)] = path.read_bytes()
+    return found
 
 
 def write_exr(path: Path, pixels: np.ndarray) -> Path:

@@ -25,7 +25,7 @@ from pathlib import Path
 import hypothesis.strategies as st
 import numpy as np
 import pytest
-from conftest import run_cli, write_exr
+from conftest import run_cli, snapshot, write_exr
 from hypothesis import HealthCheck, given, settings
 
 settings.register_profile(
@@ -68,16 +68,6 @@ def bounded_cli(*arguments: object):
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, previous)
-
-
-def snapshot(folder: Path) -> dict[str, bytes]:
-    found = {}
-    for path in sorted(folder.rglob("*")):
-        if path.is_symlink() or not path.exists():
-            found[str(path)] = b"<link>"
-        elif path.is_file():
-            found[str(path)] = path.read_bytes()
-    return found
 
 
 def unsafe(text: str) -> str | None:

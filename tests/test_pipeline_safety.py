@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import OpenImageIO as oiio
 import pytest
-from conftest import ROOT, SAMPLES, write_exr
+from conftest import ROOT, SAMPLES, snapshot, write_exr
 
 HANDMADE = ROOT / "tests" / "data" / "handmade.json"
 
@@ -37,10 +37,6 @@ def refused(result: subprocess.CompletedProcess[str], *fragments: str) -> None:
     assert "Traceback" not in result.stderr
     for fragment in fragments:
         assert fragment in result.stderr, result.stderr
-
-
-def snapshot(folder: Path) -> dict[str, bytes]:
-    return {str(p.relative_to(folder)): p.read_bytes() for p in folder.rglob("*") if p.is_file()}
 
 
 @pytest.fixture
