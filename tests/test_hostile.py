@@ -26,7 +26,7 @@ import hypothesis.strategies as st
 import numpy as np
 import pytest
 from conftest import run_cli, snapshot, write_exr
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 
 settings.register_profile(
     "quick", max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
@@ -314,6 +314,9 @@ CONFIG_VALUES = [*HOSTILE_TEXT[:5], "1e308", "nan", "-0.0"]
     ),
     value=st.sampled_from(CONFIG_VALUES) | st.integers() | st.floats(allow_nan=True),
 )
+# Found by the search: build read the map (which warned of too few texels for order 21) before
+# it checked the probe's options (the folded form stops at 20), so its refusal was two lines.
+@example(key="order", value=21)
 def test_every_config_field_set_to_hostile_values(tmp_path, key: str, value: object) -> None:
     folder = Path(tempfile.mkdtemp(dir=tmp_path))
     write_exr(folder / "m.exr", np.full((16, 32, 3), 0.5, np.float32))

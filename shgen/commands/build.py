@@ -24,7 +24,7 @@ from shgen import diagnostics
 from shgen.atomic import is_safe_text, write_files
 from shgen.cache import cache_folder, cached_coefficients
 from shgen.coefficients import CoefficientSet
-from shgen.commands.emit import emit_files
+from shgen.commands.emit import emit_files, refuse_before_work
 from shgen.config import Probe, Project, check_writable, load_project
 from shgen.errors import ShgenError
 from shgen.inputs import DEFAULT_ORDER, ImageOptions
@@ -64,6 +64,8 @@ def run_probe(project: Project, probe: Probe, use_cache: bool) -> ProbeResult:
         sources = [str(project.at(given)) for given in probe.inputs]
         cache = cache_folder() if use_cache else None
         loaded: dict[tuple[ImageOptions, int], CoefficientSet] = {}
+        for output in probe.outputs:  # every output's rules, before any of its maps is read
+            refuse_before_work(output.options)
         for output in probe.outputs:
             options = output.options
             coefficients = None
