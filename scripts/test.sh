@@ -12,6 +12,10 @@ bash scripts/setup.sh
 export MALLOC_MMAP_THRESHOLD_=${MALLOC_MMAP_THRESHOLD_:-1073741824}
 export MALLOC_TRIM_THRESHOLD_=${MALLOC_TRIM_THRESHOLD_:-4294967296}
 export MALLOC_TOP_PAD_=${MALLOC_TOP_PAD_:-268435456}
+# Each of the suite's hundreds of Python processes compiled shgen from source (a machine with
+# PYTHONDONTWRITEBYTECODE set, as this one is, keeps no bytecode): 0.15 s a process. The
+# bytecode goes to __pycache__ folders, which git ignores and the wheel leaves out.
+unset PYTHONDONTWRITEBYTECODE
 # OpenBLAS's threads spin while they wait for work: with more processes than cores they took
 # CPU time from the tests (a tenth of the suite's).
 export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}

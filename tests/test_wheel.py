@@ -41,6 +41,8 @@ def test_the_wheel_carries_everything_it_needs(tmp_path) -> None:
         "shgen/toolchain/gl.py",
     ):
         assert needed in names, needed
+    # The suite writes bytecode into the checkout (scripts/test.sh): none of it may travel.
+    assert not [name for name in names if "__pycache__" in name or name.endswith(".pyc")]
     site = tmp_path / "site"
     subprocess.run(
         [sys.executable, "-m", "pip", "install", "-q", "--no-deps", "--target", site, wheel],

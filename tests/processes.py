@@ -1,0 +1,139 @@
+"""`python -m shgen` as a child process, forked from a server that has already imported the
+libraries every command imports (NumPy, OpenImageIO, jinja2): each run is still a process of its
+own, with its own standard streams, working folder, environment, exit code and signals, and it
+imports shgen itself, as `python -m shgen` does, but it starts in a tenth of the time. The suite
+runs some hundred commands this way.
+
+A run whose environment changes how an interpreter starts (PYTHON*, LD_*, MALLOC_* variables)
+gets a fresh interpreter instead, since the server started with the suite's own."""
+
+from __future__ import annotations
+
+import atexit
+import json
+import os
+import socket
+import subprocess
+import sys
+import tempfile
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+# The server: receive a request and its three streams, fork, and in the child become
+# `python -m shgen ARGUMENTS` in the request's folder and environment. The interpreter's own
+# exit is copied: SystemExit's code, a traceback and 1 for an uncaught exception, atexit
+# handlers, flushed streams (120 when they cannot be flushed).
+SERVER = r"""
+import atexit, json, os, runpy, socket, sys, traceback
+import numpy, OpenImageIO, jinja2  # noqa: F401  what every command imports
+channel = socket.socket(fileno=int(sys.argv[1]))
+while True:
+    message, streams, _, _ = socket.recv_fds(channel, 1 << 20, 3)
+    if not message:
+        break
+    request = json.loads(message)
+    child = os.fork()
+    if child == 0:
+        channel.close()
+        for target, stream in enumerate(streams):
+            os.dup2(stream, target)
+            os.close(stream)
+        os.chdir(request["cwd"])
+        os.environ.clear()
+        os.environ.update(request["env"])
+        sys.path[0] = os.getcwd()  # what -m puts first
+        sys.argv = ["-m", *request["arguments"]]
+        code = 0
+        try:
+            runpy.run_module("shgen", run_name="__main__", alter_sys=True)
+        except SystemExit as stop:
+            if stop.code is None or isinstance(stop.code, int):
+                code = stop.code or 0
+            else:
+                print(stop.code, file=sys.stderr)
+                code = 1
+        except BaseException:
+            traceback.print_exc()
+            code = 1
+        atexit._run_exitfuncs()
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+        except Exception:
+            code = 120
+        os._exit(code)
+    for stream in streams:
+        os.close(stream)
+    channel.sendall(json.dumps({"pid": child}).encode() + b"\n")
+    _, status = os.waitpid(child, 0)
+    channel.sendall(json.dumps({"code": os.waitstatus_to_exitcode(status)}).encode() + b"\n")
+"""
+
+STARTUP_VARIABLES = ("PYTHON", "LD_", "MALLOC_")
+
+
+class _Server:
+    def __init__(self) -> None:
+        self.ours, theirs = socket.socketpair()
+        self.process = subprocess.Popen(
+            [sys.executable, "-c", SERVER, str(theirs.fileno())], pass_fds=[theirs.fileno()], cwd=tempfile.gettempdir()
+        )
+        theirs.close()
+        self.replies = self.ours.makefile("r")
+        atexit.register(self.close)
+
+    def run(self, arguments: list[str], cwd: Path, env: Mapping[str, str], timeout: float) -> tuple[int, str, str]:
+        with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err, open(os.devnull, "rb") as nothing:
+            request = json.dumps({"arguments": arguments, "cwd": str(cwd), "env": dict(env)}).encode()
+            socket.send_fds(self.ours, [request], [nothing.fileno(), out.fileno(), err.fileno()])
+            pid = json.loads(self.replies.readline())["pid"]
+            self.ours.settimeout(timeout)
+            try:
+                reply = self.replies.readline()
+            except TimeoutError:
+                os.kill(pid, 9)
+                self.ours.settimeout(None)
+                self.replies.readline()  # the server reaps it
+                raise subprocess.TimeoutExpired(["shgen", *arguments], timeout) from None
+            finally:
+                self.ours.settimeout(None)
+            out.seek(0)
+            err.seek(0)
+            return json.loads(reply)["code"], out.read().decode(), err.read().decode()
+
+    def close(self) -> None:
+        if self.process.poll() is None:
+            self.ours.close()
+            self.process.wait(timeout=10)
+
+
+_server: _Server | None = None
+
+
+def _starts_differently(env: Mapping[str, str]) -> bool:
+    names = {name for name in (*env, *os.environ) if name.startswith(STARTUP_VARIABLES)}
+    return any(env.get(name) != os.environ.get(name) for name in names)
+
+
+def run_shgen(
+    arguments: Sequence[object], cwd: Path, env: Mapping[str, str] | None = None, timeout: float = 120
+) -> subprocess.CompletedProcess[str]:
+    """`python -m shgen ARGUMENTS` in `cwd`, its output as text, standard input empty."""
+    global _server
+    words = [str(word) for word in arguments]
+    environment = dict(os.environ if env is None else env)
+    if _starts_differently(environment):
+        return subprocess.run(
+            [sys.executable, "-m", "shgen", *words],
+            cwd=cwd,
+            env=environment,
+            stdin=subprocess.DEVNULL,
+            capture_output=True,
+            text=True,
+            check=False,
+            timeout=timeout,
+        )
+    if _server is None:
+        _server = _Server()
+    code, out, err = _server.run(words, cwd, environment, timeout)
+    return subprocess.CompletedProcess([sys.executable, "-m", "shgen", *words], code, out, err)
