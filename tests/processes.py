@@ -12,7 +12,10 @@ from __future__ import annotations
 import atexit
 import json
 import os
+import select
+import signal
 import socket
+import struct
 import subprocess
 import sys
 import tempfile
@@ -24,7 +27,7 @@ from pathlib import Path
 # exit is copied: SystemExit's code, a traceback and 1 for an uncaught exception, atexit
 # handlers, flushed streams (120 when they cannot be flushed).
 SERVER = r"""
-import atexit, json, os, runpy, socket, sys, traceback
+import atexit, json, os, runpy, socket, struct, sys, traceback
 import numpy, OpenImageIO, jinja2  # noqa: F401  what every command imports
 channel = socket.socket(fileno=int(sys.argv[1]))
 while True:
@@ -64,9 +67,9 @@ while True:
         os._exit(code)
     for stream in streams:
         os.close(stream)
-    channel.sendall(json.dumps({"pid": child}).encode() + b"\n")
+    channel.sendall(struct.pack("q", child))
     _, status = os.waitpid(child, 0)
-    channel.sendall(json.dumps({"code": os.waitstatus_to_exitcode(status)}).encode() + b"\n")
+    channel.sendall(struct.pack("q", os.waitstatus_to_exitcode(status)))
 """
 
 STARTUP_VARIABLES = ("PYTHON", "LD_", "MALLOC_")
@@ -79,27 +82,24 @@ class _Server:
             [sys.executable, "-c", SERVER, str(theirs.fileno())], pass_fds=[theirs.fileno()], cwd=tempfile.gettempdir()
         )
         theirs.close()
-        self.replies = self.ours.makefile("r")
         atexit.register(self.close)
+
+    def _number(self) -> int:
+        return struct.unpack("q", self.ours.recv(8, socket.MSG_WAITALL))[0]
 
     def run(self, arguments: list[str], cwd: Path, env: Mapping[str, str], timeout: float) -> tuple[int, str, str]:
         with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err, open(os.devnull, "rb") as nothing:
             request = json.dumps({"arguments": arguments, "cwd": str(cwd), "env": dict(env)}).encode()
             socket.send_fds(self.ours, [request], [nothing.fileno(), out.fileno(), err.fileno()])
-            pid = json.loads(self.replies.readline())["pid"]
-            self.ours.settimeout(timeout)
-            try:
-                reply = self.replies.readline()
-            except TimeoutError:
-                os.kill(pid, 9)
-                self.ours.settimeout(None)
-                self.replies.readline()  # the server reaps it
-                raise subprocess.TimeoutExpired(["shgen", *arguments], timeout) from None
-            finally:
-                self.ours.settimeout(None)
+            pid = self._number()
+            if not select.select([self.ours], [], [], timeout)[0]:
+                os.kill(pid, signal.SIGKILL)
+                self._number()  # the server has reaped it
+                raise subprocess.TimeoutExpired(["shgen", *arguments], timeout)
+            code = self._number()
             out.seek(0)
             err.seek(0)
-            return json.loads(reply)["code"], out.read().decode(), err.read().decode()
+            return code, out.read().decode(), err.read().decode()
 
     def close(self) -> None:
         if self.process.poll() is None:

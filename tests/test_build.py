@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 from conftest import ROOT, SAMPLES, run_cli, write_exr
 from hypothesis import HealthCheck, given, settings
+from processes import run_shgen
 
 import shgen
 
@@ -264,9 +265,7 @@ def test_a_build_killed_half_way_leaves_every_file_old_or_new(project, sig) -> N
     Path("shgen.toml").write_text(_probes(count))
     finished = project.parent / f"{project.name}-finished"
     shutil.copytree(project, finished)
-    assert (
-        subprocess.run([sys.executable, "-m", "shgen", "build", "--quiet"], cwd=finished, check=False).returncode == 0
-    )
+    assert run_shgen(["build", "--quiet"], finished).returncode == 0
     expected = _outputs(finished)
     build = subprocess.Popen(
         [sys.executable, "-m", "shgen", "build", "--no-cache", "--quiet"],

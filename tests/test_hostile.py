@@ -27,6 +27,7 @@ import numpy as np
 import pytest
 from conftest import run_cli, snapshot, write_exr
 from hypothesis import HealthCheck, example, given, settings
+from processes import run_shgen
 
 settings.register_profile(
     "quick", max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
@@ -372,7 +373,7 @@ def signal_project(tmp_path_factory) -> tuple[Path, dict[str, bytes]]:
     (folder / "shgen.toml").write_text("\n".join(lines) + "\n")
     finished = tmp_path_factory.mktemp("finished")
     shutil.copytree(folder, finished, dirs_exist_ok=True)
-    done = subprocess.run([sys.executable, "-m", "shgen", "build", "--quiet", "--no-cache"], cwd=finished, check=False)
+    done = run_shgen(["build", "--quiet", "--no-cache"], finished)
     assert done.returncode == 0
     return folder, {p.name: p.read_bytes() for p in (finished / "out").iterdir()}
 

@@ -16,19 +16,13 @@ import numpy as np
 import OpenImageIO as oiio
 import pytest
 from conftest import ROOT, SAMPLES, snapshot, write_exr
+from processes import run_shgen
 
 HANDMADE = ROOT / "tests" / "data" / "handmade.json"
 
 
 def shgen(*arguments: object, cwd: Path, timeout: float = 120) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "shgen", *(str(a) for a in arguments)],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        check=False,
-        timeout=timeout,
-    )
+    return run_shgen(arguments, cwd, timeout=timeout)
 
 
 def refused(result: subprocess.CompletedProcess[str], *fragments: str) -> None:

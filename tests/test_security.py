@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import ROOT, run_cli, write_exr
+from processes import run_shgen
 
 import shgen
 
@@ -45,9 +46,7 @@ def shgen_process(*arguments: object, cwd: Path, **popen: object) -> subprocess.
 
 
 def shgen_run(*arguments: object, cwd: Path, timeout: float = 60) -> subprocess.CompletedProcess:
-    process = shgen_process(*arguments, cwd=cwd)
-    stdout, stderr = process.communicate(timeout=timeout)
-    return subprocess.CompletedProcess(process.args, process.returncode, stdout.decode(), stderr.decode())
+    return run_shgen(arguments, cwd, env={**os.environ, "XDG_CACHE_HOME": str(cwd / "cache")}, timeout=timeout)
 
 
 def lit_file(search: object, lights: int = 1) -> dict:
