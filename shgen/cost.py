@@ -31,7 +31,7 @@ from shgen.reading import read_own_text
 from shgen.rendering import render
 from shgen.toolchain import mobile
 from shgen.toolchain.spirv import optimised_disassembly
-from shgen.toolchain.tools import ToolFailure
+from shgen.toolchain.tools import ToolFailure, require, tool_digest
 from shgen.userdirs import cache_root, remember
 
 _ADDS = {"OpFAdd", "OpFSub"}
@@ -139,16 +139,44 @@ def constant_bytes(function: Function) -> int:
 @lru_cache(maxsize=256)
 def measure_cost(function: Function, name: str = "shgen_cost") -> Cost:
     """Compile the function's GLSL with glslang, optimise with spirv-opt -O, count."""
-    disassembly = optimised_disassembly(LANGUAGES["glsl"].standalone_harness(function, name)("330"))
-    counts = count_spirv(disassembly)
-    return Cost(
-        counts["adds"],
-        counts["muls"],
-        counts["fmas"],
-        counts["dots"],
-        counts["other"],
-        constant_bytes(function),
+    counts = spirv_counts(LANGUAGES["glsl"].standalone_harness(function, name)("330"))
+    return Cost(*(counts[kind] for kind in SPIRV_COUNTS), constant_bytes(function))
+
+
+SPIRV_TOOLS = ("glslangValidator", "spirv-opt", "spirv-dis")
+SPIRV_COUNTS = ("adds", "muls", "fmas", "dots", "other")  # Cost's fields, in order, from the code
+SPIRV_COUNT_MOST = 10_000_000  # operations: a generated function has a few thousand at most
+
+
+def spirv_identity() -> str:
+    """What the counts depend on besides the shader: each tool's bytes and the counting rule."""
+    tools = " ".join(f"{tool} {tool_digest(Path(require(tool)))}" for tool in SPIRV_TOOLS)
+    return f"{tools} {COST_RULE}"
+
+
+def spirv_counts(source: str) -> dict[str, int]:
+    """The scalar operations of a shader by kind, from the cache when an entry for exactly this
+    shader and these tools is there and sound, compiled and counted otherwise: a trade-off
+    measured again (the same map, or another with the same variants) runs no compiler."""
+    key = hashlib.sha256("\0".join((spirv_identity(), source)).encode("utf-8")).hexdigest()
+    entry = spirv_counts_folder() / f"{key[:40]}.json"
+    stored = _read_entry(entry, key, "counts", _sound_counts)
+    if stored is not None:
+        return {kind: int(stored[kind]) for kind in SPIRV_COUNTS}
+    counted = count_spirv(optimised_disassembly(source))
+    counts = {kind: int(counted[kind]) for kind in SPIRV_COUNTS}
+    remember(entry, json.dumps({"key": key, "counts": counts}, sort_keys=True) + "\n")
+    return counts
+
+
+def _sound_counts(counts: dict) -> bool:
+    return set(counts) == set(SPIRV_COUNTS) and all(
+        type(value) is int and 0 <= value <= SPIRV_COUNT_MOST for value in counts.values()
     )
+
+
+def spirv_counts_folder() -> Path:
+    return cache_root() / "shgen" / "spirv-costs"
 
 
 COST_RULE = "scalar ALU ops from SPIR-V after spirv-opt -O; vecN = N, dot of vecN = N, mul + add = 1 fma"
@@ -286,9 +314,10 @@ def gpu_figures(gpu: mobile.MobileGpu, vertex: str, fragment: str) -> Figures:
 @lru_cache(maxsize=4096)
 def _remembered(gpu: mobile.MobileGpu, key: str, vertex: str, fragment: str) -> Figures:
     entry = figures_folder() / f"{key[:40]}.json"
-    stored = _read_figures(entry, key, gpu)
+    # Exactly the GPU's figures, in range, counts whole, cycles the largest share.
+    stored = _read_entry(entry, key, "figures", lambda figures: mobile.check_figures(gpu, figures) is None)
     if stored is not None:
-        return stored
+        return {name: float(stored[name]) for name in gpu.metrics}
     figures = mobile.fragment_figures(gpu, vertex, fragment)
     remember(entry, json.dumps({"key": key, "figures": figures}, sort_keys=True) + "\n")
     return figures
@@ -298,22 +327,19 @@ def figures_folder() -> Path:
     return cache_root() / "shgen" / "gpu-costs"
 
 
-def _read_figures(entry: Path, key: str, gpu: mobile.MobileGpu) -> Figures | None:
-    """An entry's figures, or None (a miss) unless it is this user's own regular file that no
-    one else may write, names exactly this key, and holds figures the GPU could report
-    (mobile.check_figures: exactly its figures, in range, counts whole, cycles the largest share)."""
+def _read_entry(entry: Path, key: str, field: str, sound: Callable[[dict], bool]) -> dict | None:
+    """An entry's `field`, or None (a miss) unless it is this user's own regular file that no
+    one else may write, holds exactly this key and the field, and `sound` accepts the field."""
     if not os.path.lexists(entry):
         return None
     try:
         document = json.loads(read_own_text(entry, limit=FIGURES_ENTRY_MOST, what="cost cache entry"))
     except (ShgenError, ValueError, RecursionError):
         return None
-    if not isinstance(document, dict) or set(document) != {"key", "figures"} or document["key"] != key:
+    if not isinstance(document, dict) or set(document) != {"key", field} or document["key"] != key:
         return None
-    figures = document["figures"]
-    if not isinstance(figures, dict) or mobile.check_figures(gpu, figures) is not None:
-        return None
-    return {name: float(figures[name]) for name in gpu.metrics}
+    value = document[field]
+    return value if isinstance(value, dict) and sound(value) else None
 
 
 def parse_targets(text: str) -> tuple[str, ...]:

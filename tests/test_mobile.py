@@ -375,3 +375,39 @@ def test_the_deb_src_entry_is_derived_from_the_machines_own_debian_sources(tmp_p
     # No mirror is named anywhere in what builds the compilers.
     for path in ("scripts/mobile_compilers.sh", "scripts/deb_src_entries.py", "scripts/setup.sh"):
         assert not re.search(r"https?://", (ROOT / path).read_text()), path
+
+
+def test_the_spirv_counts_cache_is_used_only_when_sound(tmp_path, monkeypatch) -> None:
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    source = "#version 330\nlayout(location = 0) out vec4 c;\nuniform vec4 u;\nvoid main() { c = u * u.x + 0.375; }\n"
+    compiled = cost.count_spirv(cost.optimised_disassembly(source))
+    counted = {kind: int(compiled[kind]) for kind in cost.SPIRV_COUNTS}
+    assert cost.spirv_counts(source) == counted  # a miss: compiled, counted and kept
+    key = cost.hashlib.sha256("\0".join((cost.spirv_identity(), source)).encode()).hexdigest()
+    entry = cost.spirv_counts_folder() / f"{key[:40]}.json"
+    assert json.loads(entry.read_text()) == {"key": key, "counts": counted}
+    assert entry.stat().st_mode & 0o777 == 0o600
+    planted = dict.fromkeys(cost.SPIRV_COUNTS, 7)
+    bad_entries = [
+        {"key": key, "counts": {**planted, "adds": "7"}},
+        {"key": key, "counts": {**planted, "adds": -1}},
+        {"key": key, "counts": {**planted, "adds": 10**12}},
+        {"key": key, "counts": {**planted, "adds": 7.0}},  # counts are integers in JSON
+        {"key": key, "counts": {**planted, "adds": True}},
+        {"key": key, "counts": {**planted, "extra": 1}},
+        {"key": key, "counts": {kind: 7 for kind in cost.SPIRV_COUNTS[1:]}},
+        {"key": "0" * 64, "counts": planted},
+        {"key": key, "counts": planted, "note": "<script>"},
+        [key, planted],
+    ]
+    for document in bad_entries:
+        entry.write_text(json.dumps(document))
+        assert cost.spirv_counts(source) == counted, document
+        assert json.loads(entry.read_text())["counts"] == counted  # replaced by the counted figures
+    entry.write_text(json.dumps({"key": key, "counts": planted}))
+    os.chmod(entry, 0o666)
+    assert cost.spirv_counts(source) == counted  # others may write it: not trusted
+    entry.write_text(json.dumps({"key": key, "counts": planted}))
+    os.chmod(entry, 0o600)
+    monkeypatch.setattr(cost, "optimised_disassembly", lambda _: pytest.fail("a sound entry compiled again"))
+    assert cost.spirv_counts(source) == planted  # a sound entry is what a hit returns, with no compiler run

@@ -21,7 +21,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from shgen.errors import ShgenError
-from shgen.toolchain.tools import ToolFailure
+from shgen.toolchain.tools import ToolFailure, tool_digest
 from shgen.userdirs import cache_root
 
 MESA_VERSION = "22.3.6"
@@ -97,18 +97,6 @@ def check_figures(gpu: MobileGpu, figures: dict[str, float]) -> str | None:
     if gpu.shares and abs(figures["cycles"] - max(figures[m] for m in gpu.shares)) > 2e-6:
         return "cycles that are not the largest share"
     return None
-
-
-@lru_cache(maxsize=8)
-def _file_digest(path: Path, size: int, modified: int) -> str:
-    del size, modified  # the key: a tool rebuilt in place is digested anew
-    with open(path, "rb") as handle:
-        return hashlib.file_digest(handle, "sha256").hexdigest()[:32]
-
-
-def tool_digest(path: Path) -> str:
-    status = os.stat(path)
-    return _file_digest(path, status.st_size, status.st_mtime_ns)
 
 
 @lru_cache(maxsize=1)

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import atexit
 import contextlib
+import hashlib
 import os
 import shutil
 import subprocess
 from collections.abc import Callable
+from functools import lru_cache
 from pathlib import Path
 
 from shgen.errors import ShgenError
@@ -67,3 +69,16 @@ def close_all() -> None:
         atexit.unregister(close)
         with contextlib.suppress(Exception):  # a helper that is already gone needs no closing
             close()
+
+
+# A tool's digest keys the cost caches: the figures depend on the tool's very bytes.
+@lru_cache(maxsize=16)
+def _file_digest(path: Path, size: int, modified: int) -> str:
+    del size, modified  # the key: a tool rebuilt in place is digested anew
+    with open(path, "rb") as handle:
+        return hashlib.file_digest(handle, "sha256").hexdigest()[:32]
+
+
+def tool_digest(path: Path) -> str:
+    status = os.stat(path)
+    return _file_digest(path, status.st_size, status.st_mtime_ns)
