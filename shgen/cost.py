@@ -162,7 +162,7 @@ def spirv_counts(source: str) -> dict[str, int]:
     entry = spirv_counts_folder() / f"{key[:40]}.json"
     stored = _read_entry(entry, key, "counts", _sound_counts)
     if stored is not None:
-        return {kind: int(stored[kind]) for kind in SPIRV_COUNTS}
+        return stored  # _sound_counts: exactly the five counts, each an int
     counted = count_spirv(optimised_disassembly(source))
     counts = {kind: int(counted[kind]) for kind in SPIRV_COUNTS}
     remember(entry, json.dumps({"key": key, "counts": counts}, sort_keys=True) + "\n")
