@@ -14,7 +14,7 @@ from functools import lru_cache
 import numpy as np
 
 from shgen.basis import order_of
-from shgen.projection import evaluate
+from shgen.projection import basis_matrix, evaluate
 from shgen.sphere import fibonacci_directions
 
 WINDOWS = ("none", "hann", "lanczos", "sinc4", "auto")
@@ -47,23 +47,27 @@ def dense_field(values: np.ndarray) -> np.ndarray:
 
 
 def certainly_positive(values: np.ndarray) -> bool:
-    """Whether every channel is positive over the whole sphere, proven from the dense samples.
+    """Whether every channel is positive over the whole sphere, proven from the dense samples."""
+    return _lower_bound(values) > 0.0
+
+
+def _lower_bound(values: np.ndarray) -> float:
+    """A value below every channel over the whole sphere (-inf where none is proven).
 
     Along any great circle a band-limited function of degree n is a trigonometric polynomial
     of degree n, so Bernstein's inequality bounds its slope by n max|f|: no point is further
     than DENSE_COVERING from a sample, so f >= (sampled minimum) - n h max|f|, with
     max|f| <= (sampled max) / (1 - n h)."""
-    degree = order_of(len(values)) - 1
-    reach = degree * DENSE_COVERING
+    reach = (order_of(len(values)) - 1) * DENSE_COVERING
     if reach >= 1.0:
-        return False
+        return -np.inf
     field = dense_field(values)
+    lowest = np.inf
     for channel in range(field.shape[1]):  # a column at a time: numpy's axis-0 reductions are slow
         column = field[:, channel]
         bound = float(np.abs(column).max()) / (1.0 - reach)
-        if float(column.min()) - reach * bound <= 0.0:
-            return False
-    return True
+        lowest = min(lowest, float(column.min()) - reach * bound)
+    return lowest
 
 
 def _profile(name: str, x: np.ndarray) -> np.ndarray:
@@ -99,7 +103,28 @@ class Extreme:
 def minimum(values: np.ndarray) -> Extreme:
     """min over the sphere of sum_i values[i, c] Y_i: dense sampling, then local refinement of
     the lowest samples of each channel by a shrinking pattern search on the sphere, all
-    candidates at once."""
+    candidates at once (remembered: each output of a probe asks for the same one)."""
+    values = np.ascontiguousarray(values, dtype=np.float64)
+    return _minimum(values.tobytes(), values.shape, -np.inf)
+
+
+def goes_below(values: np.ndarray, level: float) -> bool:
+    """Whether minimum(values).value < level, deciding without the search where the dense
+    samples already do: the search starts at the lowest sample and only descends, so a sample
+    below the level decides yes, and Bernstein's bound (certainly_positive) above it no."""
+    values = np.ascontiguousarray(values, dtype=np.float64)
+    field = dense_field(values)
+    if float(field.min()) < level:
+        return True
+    if _lower_bound(values) >= level:
+        return False
+    return _minimum(values.tobytes(), values.shape, level).value < level
+
+
+@lru_cache(maxsize=32)
+def _minimum(data: bytes, shape: tuple[int, int], stop_below: float) -> Extreme:
+    """The search of minimum(), stopping early once it is below stop_below (-inf: never)."""
+    values = np.frombuffer(data, dtype=np.float64).reshape(shape)
     field = dense_field(values)
     if certainly_positive(values):  # no refinement needed: the sampled minimum stands for it
         k, channel = np.unravel_index(int(np.argmin(field)), field.shape)
@@ -114,15 +139,13 @@ def minimum(values: np.ndarray) -> Extreme:
     # that, and bound the walk.
     noise = 1e-13 * max(float(np.abs(field).max()), np.finfo(float).tiny)
     for _ in range(400):
-        if steps.max() <= 1e-7:
+        if steps.max() <= 1e-7 or lows.min() < stop_below:
             break
-        helper = np.where(np.abs(points[:, :1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
-        tangent_a = np.cross(points, helper)
-        tangent_a /= np.linalg.norm(tangent_a, axis=1, keepdims=True)
-        tangent_b = np.cross(points, tangent_a)
-        moves = np.stack([points + s * steps[:, None] * t for t in (tangent_a, tangent_b) for s in (1.0, -1.0)], axis=1)
-        moves /= np.linalg.norm(moves, axis=2, keepdims=True)
-        candidates = evaluate(values, moves.reshape(-1, 3), "sky").reshape(len(starts), 4, -1)[index, :, channels]
+        tangent_a, tangent_b = _tangents(points)
+        scaled_a, scaled_b = steps[:, None] * tangent_a, steps[:, None] * tangent_b
+        moves = np.stack([points + scaled_a, points - scaled_a, points + scaled_b, points - scaled_b], axis=1)
+        moves /= np.sqrt(np.sum(moves * moves, axis=2, keepdims=True))
+        candidates = _basis_values(values, moves.reshape(-1, 3)).reshape(len(starts), 4, -1)[index, :, channels]
         best = np.argmin(candidates, axis=1)
         improved = candidates[index, best] < lows - noise
         points = np.where(improved[:, None], moves[index, best], points)
@@ -130,6 +153,25 @@ def minimum(values: np.ndarray) -> Extreme:
         steps = np.where(improved, steps, 0.5 * steps)
     k = int(np.argmin(lows))
     return Extreme(float(lows[k]), tuple(float(v) for v in points[k]), int(channels[k]))  # type: ignore[arg-type]
+
+
+def _tangents(points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Two unit tangents at each point: a = p x e (e the x axis, or the y axis where p is
+    within 0.9 of the x axis), b = p x a; written out, as numpy's cross costs more than the
+    products themselves for a few dozen points."""
+    x, y, z = points[:, 0], points[:, 1], points[:, 2]
+    near_x = np.abs(x) >= 0.9
+    zero = np.zeros_like(x)
+    tangent_a = np.where(near_x[:, None], np.stack([-z, zero, x], axis=1), np.stack([zero, z, -y], axis=1))
+    tangent_a /= np.sqrt(np.sum(tangent_a * tangent_a, axis=1, keepdims=True))
+    a_x, a_y, a_z = tangent_a[:, 0], tangent_a[:, 1], tangent_a[:, 2]
+    tangent_b = np.stack([y * a_z - z * a_y, z * a_x - x * a_z, x * a_y - y * a_x], axis=1)
+    return tangent_a, tangent_b
+
+
+def _basis_values(values: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """sum_i values[i, c] Y_i at a few directions (the search's, one table: no chunks)."""
+    return basis_matrix(order_of(len(values)), directions) @ values
 
 
 def peak(values: np.ndarray) -> float:
@@ -157,7 +199,7 @@ def choose_window(name: str, scaled: np.ndarray) -> WindowChoice:
 
     def negative(width: float) -> bool:
         windowed = scaled * per_coefficient(band_window("hann", order, width))[:, None]
-        return minimum(windowed).value < -AUTO_TARGET * peak(windowed)
+        return goes_below(windowed, -AUTO_TARGET * peak(windowed))
 
     if not negative(float("inf")) or order == 1:
         return WindowChoice("none", None, np.ones(order))
