@@ -60,6 +60,23 @@ def test_a_minimum_on_a_ring_is_found_to_rounding() -> None:
     assert (found.channel, found.value) == (0, pytest.approx(value, rel=1e-11))
 
 
+def test_goes_below_is_the_minimum_against_a_level_on_each_side_of_every_shortcut() -> None:
+    # -1.1 at -axis (closed form): the dense samples stay above it by the curvature times the
+    # squared distance to the nearest sample, so levels between decide only through the search
+    g = [0.2, 1.0, 0.0, 0.3]
+    values = np.stack([zonal(g, AXES[0]), zonal([2.0], AXES[1]), zonal([3.0, 0.5], AXES[2])], axis=1)
+    sampled = float(reference.evaluate(values, reference.fibonacci(DENSE_COUNT), "sky").min())
+    assert -1.1 + 1e-9 < sampled < -1.1 + 1e-3  # some levels lie strictly between
+    between = [-1.1 + f * (sampled + 1.1) for f in (1e-6, 0.5, 0.999)]
+    for level, below in [(sampled + 1e-6, True), *((b, True) for b in between), (-1.1 - 1e-9, False), (-50.0, False)]:
+        assert windows.goes_below(values, level) is below, level
+    # a certainly positive set: the Bernstein bound decides no below the samples, yes above
+    positive = np.stack([zonal([3.0, 1.0], axis) for axis in AXES], axis=1)
+    low = float(reference.evaluate(positive, reference.fibonacci(DENSE_COUNT), "sky").min())
+    assert windows.goes_below(positive, low * (1 + 1e-12)) is True
+    assert windows.goes_below(positive, 0.0) is False
+
+
 def test_a_certainly_positive_function_reports_its_lowest_dense_sample() -> None:
     dense = reference.fibonacci(DENSE_COUNT)
     values = np.stack([zonal([3.0, 1.0], AXES[0]), zonal([2.0, 1.0], AXES[1]), zonal([2.5], AXES[2])], axis=1)
