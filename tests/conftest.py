@@ -95,6 +95,13 @@ def pytest_sessionstart(session: pytest.Session) -> None:
     unusable = mobile.missing_reason()  # Mesa's Adreno and Mali compilers, which setup builds
     if unusable:
         raise pytest.UsageError(f"the tests count cost on mobile GPUs: {unusable}")
+    # The software drivers' settings, as shgen makes them, from the user's own cache folder:
+    # made at the first GL or WebGPU context otherwise, which may come inside a test that moved
+    # XDG_CACHE_HOME, and would send Mesa's shader cache (for the rest of the worker and its
+    # children) to that test's temporary folder.
+    from shgen.toolchain.tools import quick_software_compiles
+
+    quick_software_compiles()
 
 
 @dataclass

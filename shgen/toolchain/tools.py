@@ -13,6 +13,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from shgen.errors import ShgenError
+from shgen.userdirs import cache_root
 
 INSTALL_HINTS = {
     "glslangValidator": "apt-get install glslang-tools",
@@ -28,9 +29,23 @@ def quick_software_compiles() -> None:
     """Before a software driver loads (llvmpipe for GL, lavapipe for Vulkan): compile shaders
     without LLVM's optimising passes. A check runs each program once over a few hundred
     normals, so compiling is nearly all its cost, and the passes made it three times longer
-    (a packed snippet's program: 0.39 s with them, 0.12 s without). The values are float32
-    either way; a GALLIVM_PERF the user set stays, and a hardware driver ignores it."""
+    (a packed snippet's program: 0.39 s with them, 0.12 s without). They also compile for
+    4-wide vectors, not the 8 of AVX2: half the code to generate, and a program reading
+    uniforms compiled in half the time (eight packed functions: 0.33 s, not 0.60 s). The
+    values are float32 either way, bit for bit the same (the 720 programs of the test matrix's
+    equirect half compared); a setting the user made stays, and a hardware driver ignores both.
+
+    Mesa's shader cache keys llvmpipe's programs by the optimising flags but not by the vector
+    width (an 8-wide program is found, and run, by a 4-wide driver), so the 4-wide programs are
+    kept apart, in shgen's own cache folder; a user who chose a cache folder or a width keeps
+    both, and Mesa's defaults for them."""
     os.environ.setdefault("GALLIVM_PERF", "nopt")
+    if "LP_NATIVE_VECTOR_WIDTH" not in os.environ and "MESA_SHADER_CACHE_DIR" not in os.environ:
+        folder = cache_root() / "shgen" / "mesa-shaders-4-wide"
+        with contextlib.suppress(OSError):  # no folder: Mesa caches nothing, which costs only time
+            folder.mkdir(mode=0o700, parents=True, exist_ok=True)
+        os.environ["MESA_SHADER_CACHE_DIR"] = str(folder)
+        os.environ["LP_NATIVE_VECTOR_WIDTH"] = "128"
 
 
 class ToolFailure(Exception):
