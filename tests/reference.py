@@ -272,6 +272,30 @@ def _equirect_point(height: int, width: int):
     return point
 
 
+def _equirect_rows(height: int, width: int, centre: np.ndarray, cos_radius: float):
+    """For rows of an equirect at fractional pixel row r, between pixel columns first and last:
+    (the solid angle inside the cap, the whole solid angle) per unit of row height, up to one
+    common factor. At elevation b, d . c = cos b rho cos(phi - phi_c) + sin b c_y, so the cap
+    holds the azimuths within arccos(kappa) of phi_c: one interval, exactly measured."""
+    rho, phi_c = math.hypot(centre[0], centre[2]), math.atan2(centre[2], centre[0])
+
+    def rows(row: np.ndarray, first: np.ndarray, last: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        b = np.pi * (0.5 - row / height)
+        phi_1, phi_2 = 2 * np.pi * (first / width - 0.5), 2 * np.pi * (last / width - 0.5)
+        across = np.cos(b) * rho
+        excess = cos_radius - np.sin(b) * centre[1]
+        safe = np.where(across > 0, across, 1.0)
+        kappa = np.where(across > 0, excess / safe, np.where(excess > 0, np.inf, -np.inf))
+        half = np.arccos(np.clip(kappa, -1.0, 1.0))
+        inside = np.zeros(np.broadcast(row, first).shape)
+        for turn in (-2 * np.pi, 0.0, 2 * np.pi):  # the interval and its copies a turn away
+            low, high = phi_c + turn - half, phi_c + turn + half
+            inside += np.maximum(0.0, np.minimum(phi_2, high) - np.maximum(phi_1, low))
+        return np.cos(b) * inside, np.cos(b) * (phi_2 - phi_1)
+
+    return rows
+
+
 def _face_point(size: int, face: int):
     def point(row: np.ndarray, column: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         a, b = 2 * column / size - 1, 2 * row / size - 1
@@ -281,17 +305,55 @@ def _face_point(size: int, face: int):
     return point
 
 
-def cap_coverage(point, shape: tuple[int, int], centre: np.ndarray, cos_radius: float, samples: int) -> np.ndarray:
+def _face_rows(size: int, face: int, centre: np.ndarray, cos_radius: float):
+    """As _equirect_rows, on a face: v = n + a e_a + b e_b (face_vectors is linear), the solid
+    angle density (k^2 + a^2)^-1.5 with k^2 = 1 + b^2, whose integral over a is
+    a / (k^2 sqrt(k^2 + a^2)); on a row, c . v >= cos r |v| squared is a quadratic in a, and
+    for a cap whose centre is more than r from the face's plane it holds on one interval."""
+    zero, one = np.zeros(1), np.ones(1)
+    normal = face_vectors(face, zero, zero)[0]
+    c_a = float((face_vectors(face, one, zero)[0] - normal) @ centre)
+    c_b = float((face_vectors(face, zero, one)[0] - normal) @ centre)
+    c_n = float(normal @ centre)
+    square = c_a * c_a - cos_radius * cos_radius
+
+    def rows(row: np.ndarray, first: np.ndarray, last: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        assert square < 0, "the cap on this face reaches the face's plane: its rows are not single intervals"
+        b = 2 * row / size - 1
+        a_1, a_2 = 2 * first / size - 1, 2 * last / size - 1
+        k2 = 1 + b * b
+        offset = b * c_b + c_n  # c . v = a c_a + offset
+        linear, constant = 2 * c_a * offset, offset * offset - cos_radius * cos_radius * k2
+        discriminant = linear * linear - 4 * square * constant
+        root = np.sqrt(np.maximum(discriminant, 0.0))
+        low, high = (-linear + root) / (2 * square), (-linear - root) / (2 * square)  # square < 0
+        facing = (0.5 * (low + high)) * c_a + offset > 0  # not the opposite cap's interval
+        low, high = np.maximum(low, a_1), np.minimum(high, a_2)
+        present = (discriminant > 0) & facing & (high > low)
+
+        def integral(a: np.ndarray) -> np.ndarray:
+            return a / (k2 * np.sqrt(k2 + a * a))
+
+        inside = np.where(present, integral(high) - integral(low), 0.0)
+        return inside, integral(a_2) - integral(a_1)
+
+    return rows
+
+
+def cap_coverage(
+    point, rows, shape: tuple[int, int], centre: np.ndarray, cos_radius: float, samples: int
+) -> np.ndarray:
     """Fraction of each texel's solid angle inside the cap. Texels whose every point is clearly
-    inside (or outside) count 1 (or 0); the others are integrated with up to samples^2 points
-    weighted by the solid-angle density (fewer for texels of small solid angle, whose error
-    weighs less), which leaves an error far below 1e-5 of the cap's flux."""
-    rows, columns = np.mgrid[0 : shape[0], 0 : shape[1]].astype(np.float64)
-    middle, density = point(rows + 0.5, columns + 0.5)
+    inside (or outside) count 1 (or 0); for the others each of up to `samples` rows across the
+    texel is measured exactly (`rows`), weighted by its solid angle (fewer rows for texels of
+    small solid angle, whose error weighs less). With 4096 rows the cap's flux comes out within
+    5e-7 of 2 pi (1 - cos r) (tests/test_reference.py), the float32 texels' own rounding."""
+    grid_rows, columns = np.mgrid[0 : shape[0], 0 : shape[1]].astype(np.float64)
+    middle, density = point(grid_rows + 0.5, columns + 0.5)
     reach = np.zeros(shape)
     for dr in (0.0, 1.0):
         for dc in (0.0, 1.0):
-            corner, _ = point(rows + dr, columns + dc)
+            corner, _ = point(grid_rows + dr, columns + dc)
             reach = np.maximum(reach, np.arccos(np.clip(np.sum(corner * middle, axis=-1), -1, 1)))
     distance = np.arccos(np.clip(middle @ centre, -1, 1))
     radius = math.acos(cos_radius)
@@ -300,38 +362,41 @@ def cap_coverage(point, shape: tuple[int, int], centre: np.ndarray, cos_radius: 
     share = np.sqrt(density[edge] / density.max())
     counts = np.clip(2 ** np.ceil(np.log2(np.maximum(samples * share, 1))), 64, samples).astype(int)
     fractions = np.empty(int(edge.sum()))
-    edge_rows, edge_columns = rows[edge], columns[edge]
-    # Jittered (stratified) samples: a regular grid would err the same way in every texel a
+    edge_rows, edge_columns = grid_rows[edge], columns[edge]
+    # Jittered (stratified) rows: a regular set would err the same way in every texel a
     # straight boundary (a latitude circle, say) crosses at the same place, and that adds up.
     jitter = np.random.default_rng(1)
     for count in np.unique(counts):
-        cells = np.arange(count)
         chosen = np.flatnonzero(counts == count)
-        step = max(1, (1 << 21) // (count * count))
+        step = max(1, (1 << 20) // count)
         for start in range(0, len(chosen), step):
             part = chosen[start : start + step]
-            shape3 = (len(part), count, count)
-            sub_rows = edge_rows[part, None, None] + (cells[None, :, None] + jitter.random(shape3)) / count
-            sub_columns = edge_columns[part, None, None] + (cells[None, None, :] + jitter.random(shape3)) / count
-            d, weight = point(sub_rows, sub_columns)
-            fractions[part] = ((d @ centre >= cos_radius) * weight).sum(axis=(1, 2)) / weight.sum(axis=(1, 2))
+            offsets = (np.arange(count)[None, :] + jitter.random((len(part), count))) / count
+            first = edge_columns[part, None]
+            inside, whole = rows(edge_rows[part, None] + offsets, first, first + 1.0)
+            fractions[part] = inside.sum(axis=1) / whole.sum(axis=1)
     coverage[edge] = fractions
     return coverage
 
 
-def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float, samples: int = 256) -> np.ndarray:
+def cap_map(height: int, centre: np.ndarray, cos_radius: float, radiance: float, samples: int = 4096) -> np.ndarray:
     """An equirect map (H, 2H, 3) of a uniform cap: each texel its radiance times the fraction
     of its solid angle the cap covers."""
-    point = _equirect_point(height, 2 * height)
-    coverage = cap_coverage(point, (height, 2 * height), np.asarray(centre, float), cos_radius, samples)
+    centre = np.asarray(centre, float)
+    rows = _equirect_rows(height, 2 * height, centre, cos_radius)
+    coverage = cap_coverage(
+        _equirect_point(height, 2 * height), rows, (height, 2 * height), centre, cos_radius, samples
+    )
     return np.repeat((radiance * coverage)[:, :, None], 3, axis=2).astype(np.float32)
 
 
-def cap_faces(size: int, centre: np.ndarray, cos_radius: float, radiance: float, samples: int = 256) -> list:
+def cap_faces(size: int, centre: np.ndarray, cos_radius: float, radiance: float, samples: int = 4096) -> list:
     """Six (N, N, 3) faces of a uniform cap, in face order."""
     faces = []
+    centre = np.asarray(centre, float)
     for face in range(6):
-        coverage = cap_coverage(_face_point(size, face), (size, size), np.asarray(centre, float), cos_radius, samples)
+        rows = _face_rows(size, face, centre, cos_radius)
+        coverage = cap_coverage(_face_point(size, face), rows, (size, size), centre, cos_radius, samples)
         faces.append(np.repeat((radiance * coverage)[:, :, None], 3, axis=2).astype(np.float32))
     return faces
 

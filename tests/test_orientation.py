@@ -64,7 +64,7 @@ def _check(outputs: dict[str, np.ndarray], centre: np.ndarray, normals: np.ndarr
 Discs = dict[tuple[str, str], tuple[np.ndarray, list[Path]]]
 
 
-def _disc_files(folder: Path, height: int, face_size: int, radius: float, samples: int = 256) -> Discs:
+def _disc_files(folder: Path, height: int, face_size: int, radius: float, samples: int = 4096) -> Discs:
     """(layout, position) -> (the disc's direction, the files holding it), for maps of the given
     equirect height and face size (the named texels scaled to them)."""
     made: Discs = {}

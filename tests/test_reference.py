@@ -94,6 +94,34 @@ def test_directions_follow_the_conventions_landmarks() -> None:
     assert corner[0] > 0 and corner[1] > 0 and corner[2] > 0
 
 
+@pytest.mark.parametrize(
+    ("layout", "where", "degrees"),
+    [
+        ("equirect", (150, 530), 4.0),  # generic
+        ("equirect", (4, 90), 4.0),  # next to the pole: rows the cap crosses whole
+        ("equirect", (250, 0), 4.0),  # on the seam: the azimuth interval wraps
+        ("faces", (5, 60, 190), 4.0),
+        ("faces", (2, 1, 254), 4.0),  # on three faces at once
+        ("faces", (4, 30, 70), 12.0),
+    ],
+)
+def test_a_caps_flux_is_its_solid_angle(layout: str, where: tuple[int, ...], degrees: float) -> None:
+    # each texel's covered share times its exact solid angle, summed: 2 pi (1 - cos r), to the
+    # float32 texels' rounding
+    cos_radius = math.cos(math.radians(degrees))
+    if layout == "equirect":
+        centre = reference.equirect_directions(384, 768)[where]
+        flux = float(
+            (reference.cap_map(384, centre, cos_radius, 1.0)[:, :, 0] * reference.equirect_solid_angles(384, 768)).sum()
+        )
+    else:
+        size = 256 if degrees == 4.0 else 96
+        centre = reference.face_directions(size, where[0])[where[1], where[2]]
+        faces = reference.cap_faces(size, centre, cos_radius, 1.0)
+        flux = float(sum((face[:, :, 0] * reference.face_solid_angles(size)).sum() for face in faces))
+    assert flux == pytest.approx(2 * math.pi * (1 - cos_radius), rel=5e-7)
+
+
 def test_projection_of_a_cap_is_funk_hecke() -> None:
     centre = np.array([0.2, -0.4, 0.7]) / np.linalg.norm([0.2, -0.4, 0.7])
     cos_radius = math.cos(math.radians(12))
