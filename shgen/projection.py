@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import hashlib
+from collections import OrderedDict
 from collections.abc import Iterator
 from functools import lru_cache
 
@@ -117,11 +119,39 @@ class CubeProjection:
 
 def texel_irradiance(environment: EnvironmentMap, normals: np.ndarray) -> np.ndarray:
     """E(n) = sum over texels of L max(0, n . w) dOmega, straight from the texels: the ground
-    truth every SH sum is measured against. (K, 3)."""
+    truth every SH sum is measured against. (K, 3).
+
+    Remembered for the process by the digest of the texels and the normals themselves (not by
+    where they came from): one run asks for the same map's truth more than once (--lights auto
+    chooses against it, then the trade-off measures against it), and each costs a product of
+    every texel with every normal."""
+    key = _content_key(environment, normals)
+    if key in _TRUTHS:
+        _TRUTHS.move_to_end(key)
+        return _TRUTHS[key].copy()
     total = np.zeros((len(normals), 3))
     for directions, weights, radiance in sphere.texel_blocks(environment):
         total += point_irradiance(normals, directions, radiance.astype(np.float64) * weights[:, None])
+    _TRUTHS[key] = total.copy()
+    while len(_TRUTHS) > _TRUTHS_KEPT:
+        _TRUTHS.popitem(last=False)
     return total
+
+
+_TRUTHS: OrderedDict[bytes, np.ndarray] = OrderedDict()
+_TRUTHS_KEPT = 8  # (K, 3) each: small beside the maps they stand for
+
+
+def _content_key(environment: EnvironmentMap, normals: np.ndarray) -> bytes:
+    """A digest of exactly what texel_irradiance computes from: the layout, each array's shape,
+    type and bytes."""
+    digest = hashlib.sha256(type(environment).__name__.encode())
+    blocks = [environment.pixels] if isinstance(environment, Equirect) else list(environment.faces)
+    for array in [*blocks, np.asarray(normals)]:
+        contiguous = np.ascontiguousarray(array)
+        digest.update(f"|{contiguous.dtype.str}{contiguous.shape}|".encode())
+        digest.update(memoryview(contiguous).cast("B"))
+    return digest.digest()
 
 
 # point_irradiance's tiles: cosines of this many normals by this many sources, 1 MB in float64,
