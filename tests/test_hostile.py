@@ -378,9 +378,28 @@ def signal_project(tmp_path_factory) -> tuple[Path, dict[str, bytes]]:
     return folder, {p.name: p.read_bytes() for p in (finished / "out").iterdir()}
 
 
+def _catching(pid: int, signals: tuple[int, ...]) -> bool:
+    """Whether the process has handlers for these signals (its SigCgt mask in /proc)."""
+    try:
+        status = Path(f"/proc/{pid}/status").read_text()
+    except OSError:
+        return False
+    mask = next((int(line.split()[1], 16) for line in status.splitlines() if line.startswith("SigCgt:")), 0)
+    return all(mask >> (number - 1) & 1 for number in signals)
+
+
+def _wait_until_catching(build: subprocess.Popen, signals: tuple[int, ...]) -> None:
+    """Until shgen's __main__ has set its handlers, or the process has ended: before that the
+    interpreter itself is starting (on a loaded machine that can pass any fixed delay), and a
+    signal then is Python's to handle, not shgen's."""
+    deadline = time.monotonic() + 30
+    while build.poll() is None and not _catching(build.pid, signals) and time.monotonic() < deadline:
+        time.sleep(0.002)
+
+
 @settings(settings.get_profile(PROFILE), max_examples=4 if PROFILE == "quick" else 200)
 @given(
-    delay=st.floats(0.3, 2.0),  # from when the build has started (Python's own start takes 0.2 s)
+    delay=st.floats(0.0, 1.7),  # from when shgen's handlers are set (the build starts about 0.3 s later)
     stop=st.sampled_from([signal.SIGTERM, signal.SIGINT]),
     jobs=st.sampled_from(["1", "2"]),
 )
@@ -395,6 +414,7 @@ def test_a_signal_at_any_moment_leaves_every_file_old_or_new(signal_project, tmp
         stderr=subprocess.PIPE,
         start_new_session=True,
     )
+    _wait_until_catching(build, (signal.SIGTERM, signal.SIGINT))
     time.sleep(delay)
     sent = time.monotonic()
     try:
