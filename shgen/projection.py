@@ -150,7 +150,8 @@ def _content_key(environment: EnvironmentMap, normals: np.ndarray) -> bytes:
     for array in [*blocks, np.asarray(normals)]:
         contiguous = np.ascontiguousarray(array)
         digest.update(f"|{contiguous.dtype.str}{contiguous.shape}|".encode())
-        digest.update(memoryview(contiguous).cast("B"))
+        if contiguous.size:  # an empty array's shape says it all (and has no bytes to view)
+            digest.update(memoryview(contiguous).cast("B"))
     return digest.digest()
 
 

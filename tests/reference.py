@@ -308,8 +308,9 @@ def _face_point(size: int, face: int):
 def _face_rows(size: int, face: int, centre: np.ndarray, cos_radius: float):
     """As _equirect_rows, on a face: v = n + a e_a + b e_b (face_vectors is linear), the solid
     angle density (k^2 + a^2)^-1.5 with k^2 = 1 + b^2, whose integral over a is
-    a / (k^2 sqrt(k^2 + a^2)); on a row, c . v >= cos r |v| squared is a quadratic in a, and
-    for a cap whose centre is more than r from the face's plane it holds on one interval."""
+    a / (k^2 sqrt(k^2 + a^2)); on a row, c . v >= cos r |v| squared is a quadratic in a (for
+    a cap under a hemisphere, cos r > 0), and where the centre is more than r from the face's
+    +a and -a axes (c_a^2 < cos^2 r) it holds on one interval."""
     zero, one = np.zeros(1), np.ones(1)
     normal = face_vectors(face, zero, zero)[0]
     c_a = float((face_vectors(face, one, zero)[0] - normal) @ centre)
@@ -318,7 +319,7 @@ def _face_rows(size: int, face: int, centre: np.ndarray, cos_radius: float):
     square = c_a * c_a - cos_radius * cos_radius
 
     def rows(row: np.ndarray, first: np.ndarray, last: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        assert square < 0, "the cap on this face reaches the face's plane: its rows are not single intervals"
+        assert cos_radius > 0 and square < 0, "a cap this wide or this near the face's a axis is not measured here"
         b = 2 * row / size - 1
         a_1, a_2 = 2 * first / size - 1, 2 * last / size - 1
         k2 = 1 + b * b

@@ -388,12 +388,13 @@ def _catching(pid: int, signals: tuple[int, ...]) -> bool:
     return all(mask >> (number - 1) & 1 for number in signals)
 
 
-def _wait_until_catching(build: subprocess.Popen, signals: tuple[int, ...]) -> None:
+def _wait_until_shgen_catches(build: subprocess.Popen) -> None:
     """Until shgen's __main__ has set its handlers, or the process has ended: before that the
     interpreter itself is starting (on a loaded machine that can pass any fixed delay), and a
-    signal then is Python's to handle, not shgen's."""
+    signal then is Python's to handle, not shgen's. Python catches SIGINT from its start, so
+    SIGTERM tells: __main__ sets it last."""
     deadline = time.monotonic() + 30
-    while build.poll() is None and not _catching(build.pid, signals) and time.monotonic() < deadline:
+    while build.poll() is None and not _catching(build.pid, (signal.SIGTERM,)) and time.monotonic() < deadline:
         time.sleep(0.002)
 
 
@@ -414,7 +415,7 @@ def test_a_signal_at_any_moment_leaves_every_file_old_or_new(signal_project, tmp
         stderr=subprocess.PIPE,
         start_new_session=True,
     )
-    _wait_until_catching(build, (signal.SIGTERM, signal.SIGINT))
+    _wait_until_shgen_catches(build)
     time.sleep(delay)
     sent = time.monotonic()
     try:

@@ -33,14 +33,18 @@ def quick_software_compiles() -> None:
     4-wide vectors, not the 8 of AVX2: half the code to generate, and a program reading
     uniforms compiled in half the time (eight packed functions: 0.33 s, not 0.60 s). The
     values are float32 either way, bit for bit the same (the 720 programs of the test matrix's
-    equirect half compared); a setting the user made stays, and a hardware driver ignores both.
+    equirect half compared); a setting the user made stays, and a hardware driver ignores the
+    flags and the width.
 
     Mesa's shader cache keys llvmpipe's programs by the optimising flags but not by the vector
-    width (an 8-wide program is found, and run, by a 4-wide driver), so the 4-wide programs are
-    kept apart, in shgen's own cache folder; a user who chose a cache folder or a width keeps
-    both, and Mesa's defaults for them."""
+    width (seen here: a program cached 8-wide is found again by a 4-wide driver), so shgen's
+    Mesa programs are cached apart, in its own cache folder (a hardware driver's too, keyed
+    soundly, only in another folder); a user who chose a cache folder (MESA_SHADER_CACHE_DIR, or
+    the older MESA_GLSL_CACHE_DIR) or a width keeps their choice, and Mesa's defaults for the
+    rest."""
     os.environ.setdefault("GALLIVM_PERF", "nopt")
-    if "LP_NATIVE_VECTOR_WIDTH" not in os.environ and "MESA_SHADER_CACHE_DIR" not in os.environ:
+    chosen = ("LP_NATIVE_VECTOR_WIDTH", "MESA_SHADER_CACHE_DIR", "MESA_GLSL_CACHE_DIR")
+    if not any(name in os.environ for name in chosen):
         folder = cache_root() / "shgen" / "mesa-shaders-4-wide"
         with contextlib.suppress(OSError):  # no folder: Mesa caches nothing, which costs only time
             folder.mkdir(mode=0o700, parents=True, exist_ok=True)

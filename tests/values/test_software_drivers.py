@@ -11,12 +11,13 @@ import pytest
 
 from shgen.toolchain.tools import quick_software_compiles
 
-NAMES = ("GALLIVM_PERF", "LP_NATIVE_VECTOR_WIDTH", "MESA_SHADER_CACHE_DIR")
+NAMES = ("GALLIVM_PERF", "LP_NATIVE_VECTOR_WIDTH", "MESA_SHADER_CACHE_DIR", "MESA_GLSL_CACHE_DIR")
 
 
 def _settings_after(monkeypatch: pytest.MonkeyPatch, given: dict[str, str]) -> dict[str, str | None]:
-    for name in NAMES:
-        monkeypatch.delenv(name, raising=False)
+    for name in NAMES:  # set, then removed: monkeypatch puts back whatever was there before
+        monkeypatch.setenv(name, "")
+        monkeypatch.delenv(name)
     for name, value in given.items():
         monkeypatch.setenv(name, value)
     quick_software_compiles()
@@ -32,6 +33,7 @@ def test_quick_compiles_are_asked_for_where_the_user_asked_nothing(monkeypatch, 
         "GALLIVM_PERF": "nopt",
         "LP_NATIVE_VECTOR_WIDTH": "128",
         "MESA_SHADER_CACHE_DIR": str(folder),
+        "MESA_GLSL_CACHE_DIR": None,
     }
     assert stat.S_IMODE(folder.stat().st_mode) == 0o700
 
@@ -42,6 +44,7 @@ def test_quick_compiles_are_asked_for_where_the_user_asked_nothing(monkeypatch, 
         {"GALLIVM_PERF": "no_filter_hacks", "LP_NATIVE_VECTOR_WIDTH": "256"},
         {"LP_NATIVE_VECTOR_WIDTH": "256"},  # their width, with Mesa's own cache folder
         {"MESA_SHADER_CACHE_DIR": "/somewhere/theirs"},  # their folder: Mesa's width in it
+        {"MESA_GLSL_CACHE_DIR": "/somewhere/older"},  # the name Mesa read before, which it still reads
     ],
 )
 def test_a_setting_the_user_made_stays_and_keeps_the_width_and_folder_together(monkeypatch, given) -> None:

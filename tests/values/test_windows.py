@@ -70,7 +70,8 @@ def test_goes_below_is_the_minimum_against_a_level_on_each_side_of_every_shortcu
     between = [-1.1 + f * (sampled + 1.1) for f in (1e-6, 0.5, 0.999)]
     for level, below in [(sampled + 1e-6, True), *((b, True) for b in between), (-1.1 - 1e-9, False), (-50.0, False)]:
         assert windows.goes_below(values, level) is below, level
-    # a certainly positive set: the Bernstein bound decides no below the samples, yes above
+    # a certainly positive set: a level above its lowest sample is decided by the samples, one
+    # below it by the Bernstein bound
     positive = np.stack([zonal([3.0, 1.0], axis) for axis in AXES], axis=1)
     low = float(reference.evaluate(positive, reference.fibonacci(DENSE_COUNT), "sky").min())
     assert windows.goes_below(positive, low * (1 + 1e-12)) is True
