@@ -78,6 +78,24 @@ def test_goes_below_is_the_minimum_against_a_level_on_each_side_of_every_shortcu
     assert windows.goes_below(positive, 0.0) is False
 
 
+def test_goes_below_means_strictly_below_and_reads_any_float_type() -> None:
+    # -t about a dense direction: its minimum -1 is (to rounding) a dense sample, which the
+    # search cannot better by more than rounding: the lowest sample is the minimum
+    axis = reference.fibonacci(DENSE_COUNT)[1234]
+    values = np.stack([zonal([0.0, -1.0], axis), zonal([0.5, -0.5], axis), zonal([1.0], axis)], axis=1)
+    lowest = float(windows.dense_field(values).min())
+    assert lowest == pytest.approx(-1.0, abs=1e-12) and windows.minimum(values).value == lowest
+    assert windows.goes_below(values, lowest) is False
+    assert windows.goes_below(values, float(np.nextafter(lowest, np.inf))) is True
+    # float32 coefficients: the answers of their float64 values
+    g = [0.2, 1.0, 0.0, 0.3]
+    narrow = np.stack([zonal(g, AXES[0]), zonal([2.0], AXES[1]), zonal([3.0, 0.5], AXES[2])], axis=1).astype(np.float32)
+    wide = narrow.astype(np.float64)
+    sampled, true = float(windows.dense_field(wide).min()), windows.minimum(wide).value
+    for level in (sampled + 1e-6, 0.5 * (sampled + true), true - 1e-9):
+        assert windows.goes_below(narrow, level) is (true < level), level
+
+
 def test_a_certainly_positive_function_reports_its_lowest_dense_sample() -> None:
     dense = reference.fibonacci(DENSE_COUNT)
     values = np.stack([zonal([3.0, 1.0], AXES[0]), zonal([2.0, 1.0], AXES[1]), zonal([2.5], AXES[2])], axis=1)
