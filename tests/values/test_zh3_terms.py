@@ -89,3 +89,40 @@ def test_no_band_one_means_no_axis_and_no_term() -> None:
         np.testing.assert_array_equal(made[:4], coefficients[:4])
     grey = _order_three(6)[:, :1]  # one channel: its own band 1 is the axis
     np.testing.assert_allclose(zh3.zonal_axis(grey), grey[[3, 1, 2], 0] / np.linalg.norm(grey[[3, 1, 2], 0]))
+
+
+NOTE = "// The arrangement relies on |n| = 1 (the zonal term is written 3 t^2 - 1 with t = n.a)."
+
+
+def _emitted(tmp_path, pixels: np.ndarray, form: str, keep: int = 9) -> str:
+    """The GLSL of the form, from the map's coefficients with all but the first `keep` made 0."""
+    import json
+
+    from conftest import run_cli, write_exr
+
+    image = write_exr(tmp_path / f"{form}.exr", pixels.astype(np.float32))
+    baked = tmp_path / f"{form}.json"
+    assert run_cli("bake", image, "--order", "3", "-o", baked).code == 0
+    document = json.loads(baked.read_text())
+    document["coefficients"] = [row if k < keep else [0.0, 0.0, 0.0] for k, row in enumerate(document["coefficients"])]
+    baked.write_text(json.dumps(document))
+    order = "3" if form == "zh3" else "2"
+    snippet = tmp_path / f"{form}.glsl"
+    result = run_cli("emit", baked, "--lang", "glsl", "--form", form, "--order", order, "-o", snippet)
+    assert result.code == 0, result.stderr
+    return snippet.read_text()
+
+
+@pytest.mark.parametrize("form", ["zh3", "zh3-hallucinated"])
+def test_a_map_with_no_band_one_is_its_constant_alone(tmp_path, form: str) -> None:
+    text = _emitted(tmp_path, np.full((16, 32, 3), [0.5, 0.3, 0.2]), form, keep=1)
+    assert NOTE in text  # the note stands whatever the terms
+    assert "t2" not in text and "n.x" not in text and "n.y" not in text and "dot(" not in text
+
+
+@pytest.mark.parametrize("form", ["zh3", "zh3-hallucinated"])
+def test_a_white_map_splats_its_one_polynomial(tmp_path, form: str) -> None:
+    rows = np.linspace(2.0, 0.2, 16)[:, None, None] * np.ones((16, 32, 3))  # bright above, grey
+    text = _emitted(tmp_path, rows, form)
+    assert NOTE in text and "float grey = " in text and "vec3(grey, grey, grey)" in text
+    assert "float t2 = t * t;" in text
