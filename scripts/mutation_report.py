@@ -195,6 +195,36 @@ EQUIVALENT: dict[str, str] = {
     "shgen.windows.x__profile__mutmut_41": "at x = 0 the outer np.where takes 1.0 whatever the inner quotient is",
     "shgen.windows.x_choose_window__mutmut_27": "< and <= differ only where the minimum equals the target exactly",
     "shgen.windows.x_choose_window__mutmut_36": 'float("INF") is float("inf")',
+    # The batch added on 2026-12-22, each read twice.
+    "shgen.windows.x_goes_below__mutmut_7": "dense_field(None) is NaN at every direction, so the sampled-minimum"
+    " shortcut never fires; the search, which starts at the lowest samples and only descends, then answers yes"
+    " exactly where the shortcut would have (only slower)",
+    "shgen.windows.x_goes_below__mutmut_12": "at a Bernstein bound equal to the level no direction goes below the"
+    " level, so the search the mutant runs answers no, as the shortcut does",
+    "shgen.zh3.x_hallucinated__mutmut_38": "values has nine rows (np.zeros((9, ...))): values[4:10] is values[4:9]",
+    "shgen.zh3.x_zonal_coefficient__mutmut_6": "the order-4 basis holds the same band-2 values at indices 4 to 8",
+    "shgen.zh3.x_zonal_coefficient__mutmut_9": "the order-3 basis row has nine entries: [4:10] is [4:9]",
+    "shgen.zh3.x_zonal_projection__mutmut_11": "values is coefficients[:9], at most nine rows: [4:10] is [4:9]",
+    "shgen.forms.zh3.x_zh3_function__mutmut_21": "np.zeros(None) is a zero scalar: np.any is False for it as for"
+    " zeros(channels), and zonal is read only behind np.any(zonal)",
+    "shgen.forms.runtime.x_with_runtime_constants__mutmut_27": "the form builders make no full-precision"
+    " temporaries (only with_full_precision_parts does, after this step), so let.full is False here, and None is"
+    " as false: full is read only as a truth value",
+    "shgen.forms.runtime.x_with_runtime_constants__mutmut_30": "the form builders make no full-precision"
+    " temporaries (only with_full_precision_parts does, after this step), so let.full is False here, Let's default",
+    "shgen.expr.xǁ_Interpreterǁ_value_Max__mutmut_6": "both operands are already rounded to the body's type, and"
+    " the maximum of two such values is one of them: astype(None) changes its type only, and each consumer (Mul,"
+    " Add) rounds its own result to the body's type, exactly as from the narrower type (products of two such"
+    " values are exact in float64)",
+    "shgen.expr.xǁ_Interpreterǁ_value_Max__mutmut_12": "the floor is the literal 0 (light_terms), exact in every"
+    " type: max(v, 0) is the same value whatever type the 0 has, and the result is rounded to the body's type",
+    "shgen.ranges.x_check_range__mutmut_7": "check_range runs only after scale_exponent has scaled the body, so its"
+    " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
+    " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
+    "shgen.ranges.x_check_range__mutmut_8": "check_range runs only after scaling, its largest value within a"
+    " factor sqrt(2) of 256: below 4096 and 65536 alike",
+    "shgen.ranges.x_check_range__mutmut_9": "check_range runs only after scaling, its largest value within a"
+    " factor sqrt(2) of 256: below 3276.8 and 4096 alike",
 }
 
 
