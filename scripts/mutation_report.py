@@ -218,6 +218,31 @@ EQUIVALENT: dict[str, str] = {
     " values are exact in float64)",
     "shgen.expr.xǁ_Interpreterǁ_value_Max__mutmut_12": "the floor is the literal 0 (light_terms), exact in every"
     " type: max(v, 0) is the same value whatever type the 0 has, and the result is rounded to the body's type",
+    "shgen.expr.xǁ_Interpreterǁ_value_Rsqrt__mutmut_1": "kind(1) / sqrt(x) of a kind x is already of that kind;"
+    " astype(None) widens it exactly, and the Mul it feeds (u = n rsqrt) rounds its product to the kind, as"
+    " from the narrow value (the product of two float32 values is exact in float64)",
+    "shgen.expr.xǁ_Interpreterǁ_value_Rsqrt__mutmut_7": "its operand is always Ref(len2), whose value is the"
+    " stored one whatever kind is asked",
+    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_3": "the condition is Greater(Ref(len2), literal): the"
+    " temporary is the stored value in any kind, the literal float32 text in any kind, so the comparison agrees",
+    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_13": "the chosen value is Ref(result), the stored value in"
+    " any kind; np.where's wider type is taken back to float64 by run() either way",
+    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_17": "the fallback is a literal, float32 text in any kind;"
+    " np.where's wider type is taken back to float64 by run() either way",
+    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_3": "Greater's left is Ref(len2), the stored value in any"
+    " kind",
+    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_8": "Greater's right is the threshold literal, float32 text"
+    " in any kind: the same value",
+    "shgen.projection.x_texel_irradiance__mutmut_21": "astype(None) is float64, the type asked for",
+    "shgen.projection.x_texel_irradiance__mutmut_23": "seven truths are kept instead of eight: only which are"
+    " computed again, never a value",
+    "shgen.projection.x_texel_irradiance__mutmut_24": "last=None is as false: the oldest truth goes, as asked",
+    "shgen.projection.x_texel_irradiance__mutmut_25": "the newest truth goes instead of the oldest: only which are"
+    " computed again, never a value (each is stored after it is computed and returned)",
+    "shgen.projection.x__content_key__mutmut_3": "the arrays' count and shapes already tell the layouts apart: an"
+    " equirect is one (H, W, 3) array, a cube six (N, N, 3) ones, each shape in the digest",
+    "shgen.projection.x__content_key__mutmut_16": "a view as signed bytes holds the same bytes: the digest reads"
+    " the memory, not the values",
     "shgen.ranges.x_check_range__mutmut_7": "check_range runs only after scale_exponent has scaled the body, so its"
     " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
     " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
