@@ -243,6 +243,23 @@ EQUIVALENT: dict[str, str] = {
     " equirect is one (H, W, 3) array, a cube six (N, N, 3) ones, each shape in the digest",
     "shgen.projection.x__content_key__mutmut_16": "a view as signed bytes holds the same bytes: the digest reads"
     " the memory, not the values",
+    "shgen.chromaticity.x_oriented__mutmut_2": "rows() reads orientation 1 without oriented(), so its entry is"
+    " never looked up",
+    "shgen.chromaticity.x_oriented__mutmut_3": "rows() reads orientation 1 without oriented(), so its entry is"
+    " never looked up",
+    "shgen.chromaticity.x_check_chromaticities__mutmut_35": "the values come from a file's float32 attribute, and"
+    " no float32 is exactly 1e-6: < and <= agree on every one",
+    "shgen.chromaticity.x_check_chromaticities__mutmut_38": "the values come from a file's float32 attribute, and"
+    " no float32 is exactly 1e-6: < and <= agree on every one",
+    "shgen.chromaticity.x_check_chromaticities__mutmut_54": "a determinant exactly 1e-9 is not reached: the matrix"
+    " is singular (LinAlgError, or a scale of exactly 0, as when the white is a primary) or its determinant is"
+    " far from it (nearly collinear primaries make it huge, 1e5 to 1e17, not small)",
+    "shgen.literals.x_float32_number__mutmut_5": "unreachable: the values given are the packed constants and"
+    " colour of a body that high precision scales below 2^100, far inside float32's 3.4e38",
+    "shgen.literals.x_float32_number__mutmut_12": "unique=True is format_float_scientific's default",
+    "shgen.frames.x_project_turned__mutmut_34": "astype(None) is float64, the type asked for",
+    "shgen.zh3.x_zonal_band_two__mutmut_7": "the order-4 basis holds the same band-2 values at indices 4 to 8",
+    "shgen.zh3.x_zonal_band_two__mutmut_10": "the order-3 basis row has nine entries: [4:10] is [4:9]",
     "shgen.ranges.x_check_range__mutmut_7": "check_range runs only after scale_exponent has scaled the body, so its"
     " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
     " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",

@@ -87,31 +87,67 @@ def test_rec709_as_a_file_stores_it_is_taken_as_it_is(tmp_path) -> None:
     assert 1e-8 < np.abs(off - plain).max() < 1e-4
 
 
+EIGHT = "chromaticities are eight numbers"
+FINITE = "chromaticities must be finite x, y values"
+ZERO_Y = "a primary's y is 0, or the white's is not above 0"
+DEPENDENT = "the primaries are not independent"
+
+
 @pytest.mark.parametrize(
     ("values", "reason"),
     [
-        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127), "eight numbers"),
-        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, float("nan")), "finite"),
-        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, float("inf")), "finite"),
-        ((10.5, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290), "finite"),
-        ((0.64, 0.0, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290), "y is 0"),
-        ((0.64, 0.33, 0.30, 5e-7, 0.15, 0.06, 0.3127, 0.3290), "y is 0"),
-        ((0.64, 0.33, 0.30, 0.60, 0.15, -5e-7, 0.3127, 0.3290), "y is 0"),
-        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, -0.3290), "white"),
-        ((0.64, 0.33, 0.64, 0.33, 0.15, 0.06, 0.3127, 0.3290), "independent"),  # two equal primaries
+        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127), EIGHT),
+        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, float("nan")), FINITE),
+        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, float("inf")), FINITE),
+        ((10.5, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290), FINITE),
+        ((0.64, 0.0, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290), ZERO_Y),
+        ((0.64, 0.33, 0.30, 5e-7, 0.15, 0.06, 0.3127, 0.3290), ZERO_Y),
+        ((0.64, 0.33, 0.30, 0.60, 0.15, -5e-7, 0.3127, 0.3290), ZERO_Y),
+        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, -0.3290), ZERO_Y),
+        ((0.64, 0.33, 0.64, 0.33, 0.15, 0.06, 0.3127, 0.3290), DEPENDENT),  # two equal primaries: singular
+        ((0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.64, 0.33), DEPENDENT),  # white = red: green and blue count 0
     ],
 )
 def test_chromaticities_that_cannot_be_used_are_refused(tmp_path, values: tuple, reason: str) -> None:
     path = _write(tmp_path / "bad.exr", _banded(COLOURS), chromaticities=values)
     result = run_cli("bake", path, "--order", 1, "-o", tmp_path / "out.json")
-    assert result.code == 2 and "chromaticities cannot be used" in result.stderr and reason in result.stderr
+    assert result.code == 2 and result.stderr.endswith(f": its chromaticities cannot be used: {reason}\n")
     assert result.stderr.count("\n") == 1 and not (tmp_path / "out.json").exists()
 
 
 def test_wide_but_usable_chromaticities_are_read(tmp_path) -> None:
-    # values up to 10 in size, and a primary's y below 0 (AP0's blue), are x, y values still
-    wide = (9.5, 0.33, 0.30, 0.60, 0.15, -0.06, 0.3127, 0.3290)
-    assert np.all(np.isfinite(_means(_write(tmp_path / "wide.exr", _banded(COLOURS), chromaticities=wide))))
+    # values up to 10 in size (10 itself), and a primary's y below 0 (AP0's blue), are x, y values
+    for number, wide in enumerate([(9.5, 0.33, 0.30, 0.60, 0.15, -0.06, 0.3127, 0.3290), (10.0, 0.33, *REC709[2:])]):
+        means = _means(_write(tmp_path / f"wide{number}.exr", _banded(COLOURS), chromaticities=wide))
+        assert np.all(np.isfinite(means)) and np.abs(means).max() > 0.01
+
+
+# Bradford (Lam 1985, as Lindbloom tabulates it): cone responses of XYZ.
+BRADFORD = np.array([[0.8951, 0.2664, -0.1614], [-0.7502, 1.7135, 0.0367], [0.0389, -0.0685, 1.0296]])
+
+
+def _to_xyz(primaries: tuple[float, ...]) -> np.ndarray:
+    """RGB to XYZ of these primaries and white (SMPTE RP 177): columns the primaries' XYZ, scaled
+    so that RGB (1, 1, 1) is the white at Y = 1."""
+    xyz = [np.array([x / y, 1.0, (1 - x - y) / y]) for x, y in zip(primaries[0::2], primaries[1::2], strict=True)]
+    columns = np.column_stack(xyz[:3])
+    return columns * np.linalg.solve(columns, xyz[3])
+
+
+def _expected(primaries: tuple[float, ...]) -> np.ndarray:
+    white = _to_xyz(primaries) @ np.ones(3)
+    d65 = _to_xyz(REC709) @ np.ones(3)
+    adapt = np.linalg.inv(BRADFORD) @ np.diag((BRADFORD @ d65) / (BRADFORD @ white)) @ BRADFORD
+    return np.linalg.inv(_to_xyz(REC709)) @ adapt @ _to_xyz(primaries)
+
+
+@pytest.mark.parametrize("white", [(0.3227, 0.3290), (0.3127, 0.3390), (0.32168, 0.33767)])
+def test_a_white_other_than_d65_in_either_coordinate_is_adapted(tmp_path, white: tuple[float, float]) -> None:
+    primaries = (*PUBLISHED["rec2020"][0][:6], *white)
+    plain = _means(_write(tmp_path / "plain.exr", _banded(COLOURS)))
+    converted = _means(_write(tmp_path / "white.exr", _banded(COLOURS), chromaticities=primaries))
+    stored = tuple(float(np.float32(v)) for v in primaries)  # as the file holds them
+    np.testing.assert_allclose(converted, _expected(stored) @ plain, rtol=2e-7)  # the float32 texels' rounding
 
 
 @pytest.mark.parametrize("name", ["rec709", "rec2020"])
