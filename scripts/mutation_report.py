@@ -381,8 +381,6 @@ def _rules(removed: str, added: str) -> str | None:
         return "einsum takes any letter for an index: the contraction is the same"
     if '"oiio:Gamma"' in removed and ('"oiio:gamma"' in added or '"OIIO:GAMMA"' in added):
         return "OpenImageIO looks attribute names up without regard to case"
-    if _in_search(removed):
-        return "the pattern search still ends at the same minimum, to its 1e-7 step: only its path changes"
     if "high < 64.0 * order" in removed or "high * 2.0" in removed:
         return "the bracket still holds the same transition, which the bisection finds to 2^-24 of the bracket"
     if "-AUTO_TARGET * peak(windowed)" in removed and "+AUTO_TARGET" in added:
@@ -427,22 +425,6 @@ def _rules(removed: str, added: str) -> str | None:
     if "daemon=True" in removed:
         return "a daemon thread only lets the process exit before the hash is done; no result depends on it"
     return None
-
-
-_SEARCH_LINES = (
-    "steps = np.full(len(starts), 0.02)",
-    "noise = 1e-13 * max(",
-    "for _ in range(400):",
-    "if steps.max() <= 1e-7:",
-    "helper = np.where(np.abs(points[:, :1]) < 0.9",
-    "tangent_a /= np.linalg.norm(tangent_a",
-    "moves = np.stack([points + s * steps",
-    "improved = candidates[index, best] < lows - noise",
-)
-
-
-def _in_search(line: str) -> bool:
-    return any(part in line for part in _SEARCH_LINES)
 
 
 KILLED = ("killed", "timeout", "caught by type check", "segfault")
