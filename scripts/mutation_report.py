@@ -451,6 +451,15 @@ def _diff(name: str, path: Path) -> str:
     return "\n".join(line for line in diff.splitlines() if line.startswith(("+", "-")) and line[1:2] not in "-+")
 
 
+def _commit() -> str:
+    """The commit the run measured: HEAD, and whether shgen/ or tests/ differed from it."""
+    import subprocess
+
+    head = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True, check=True)
+    dirty = subprocess.run(["git", "status", "--porcelain", "--", "shgen", "tests"], capture_output=True, text=True)
+    return head.stdout.strip() + (" with uncommitted changes to shgen/ or tests/" if dirty.stdout.strip() else "")
+
+
 def main() -> int:
     os.chdir(ROOT)
     rows = _results()
@@ -475,6 +484,7 @@ def main() -> int:
         elif _killed_since(name, removed, added):
             since[name] = str(_killed_since(name, removed, added))
     out = ["# Mutation testing", ""]
+    out += [f"Measured at commit {_commit()} (the verdicts mutmut holds for that code and those tests).", ""]
     out += [
         "Made by `scripts/mutation.sh` (mutmut 3.10.0, the modules and tests in `[tool.mutmut]` of",
         "pyproject.toml); regenerate with it. A mutant is killed when a test fails (mutmut files a",
