@@ -452,8 +452,12 @@ def _diff(name: str, path: Path) -> str:
 
 
 def _commit() -> str:
-    """The commit the run measured: HEAD, and whether shgen/ or tests/ differed from it."""
+    """The commit the run measured (scripts/mutation.sh notes it as the run starts), else HEAD,
+    and whether shgen/ or tests/ differed from it."""
     import subprocess
+
+    if os.environ.get("MEASURED_COMMIT"):
+        return os.environ["MEASURED_COMMIT"]
 
     head = subprocess.run(["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True, check=True)
     dirty = subprocess.run(["git", "status", "--porcelain", "--", "shgen", "tests"], capture_output=True, text=True)
