@@ -260,6 +260,20 @@ EQUIVALENT: dict[str, str] = {
     "shgen.frames.x_project_turned__mutmut_34": "astype(None) is float64, the type asked for",
     "shgen.zh3.x_zonal_band_two__mutmut_7": "the order-4 basis holds the same band-2 values at indices 4 to 8",
     "shgen.zh3.x_zonal_band_two__mutmut_10": "the order-3 basis row has nine entries: [4:10] is [4:9]",
+    "shgen.expr.xǁ_Interpreterǁ_value_Dot__mutmut_7": "both operands are of the kind, so numpy's product already"
+    " is (a float16 or float32 product is rounded to its type); astype(None) widens it exactly, and every"
+    " partial sum is rounded to the kind as before",
+    "shgen.expr.xǁ_Interpreterǁ_value_Sub__mutmut_6": "both operands are of the kind, so numpy's difference"
+    " already is; astype(None) widens it exactly, and its consumer rounds its own result to the kind",
+    "shgen.expr.xǁ_Interpreterǁ_value_Convert__mutmut_3": "a Convert to the body's precision converts the normal"
+    " (Parameter) or Ref(u), whose values do not depend on the kind asked; one back to full precision asks the"
+    " body's kind either way",
+    "shgen.expr.xǁ_Interpreterǁ_value_Convert__mutmut_9": "a value of the body's type is exact in the full type:"
+    " left in the body's type, it gives every consumer the same numbers, each rounding its own result to its"
+    " kind, and run() returns float64 either way",
+    "shgen.expr.xǁ_Interpreterǁ_value_Construct__mutmut_10": "the items of a Construct are Refs (the grey"
+    " splat), Inputs or literals: a Ref's and an Input's values do not depend on the kind asked, and a literal is"
+    " float32 text in any kind, rounded by the consumer",
     "shgen.ranges.x_check_range__mutmut_7": "check_range runs only after scale_exponent has scaled the body, so its"
     " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
     " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
