@@ -274,6 +274,13 @@ EQUIVALENT: dict[str, str] = {
     "shgen.expr.xǁ_Interpreterǁ_value_Construct__mutmut_10": "the items of a Construct are Refs (the grey"
     " splat), Inputs or literals: a Ref's and an Input's values do not depend on the kind asked, and a literal is"
     " float32 text in any kind, rounded by the consumer",
+    "shgen.literals.x_float_literal__mutmut_5": "unreachable: every literal printed is of a body high precision"
+    " scales below 2^100, or a band-0 offset or fallback of range-checked coefficients, far inside float32's"
+    " 3.4e38",
+    "shgen.polynomial.x_reduce_on_sphere__mutmut_16": "pending is taken highest power of z first, and each key"
+    " feeds only keys two powers lower: a key with z^0 or z^1 has all its contributions when it is taken, and is"
+    " taken once, so reduced holds nothing for it yet and get() is 0.0 whatever its key",
+    "shgen.ranges.x_largest_value__mutmut_20": "float64 is interpret's default dtype",
     "shgen.ranges.x_check_range__mutmut_7": "check_range runs only after scale_exponent has scaled the body, so its"
     " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
     " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
