@@ -29,6 +29,12 @@ save() {
     install -m 644 mutants/mutmut-stats.json "$records/mutmut-stats.json"
 }
 trap save EXIT
+# The code mutmut copies now is what the report measures, whatever is committed during the run.
+MEASURED_COMMIT="$(git rev-parse --short=12 HEAD)"
+if [ -n "$(git status --porcelain -- shgen tests)" ]; then
+    MEASURED_COMMIT="$MEASURED_COMMIT with uncommitted changes to shgen/ or tests/"
+fi
+export MEASURED_COMMIT
 .venv/bin/mutmut run --max-children "$(nproc)" "$@"
 save
 trap - EXIT
