@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import run_cli
+from test_security import _write  # an image file with these attributes, by OpenImageIO
 
 REC709 = (0.64, 0.33, 0.30, 0.60, 0.15, 0.06, 0.3127, 0.3290)
 PUBLISHED = {
@@ -34,25 +35,6 @@ PUBLISHED = {
     ),
 }
 COLOURS = np.array([[0.5, 0.3, 0.2], [0.1, 0.9, 0.4], [0.7, 0.05, 0.6]])
-
-
-def _write(path: Path, pixels: np.ndarray, **attributes: object) -> Path:
-    import OpenImageIO as oiio
-
-    pixels = np.ascontiguousarray(pixels)
-    spec = oiio.ImageSpec(pixels.shape[1], pixels.shape[0], pixels.shape[2], oiio.FLOAT)
-    channels = attributes.pop("channels", None)
-    if channels:
-        spec.channelnames = channels
-    for name, value in attributes.items():
-        if isinstance(value, tuple):
-            spec.attribute(name, oiio.TypeDesc(f"float[{len(value)}]"), value)
-        else:
-            spec.attribute(name, value)
-    output = oiio.ImageOutput.create(str(path))
-    assert output.open(str(path), spec) and output.write_image(pixels)
-    output.close()
-    return path
 
 
 def _means(path: Path) -> np.ndarray:
