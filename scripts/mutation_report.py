@@ -281,6 +281,9 @@ EQUIVALENT: dict[str, str] = {
     " feeds only keys two powers lower: a key with z^0 or z^1 has all its contributions when it is taken, and is"
     " taken once, so reduced holds nothing for it yet and get() is 0.0 whatever its key",
     "shgen.ranges.x_largest_value__mutmut_20": "float64 is interpret's default dtype",
+    "shgen.ranges.x_scale_exponent__mutmut_28": "a medium body converts the normal to its precision, and that"
+    " value (up to 1 in size) is observed: its largest value is never below 1, so the low end 1/16 is never"
+    " reached, let alone met exactly",
     "shgen.ranges.x_check_range__mutmut_7": "check_range runs only after scale_exponent has scaled the body, so its"
     " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
     " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
