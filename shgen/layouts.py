@@ -39,6 +39,11 @@ class CubeMap:
 EnvironmentMap = Equirect | CubeMap
 
 
+def pixel_arrays(environment: EnvironmentMap) -> list[np.ndarray]:
+    """The map's pixel arrays: the one equirect, or the six faces in face order."""
+    return [environment.pixels] if isinstance(environment, Equirect) else list(environment.faces)
+
+
 def detect_layout(height: int, width: int) -> str:
     """The single-image layout implied by the image shape."""
     if width == 2 * height:

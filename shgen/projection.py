@@ -19,7 +19,7 @@ from shgen.basis import (
     real_sh,
 )
 from shgen.kernels import quantity_band_factor
-from shgen.layouts import EnvironmentMap, Equirect
+from shgen.layouts import EnvironmentMap, Equirect, pixel_arrays
 
 # Texels per chunk: bounds the basis table at CHUNK x L*L doubles.
 CHUNK_TEXELS = 1 << 16
@@ -146,8 +146,7 @@ def _content_key(environment: EnvironmentMap, normals: np.ndarray) -> bytes:
     """A digest of exactly what texel_irradiance computes from: the layout, each array's shape,
     type and bytes."""
     digest = hashlib.sha256(type(environment).__name__.encode())
-    blocks = [environment.pixels] if isinstance(environment, Equirect) else list(environment.faces)
-    for array in [*blocks, np.asarray(normals)]:
+    for array in [*pixel_arrays(environment), np.asarray(normals)]:
         contiguous = np.ascontiguousarray(array)
         digest.update(f"|{contiguous.dtype.str}{contiguous.shape}|".encode())
         if contiguous.size:  # an empty array's shape says it all (and has no bytes to view)

@@ -10,7 +10,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from shgen.layouts import EnvironmentMap, Equirect
+from shgen.layouts import EnvironmentMap, Equirect, pixel_arrays
 
 
 def equirect_rows(height: int) -> tuple[np.ndarray, np.ndarray]:
@@ -165,8 +165,7 @@ class Grid(NamedTuple):
 def texel_blocks(environment: EnvironmentMap) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """(directions (K, 3), solid angles (K,), radiance (K, 3)) of every texel, one block per
     equirect map or cube face, so that no caller holds all six faces' directions at once."""
-    pixels = [environment.pixels] if isinstance(environment, Equirect) else list(environment.faces)
-    for (directions, weights), block in zip(Grid.of(environment).blocks(), pixels, strict=True):
+    for (directions, weights), block in zip(Grid.of(environment).blocks(), pixel_arrays(environment), strict=True):
         yield directions, weights, block.reshape(-1, 3)
 
 
