@@ -378,14 +378,14 @@ def signal_project(tmp_path_factory) -> tuple[Path, dict[str, bytes]]:
     return folder, {p.name: p.read_bytes() for p in (finished / "out").iterdir()}
 
 
-def _catching(pid: int, signals: tuple[int, ...]) -> bool:
-    """Whether the process has handlers for these signals (its SigCgt mask in /proc)."""
+def _catching(pid: int, number: int) -> bool:
+    """Whether the process has a handler for the signal (its SigCgt mask in /proc)."""
     try:
         status = Path(f"/proc/{pid}/status").read_text()
     except OSError:
         return False
     mask = next((int(line.split()[1], 16) for line in status.splitlines() if line.startswith("SigCgt:")), 0)
-    return all(mask >> (number - 1) & 1 for number in signals)
+    return bool(mask >> (number - 1) & 1)
 
 
 def _wait_until_shgen_catches(build: subprocess.Popen) -> None:
@@ -394,7 +394,7 @@ def _wait_until_shgen_catches(build: subprocess.Popen) -> None:
     signal then is Python's to handle, not shgen's. Python catches SIGINT from its start, so
     SIGTERM tells: __main__ sets it last."""
     deadline = time.monotonic() + 30
-    while build.poll() is None and not _catching(build.pid, (signal.SIGTERM,)) and time.monotonic() < deadline:
+    while build.poll() is None and not _catching(build.pid, signal.SIGTERM) and time.monotonic() < deadline:
         time.sleep(0.002)
 
 
