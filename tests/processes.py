@@ -5,7 +5,11 @@ imports shgen itself, as `python -m shgen` does, but it starts in a tenth of the
 runs some hundred commands this way.
 
 A run whose environment changes how an interpreter starts (PYTHON*, LD_*, MALLOC_* variables)
-gets a fresh interpreter instead, since the server started with the suite's own."""
+gets a fresh interpreter instead, since the server started with the suite's own.
+
+Under mutmut (scripts/mutation.sh) a child imports the mutated shgen the suite itself runs, with
+the suite's active mutant, and hands back the mutated functions it called, so that a test which
+reaches a function only through a command's process still counts as reaching it."""
 
 from __future__ import annotations
 
@@ -41,10 +45,17 @@ while True:
         for target, stream in enumerate(streams):
             os.dup2(stream, target)
             os.close(stream)
+        mutation = request["mutation"]
+        if mutation and mutation["collecting"]:
+            os.chdir(mutation["cwd"])  # where mutmut reads its configuration, once
+            import mutmut.configuration
+            mutmut.configuration.config()
         os.chdir(request["cwd"])
         os.environ.clear()
         os.environ.update(request["env"])
         sys.path[0] = os.getcwd()  # what -m puts first
+        if mutation:
+            sys.path.insert(1, mutation["code"])
         sys.argv = ["-m", *request["arguments"]]
         code = 0
         try:
@@ -64,6 +75,10 @@ while True:
             sys.stderr.flush()
         except Exception:
             code = 120
+        if mutation and mutation["collecting"]:
+            import mutmut.state
+            with open(mutation["hits"], "w") as hits:
+                json.dump(sorted(mutmut.state.state()._stats), hits)
         os._exit(code)
     for stream in streams:
         os.close(stream)
@@ -87,9 +102,12 @@ class _Server:
     def _number(self) -> int:
         return struct.unpack("q", self.ours.recv(8, socket.MSG_WAITALL))[0]
 
-    def run(self, arguments: list[str], cwd: Path, env: Mapping[str, str], timeout: float) -> tuple[int, str, str]:
+    def run(
+        self, arguments: list[str], cwd: Path, env: Mapping[str, str], timeout: float, mutation: _Mutation | None
+    ) -> tuple[int, str, str]:
         with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err, open(os.devnull, "rb") as nothing:
-            request = json.dumps({"arguments": arguments, "cwd": str(cwd), "env": dict(env)}).encode()
+            fields = {"arguments": arguments, "cwd": str(cwd), "env": dict(env), "mutation": mutation}
+            request = json.dumps(fields).encode()
             socket.send_fds(self.ours, [request], [nothing.fileno(), out.fileno(), err.fileno()])
             pid = self._number()
             if not select.select([self.ours], [], [], timeout)[0]:
@@ -108,6 +126,29 @@ class _Server:
 
 
 _server: _Server | None = None
+
+# What a child needs under mutmut: where the mutated shgen is, whether mutmut is collecting which
+# tests reach which functions, and then where mutmut's configuration is and where to write hits.
+_Mutation = dict[str, object]
+
+
+def _mutation(environment: dict[str, str], hits: Path) -> _Mutation | None:
+    mutant = os.environ.get("MUTANT_UNDER_TEST")
+    if not mutant:
+        return None
+    import shgen
+
+    environment["MUTANT_UNDER_TEST"] = mutant  # an explicit environment keeps the suite's mutant
+    code = str(Path(shgen.__file__).resolve().parents[1])
+    return {"code": code, "collecting": mutant == "stats", "cwd": os.getcwd(), "hits": str(hits)}
+
+
+def _count_hits(hits: Path) -> None:
+    """Credit the running test with the mutated functions a child called (mutmut's stats run)."""
+    import mutmut.state
+
+    if hits.exists():
+        mutmut.state.state()._stats.update(json.loads(hits.read_text()))
 
 
 def _starts_differently(env: Mapping[str, str]) -> bool:
@@ -135,5 +176,10 @@ def run_shgen(
         )
     if _server is None:
         _server = _Server()
-    code, out, err = _server.run(words, cwd, environment, timeout)
+    with tempfile.TemporaryDirectory() as folder:
+        hits = Path(folder) / "hits.json"
+        mutation = _mutation(environment, hits)
+        code, out, err = _server.run(words, cwd, environment, timeout, mutation)
+        if mutation and mutation["collecting"]:
+            _count_hits(hits)
     return subprocess.CompletedProcess([sys.executable, "-m", "shgen", *words], code, out, err)
