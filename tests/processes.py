@@ -47,7 +47,7 @@ while True:
             os.close(stream)
         mutation = request["mutation"]
         if mutation and mutation["collecting"]:
-            os.chdir(mutation["cwd"])  # where mutmut reads its configuration, once
+            os.chdir(mutation["code"])  # where mutmut reads its configuration (its copy), once
             import mutmut.configuration
             mutmut.configuration.config()
         os.chdir(request["cwd"])
@@ -127,8 +127,8 @@ class _Server:
 
 _server: _Server | None = None
 
-# What a child needs under mutmut: where the mutated shgen is, whether mutmut is collecting which
-# tests reach which functions, and then where mutmut's configuration is and where to write hits.
+# What a child needs under mutmut: where the mutated shgen (and mutmut's copy of pyproject.toml)
+# is, whether mutmut is collecting which tests reach which functions, and where to write them.
 _Mutation = dict[str, object]
 
 
@@ -140,7 +140,7 @@ def _mutation(environment: dict[str, str], hits: Path) -> _Mutation | None:
 
     environment["MUTANT_UNDER_TEST"] = mutant  # an explicit environment keeps the suite's mutant
     code = str(Path(shgen.__file__).resolve().parents[1])
-    return {"code": code, "collecting": mutant == "stats", "cwd": os.getcwd(), "hits": str(hits)}
+    return {"code": code, "collecting": mutant == "stats", "hits": str(hits)}
 
 
 def _count_hits(hits: Path) -> None:
