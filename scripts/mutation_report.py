@@ -512,10 +512,20 @@ def main() -> int:
         elif _killed_since(name, removed, added):
             since[name] = str(_killed_since(name, removed, added))
     out = ["# Mutation testing", ""]
+    not_run = sum(c["not checked"] for c in counts.values())
+    if not_run:
+        unfinished = sorted(module for module, c in counts.items() if c["not checked"])
+        out += [
+            '!!! warning "A run in progress"',
+            f"    {not_run} of the {len(rows)} mutants have not run yet, in {len(unfinished)} of the"
+            f" {len(counts)} modules. A module's score is meaningful only once its \"not yet run\" is 0;",
+            "    the next `bash scripts/mutation.sh` goes on from docs/mutation-records.",
+            "",
+        ]
     out += [f"Measured at commit {_commit()} (the verdicts mutmut holds for that code and those tests).", ""]
     out += [
-        "Made by `scripts/mutation.sh` (mutmut 3.10.0, the modules and tests in `[tool.mutmut]` of",
-        "pyproject.toml); regenerate with it. A mutant is killed when a test fails (mutmut files a",
+        "Made by `scripts/mutation.sh` (mutmut 3.10.0: every module under shgen/, against the tests",
+        "`[tool.mutmut]` of pyproject.toml selects); regenerate with it. A mutant is killed when a test fails (mutmut files a",
         "worker that ends in an error exit under timeout; those count as killed, as mutmut scores",
         "them). Score = killed / (killed + survivors that are not equivalent + mutants no selected",
         "test reaches).",

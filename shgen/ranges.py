@@ -39,12 +39,12 @@ def largest_value(function: Function) -> float:
     return largest[0]
 
 
-def scale_exponent(function: Function, precision: str, coefficients: np.ndarray | None = None) -> int:
+def scale_exponent(function: Function, precision: str, coefficients: np.ndarray) -> int:
     """k such that the body should evaluate 2^-k times the function (0: no scaling needed).
 
     At high precision, coefficients well inside float32's range need no look at the
     intermediates: no arrangement grows or shrinks them by 10^10 (2^-100..2^100 is the test)."""
-    if precision == "high" and coefficients is not None:
+    if precision == "high":
         magnitude = float(np.abs(coefficients).max()) if coefficients.size else 0.0
         if magnitude == 0.0 or 1e-20 <= magnitude <= 1e20:
             return 0

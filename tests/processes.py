@@ -76,9 +76,9 @@ while True:
         except Exception:
             code = 120
         if mutation and mutation["collecting"]:
-            import mutmut.state
+            from mutmut.state import state
             with open(mutation["hits"], "w") as hits:
-                json.dump(sorted(mutmut.state.state()._stats), hits)
+                json.dump(sorted(state()._stats), hits)
         os._exit(code)
     for stream in streams:
         os.close(stream)
@@ -145,10 +145,10 @@ def _mutation(environment: dict[str, str], hits: Path) -> _Mutation | None:
 
 def _count_hits(hits: Path) -> None:
     """Credit the running test with the mutated functions a child called (mutmut's stats run)."""
-    import mutmut.state
+    from mutmut.state import state
 
     if hits.exists():
-        mutmut.state.state()._stats.update(json.loads(hits.read_text()))
+        state()._stats.update(json.loads(hits.read_text()))
 
 
 def _starts_differently(env: Mapping[str, str]) -> bool:
