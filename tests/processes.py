@@ -143,6 +143,13 @@ def _mutation(environment: dict[str, str], hits: Path) -> _Mutation | None:
     return {"code": code, "collecting": mutant == "stats", "hits": str(hits)}
 
 
+def within(seconds: float) -> float:
+    """A test's bound on wall-clock time: under mutmut every call of shgen's functions goes
+    through its trampoline, and the machine runs a mutant per core, so the bound is four times
+    as long there."""
+    return seconds * (4.0 if os.environ.get("MUTANT_UNDER_TEST") else 1.0)
+
+
 def _count_hits(hits: Path) -> None:
     """Credit the running test with the mutated functions a child called (mutmut's stats run)."""
     from mutmut.state import state

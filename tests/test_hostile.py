@@ -27,7 +27,7 @@ import numpy as np
 import pytest
 from conftest import run_cli, snapshot, write_exr
 from hypothesis import HealthCheck, example, given, settings
-from processes import run_shgen
+from processes import run_shgen, within
 
 settings.register_profile(
     "quick", max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
@@ -426,7 +426,7 @@ def test_a_signal_at_any_moment_leaves_every_file_old_or_new(signal_project, tmp
     except ProcessLookupError:
         pass  # it finished first
     _, stderr = build.communicate(timeout=30)
-    assert time.monotonic() - sent < 2.0
+    assert time.monotonic() - sent < within(2.0)
     assert build.returncode in (0, 128 + stop), (build.returncode, stderr)
     assert b"Traceback" not in stderr and b"internal error" not in stderr, stderr
     for path in (folder / "out").iterdir():

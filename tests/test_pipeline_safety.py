@@ -16,7 +16,7 @@ import numpy as np
 import OpenImageIO as oiio
 import pytest
 from conftest import ROOT, SAMPLES, snapshot, write_exr
-from processes import run_shgen
+from processes import run_shgen, within
 
 HANDMADE = ROOT / "tests" / "data" / "handmade.json"
 
@@ -268,7 +268,7 @@ def test_emit_never_writes_a_snippet_its_own_measurement_calls_wrong(folder) -> 
     started = time.perf_counter()
     refused(shgen("emit", sample, "--lang", "glsl", "--order", "50", "-o", "f.glsl", cwd=folder), "--form recurrence")
     refused(shgen("emit", sample, "--lang", "glsl", "--order", "101", "--form", "packed", "-o", "f.glsl", cwd=folder))
-    assert time.perf_counter() - started < 10.0  # both refused at once, without expanding anything
+    assert time.perf_counter() - started < within(10.0)  # both refused at once, without expanding anything
     assert not (folder / "f.glsl").exists()
 
 

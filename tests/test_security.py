@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 from conftest import ROOT, run_cli, write_exr
-from processes import run_shgen
+from processes import run_shgen, within
 
 import shgen
 
@@ -195,7 +195,7 @@ def test_the_sandbox_bounds_cpu_time_and_memory(tmp_path) -> None:
         run_sandboxed([f"{INSIDE}/spin"], tmp_path, tight)
     with pytest.raises(ToolFailure, match="4"):
         run_sandboxed([f"{INSIDE}/hog"], tmp_path, tight)
-    assert time.monotonic() - started < 10
+    assert time.monotonic() - started < within(10)
 
 
 def test_the_seccomp_program_is_well_formed() -> None:
@@ -339,7 +339,7 @@ def test_a_signal_ends_a_build_within_two_seconds(tmp_path, jobs: str, sig: int,
     sent = time.monotonic()
     os.killpg(build.pid, sig) if sig == signal.SIGINT else build.send_signal(sig)  # Ctrl-C reaches the group
     build.wait(timeout=10)
-    assert time.monotonic() - sent < 2.0
+    assert time.monotonic() - sent < within(2.0)
     assert build.returncode == code
     time.sleep(0.2)
     with pytest.raises(ProcessLookupError):  # no worker is left running
@@ -384,7 +384,7 @@ def test_a_scheduler_without_workers_fails_after_the_timeout(tmp_path, monkeypat
         result = run_cli(
             "build", "--config", config, "--scheduler", cluster.scheduler_address, "--scheduler-timeout", 2
         )
-        assert time.monotonic() - started < 15
+        assert time.monotonic() - started < within(15)
     refused(result, "no worker joined the cluster in 2 s (--scheduler-timeout)")
 
 
@@ -480,7 +480,7 @@ def test_a_measurement_of_many_minutes_is_refused_at_once(tmp_path) -> None:
     started = time.monotonic()
     refused(run_cli("tradeoff", source, "--orders", "1-101", "--forms", "recurrence"), "minutes")
     refused(run_cli("tradeoff", source, "--orders", "1-99999999999"), "from 1 to 101")
-    assert time.monotonic() - started < 5
+    assert time.monotonic() - started < within(5)
 
 
 def test_preview_of_a_dark_map_and_of_no_variant(tmp_path) -> None:
