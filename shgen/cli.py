@@ -208,7 +208,7 @@ def command_reference() -> str:
         "# Command reference",
         "",
         "Generated from the argument parser by `scripts/figures.py --cli`; do not edit.",
-        "tests/test_docs.py fails when this page and the parser disagree.",
+        "tests/values/test_command_reference.py fails when this page and the parser disagree.",
         "",
         "```text",
         build_parser().format_help().rstrip(),

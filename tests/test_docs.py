@@ -1,5 +1,6 @@
 """The documentation site: `mkdocs build --strict` passes (it fails on a broken link or a
-missing figure), and the command reference is the argument parser's own help."""
+missing figure). That the command reference is the parser's help is tests/values/
+test_command_reference.py, which runs in process (and so under mutation testing)."""
 
 from __future__ import annotations
 
@@ -8,15 +9,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from shgen.cli import command_reference
-
 ROOT = Path(__file__).resolve().parent.parent
-
-
-def test_the_command_reference_is_the_parsers_help() -> None:
-    assert (ROOT / "docs" / "cli.md").read_text(encoding="utf-8") == command_reference(), (
-        "docs/cli.md is stale: run .venv/bin/python scripts/figures.py --cli"
-    )
 
 
 def test_the_site_builds_strictly(tmp_path: Path) -> None:
