@@ -247,6 +247,11 @@ EQUIVALENT: dict[str, str] = {
     " never looked up",
     "shgen.chromaticity.x_oriented__mutmut_3": "rows() reads orientation 1 without oriented(), so its entry is"
     " never looked up",
+    "shgen.chromaticity.x_to_rec709__mutmut_13": "the white's x comes from a file's float32 attribute (OpenEXR's"
+    " chromaticities, the only source): no float32 lies exactly 1e-6 from 0.3127 (the nearest are 1e-6 +- 1e-8"
+    " away), so > and >= agree on every one",
+    "shgen.chromaticity.x_to_rec709__mutmut_19": "the white's y comes from a file's float32 attribute: no float32"
+    " lies exactly 1e-6 from 0.3290 (the nearest are 1e-6 +- 1e-8 away), so > and >= agree on every one",
     "shgen.chromaticity.x_check_chromaticities__mutmut_35": "the values come from a file's float32 attribute, and"
     " no float32 is exactly 1e-6: < and <= agree on every one",
     "shgen.chromaticity.x_check_chromaticities__mutmut_38": "the values come from a file's float32 attribute, and"
