@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Mutation testing with mutmut over the modules that decide numbers ([tool.mutmut] in
-# pyproject.toml lists them and the tests it runs), then docs/mutation.md from the results.
-# Not part of CI: on the 2-core machine a whole run takes about two hours (see docs/mutation.md).
+# Mutation testing with mutmut over every module under shgen/ ([tool.mutmut] in
+# pyproject.toml selects the tests it runs), then docs/mutation.md from the results.
+# Not part of CI: on the 2-core machine a whole run takes three hours or more (see docs/mutation.md).
 #
 #   bash scripts/mutation.sh            go on from the verdicts kept in docs/mutation-records/
 #   bash scripts/mutation.sh --fresh    forget them and run every mutant again
@@ -24,11 +24,28 @@ elif [ -d "$records" ] && [ ! -d mutants ]; then
 fi
 save() {
     # Only mutmut's own records: mutants/ also holds copies of docs/ (and so of these records).
-    rm -rf "$records"
-    (cd mutants && find shgen -name '*.meta' -print0 | xargs -0 -I{} install -D -m 644 {} "../$records/{}")
-    install -m 644 mutants/mutmut-stats.json "$records/mutmut-stats.json"
+    # Copied aside and checked first: mutmut rewrites a record after every mutant, and a copy
+    # taken mid-write would stop the next run; the swap leaves the old records or the new.
+    [ -f mutants/mutmut-stats.json ] || return 0
+    local fresh="$records.new"
+    rm -rf "$fresh"
+    (cd mutants && find shgen -name '*.meta' -print0 | xargs -0 -I{} install -D -m 644 {} "../$fresh/{}")
+    install -m 644 mutants/mutmut-stats.json "$fresh/mutmut-stats.json"
+    if find "$fresh" -type f -print0 | xargs -0 .venv/bin/python -c \
+        'import json, sys; [json.load(open(p, encoding="utf-8")) for p in sys.argv[1:]]' 2>/dev/null; then
+        rm -rf "$records.old"
+        if [ -d "$records" ]; then mv "$records" "$records.old"; fi
+        mv "$fresh" "$records"
+        rm -rf "$records.old"
+    else
+        rm -rf "$fresh"
+    fi
 }
-trap save EXIT
+# A run takes hours: its verdicts are saved every ten minutes too, so a machine that stops
+# mid-run loses at most ten minutes of them.
+(while sleep 600; do save; done) &
+saver=$!
+trap 'kill "$saver" 2>/dev/null; save' EXIT
 # The code mutmut copies now is what the report measures, whatever is committed during the run.
 MEASURED_COMMIT="$(git rev-parse --short=12 HEAD)"
 if [ -n "$(git status --porcelain -- shgen tests)" ]; then
@@ -36,6 +53,8 @@ if [ -n "$(git status --porcelain -- shgen tests)" ]; then
 fi
 export MEASURED_COMMIT
 .venv/bin/mutmut run --max-children "$(nproc)" "$@"
+kill "$saver" 2>/dev/null || true
+wait "$saver" 2>/dev/null || true
 save
 trap - EXIT
 .venv/bin/python scripts/mutation_report.py > docs/mutation.md

@@ -229,8 +229,7 @@ EQUIVALENT: dict[str, str] = {
     " any kind; np.where's wider type is taken back to float64 by run() either way",
     "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_17": "the fallback is a literal, float32 text in any kind;"
     " np.where's wider type is taken back to float64 by run() either way",
-    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_3": "Greater's left is Ref(len2), the stored value in any"
-    " kind",
+    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_3": "Greater's left is Ref(len2), the stored value in any kind",
     "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_8": "Greater's right is the threshold literal, float32 text"
     " in any kind: the same value",
     "shgen.projection.x_texel_irradiance__mutmut_21": "astype(None) is float64, the type asked for",
@@ -523,14 +522,15 @@ def main() -> int:
         out += [
             '!!! warning "A run in progress"',
             f"    {not_run} of the {len(rows)} mutants have not run yet, in {len(unfinished)} of the"
-            f" {len(counts)} modules. A module's score is meaningful only once its \"not yet run\" is 0;",
+            f' {len(counts)} modules. A module\'s score is meaningful only once its "not yet run" is 0;',
             "    the next `bash scripts/mutation.sh` goes on from docs/mutation-records.",
             "",
         ]
     out += [f"Measured at commit {_commit()} (the verdicts mutmut holds for that code and those tests).", ""]
     out += [
-        "Made by `scripts/mutation.sh` (mutmut 3.10.0: every module under shgen/, against the tests",
-        "`[tool.mutmut]` of pyproject.toml selects); regenerate with it. A mutant is killed when a test fails (mutmut files a",
+        "Made by `scripts/mutation.sh` (mutmut 3.10.0: every module under shgen/, against the",
+        "tests `[tool.mutmut]` of pyproject.toml selects); regenerate with it. A mutant is killed",
+        "when a test fails (mutmut files a",
         "worker that ends in an error exit under timeout; those count as killed, as mutmut scores",
         "them). Score = killed / (killed + survivors that are not equivalent + mutants no selected",
         "test reaches).",
@@ -540,7 +540,7 @@ def main() -> int:
         "test file resets the verdicts of every function its tests reach (new files reset only the",
         "survivors of what they reach). On the 2-core machine a mutant takes from a fraction of a",
         "second (killed by the first quick test) to a minute or more (a survivor runs every test that",
-        "reaches its function); a whole run takes about two hours, the windows and projection",
+        "reaches its function); a whole run of the 18 000 mutants takes three hours or more, the",
         "survivors most of it. Survivors that a test written after the run kills are confirmed by",
         "`scripts/confirm_kills.py`, which plants each in a fresh copy of the checkout.",
         "",
