@@ -9,7 +9,8 @@ gets a fresh interpreter instead, since the server started with the suite's own.
 
 Under mutmut (scripts/mutation.sh) a child imports the mutated shgen the suite itself runs, with
 the suite's active mutant, and hands back the mutated functions it called, so that a test which
-reaches a function only through a command's process still counts as reaching it."""
+reaches a function only through a command's process still counts as reaching it. A test that
+talks to one of shgen's worker modules itself (module_process) gets the same."""
 
 from __future__ import annotations
 
@@ -23,7 +24,8 @@ import struct
 import subprocess
 import sys
 import tempfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 
 # The server: receive a request and its three streams, fork, and in the child become
@@ -190,3 +192,62 @@ def run_shgen(
         if mutation and mutation["collecting"]:
             _count_hits(hits)
     return subprocess.CompletedProcess([sys.executable, "-m", "shgen", *words], code, out, err)
+
+
+# `python -m MODULE` with the mutation set-up of a server child: the mutated code on the path,
+# mutmut's configuration read from its copy, and the functions called written out at the end.
+MODULE = r"""
+import json, os, runpy, sys
+code, hits, module = sys.argv[1:4]
+if code:
+    sys.path.insert(1, code)
+if hits:
+    here = os.getcwd()
+    os.chdir(code)
+    import mutmut.configuration
+    mutmut.configuration.config()
+    os.chdir(here)
+status = 0
+try:
+    runpy.run_module(module, run_name="__main__", alter_sys=True)
+except SystemExit as stop:
+    status = stop.code if isinstance(stop.code, int) else 1
+if hits:
+    from mutmut.state import state
+    with open(hits, "w") as file:
+        json.dump(sorted(state()._stats), file)
+sys.exit(status)
+"""
+
+
+@contextmanager
+def module_process(module: str, env: Mapping[str, str] | None = None) -> Iterator[subprocess.Popen[bytes]]:
+    """`python -m MODULE` with pipes for standard input and output; on exit its input is closed
+    and it is waited for (killed after 60 s), and under mutmut the running test is credited with
+    the mutated functions it called."""
+    environment = dict(os.environ if env is None else env)
+    with tempfile.TemporaryDirectory() as folder:
+        hits = Path(folder) / "hits.json"
+        mutation = _mutation(environment, hits)
+        code = str(mutation["code"]) if mutation else ""
+        collecting = str(hits) if mutation and mutation["collecting"] else ""
+        process = subprocess.Popen(
+            [sys.executable, "-c", MODULE, code, collecting, module],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.DEVNULL,
+            env=environment,
+        )
+        try:
+            yield process
+        finally:
+            assert process.stdin is not None and process.stdout is not None
+            process.stdin.close()
+            try:
+                process.wait(timeout=60)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.wait()
+            process.stdout.close()
+            if collecting:
+                _count_hits(hits)
