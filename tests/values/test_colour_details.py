@@ -34,4 +34,3 @@ def test_a_d65_white_is_not_adapted_even_by_an_identity() -> None:
     stored = tuple(float(np.float32(v)) for v in PUBLISHED["rec2020"][0])
     plain = np.linalg.solve(_xyz_matrix(REC709), _xyz_matrix(stored))
     assert np.array_equal(to_rec709(stored), plain)
-
