@@ -18,6 +18,8 @@ ROOT = Path(__file__).resolve().parent.parent
 # Survivors that behave exactly like the original, with why: by mutant name, or by a rule over
 # the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, str] = {
+    "shgen.cli.x_command_reference__mutmut_21": "build_parser(None) declares every command where build_parser(name)"
+    " declares one; the page prints only sub.choices[name], whose help does not depend on the other commands",
     "shgen.images.x_srgb_to_linear__mutmut_20": "at exactly 0.04045 both branches of the sRGB curve give"
     " 0.0031308 (the curve is continuous there), to within float32 rounding of the result",
     "shgen.images.x_srgb_to_linear__mutmut_2": "astype(None) is float64, the type asked for",
