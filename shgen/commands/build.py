@@ -92,8 +92,6 @@ def run_probe(project: Project, probe: Probe, use_cache: bool) -> ProbeResult:
 # Worker processes get the project once, not with every probe.
 _WORKER_PROJECT: Project | None = None
 
-# A probe whose worker died under it this many times is reported failed, not tried again.
-LOST_WORKER_TRIES = 2
 SCHEDULER_TIMEOUT = 60.0  # seconds a cluster may have no worker before its probes fail
 
 
@@ -135,43 +133,57 @@ def _failed(probe: Probe, why: str) -> ProbeResult:
     return ProbeResult(probe.number, probe.label, error=why)
 
 
+LOST = "its worker process died while building it"
+
+
 def _run_locally(project: Project, jobs: int, use_cache: bool) -> Iterator[ProbeResult]:
-    """Probes on `jobs` forked workers. A worker that dies breaks the pool: the probes it was
-    building are tried once more and then reported failed, the others go on in a new pool.
-    Stopping (Stopped, KeyboardInterrupt) kills every worker before it unwinds."""
+    """Probes on `jobs` forked workers. A worker that dies breaks the pool, and every probe the
+    pool had not finished comes back lost (which of them killed the worker cannot be told):
+    those are built again each in a pool of its own, so that only a probe that kills its worker
+    a second time is reported failed. Stopping (Stopped, KeyboardInterrupt) kills every worker
+    before it unwinds."""
     import multiprocessing
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
     context = multiprocessing.get_context("fork")
-    waiting = list(range(len(project.probes)))
-    tries = dict.fromkeys(waiting, 0)
-    while waiting:
-        pool = ProcessPoolExecutor(jobs, mp_context=context, initializer=_start_worker, initargs=(project,))
-        try:
-            running = {pool.submit(_probe_in_worker, (index, use_cache)): index for index in waiting}
-            waiting = []
-            while running:
-                done, _ = wait(running, return_when=FIRST_COMPLETED)
-                broken = False
-                for future in done:
-                    index = running.pop(future)
-                    try:
-                        yield future.result()
-                        continue
-                    except BrokenProcessPool:
-                        broken = True
-                    tries[index] += 1
-                    if tries[index] >= LOST_WORKER_TRIES:
-                        yield _failed(project.probes[index], "its worker process died while building it")
-                    else:
-                        waiting.append(index)
-                if broken:  # every probe still in the pool comes back broken: start them again
-                    waiting += running.values()
-                    running = {}
-        finally:
-            _kill_workers(pool)
-        waiting.sort()
+    lost: list[int] = []
+    pool = ProcessPoolExecutor(jobs, mp_context=context, initializer=_start_worker, initargs=(project,))
+    try:
+        running = {pool.submit(_probe_in_worker, (index, use_cache)): index for index in range(len(project.probes))}
+        while running:
+            done, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in done:
+                index = running.pop(future)
+                try:
+                    result = future.result()
+                except BrokenProcessPool:
+                    lost.append(index)
+                    continue
+                yield result
+    finally:
+        _kill_workers(pool)
+    # Alone, `jobs` at a time: a worker that dies now takes only its own probe with it.
+    pools: dict[object, tuple[int, object]] = {}
+    waiting = sorted(lost)
+    try:
+        while waiting or pools:
+            while waiting and len(pools) < jobs:
+                index = waiting.pop(0)
+                alone = ProcessPoolExecutor(1, mp_context=context, initializer=_start_worker, initargs=(project,))
+                pools[alone.submit(_probe_in_worker, (index, use_cache))] = (index, alone)
+            done, _ = wait(pools, return_when=FIRST_COMPLETED)  # type: ignore[arg-type]
+            for future in done:
+                index, alone = pools.pop(future)
+                _kill_workers(alone)
+                try:
+                    result = future.result()  # type: ignore[attr-defined]
+                except BrokenProcessPool:
+                    result = _failed(project.probes[index], LOST)
+                yield result
+    finally:
+        for _, alone in pools.values():
+            _kill_workers(alone)
 
 
 def _kill_workers(pool: object) -> None:

@@ -1,12 +1,14 @@
 """What a local build worker does (shgen.commands.build), in this process: the suite's builds
 run it in forked pool workers, where mutmut cannot see it. A worker ignores Ctrl-C and dies on
-SIGTERM, writes the probe it built exactly as a one-process build writes it, and a probe whose
-worker keeps dying is reported failed, once, with why."""
+SIGTERM, writes the probe it built exactly as a one-process build writes it, results come as
+they complete, at most `jobs` workers build at once, and a probe whose worker keeps dying is
+reported failed, once, with why, while the probes beside it are built."""
 
 from __future__ import annotations
 
 import os
 import signal
+import time
 from pathlib import Path
 
 import pytest
@@ -62,16 +64,88 @@ def test_a_worker_ignores_interrupts_and_builds_as_one_process_does(
     assert not (tmp_path / "worker" / "out" / "p0.glsl").exists()  # only the probe asked for
 
 
-def _dies(task: tuple[int, bool]) -> build.ProbeResult:
-    os._exit(3)
+# What a stand-in worker does is set here before the pool forks, and read in the worker.
+_PLAN: dict[str, object] = {}
 
 
-def test_a_probe_whose_worker_keeps_dying_fails_once_with_why(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def _log(event: str) -> None:
+    with open(_PLAN["log"], "a") as log:  # type: ignore[arg-type]
+        log.write(f"{event} {os.getpid()}\n")
+
+
+def _stand_in(task: tuple[int, bool]) -> build.ProbeResult:
+    """Probe 1 dies every time; probe 2 waits until probe 1 has died once, then succeeds;
+    probe 3 succeeds at once: each logs its start and its pid."""
+    index = task[0]
+    _log(f"start {index}")
+    if index == _PLAN.get("dying"):
+        os._exit(3)
+    flag = _PLAN.get("wait_for")
+    if index == _PLAN.get("waiting") and isinstance(flag, Path):
+        deadline = time.monotonic() + 20
+        while not flag.exists() and time.monotonic() < deadline:
+            time.sleep(0.01)
+        if not flag.exists():
+            return build.ProbeResult(index + 1, "late", error="never released")
+    time.sleep(float(_PLAN.get("sleep", 0.0)))  # type: ignore[arg-type]
+    return build.ProbeResult(index + 1, f"built by {os.getpid()}")
+
+
+def _starts(log: Path) -> list[str]:
+    return [line.rsplit(" ", 1)[0] for line in log.read_text().splitlines()] if log.exists() else []
+
+
+@pytest.fixture
+def plan(tmp_path: Path, monkeypatch: pytest.MonkeyPatch):
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.setattr(build, "_probe_in_worker", _stand_in)
+    _PLAN.clear()
+    _PLAN["log"] = tmp_path / "log.txt"
+    yield _PLAN
+    _PLAN.clear()
+
+
+def test_a_probe_whose_worker_keeps_dying_fails_once_with_why(tmp_path: Path, plan: dict) -> None:
     project = load_project(_config(tmp_path, 3))
-    monkeypatch.setattr(build, "_probe_in_worker", _dies)
+    plan["dying"] = 0
     results = sorted(build._run_locally(project, 2, False), key=lambda r: r.number)
-    assert [(r.number, r.label, r.error, r.files) for r in results] == [
-        (probe.number, probe.label, "its worker process died while building it", []) for probe in project.probes
+    assert [(r.number, r.error) for r in results] == [
+        (1, "its worker process died while building it"),
+        (2, None),
+        (3, None),
     ]
+    assert results[0].label == project.probes[0].label and results[0].files == []
+    starts = _starts(plan["log"])
+    assert starts.count("start 0") == 2  # in the shared pool, then alone; then given up
     assert not any((tmp_path / "out").iterdir())
+
+
+def test_a_probe_running_beside_a_dying_one_is_built_again_alone(tmp_path: Path, plan: dict) -> None:
+    # probe 2 is still running in the other worker when probe 1's kills the pool: it comes back
+    # lost too, and is built again in a pool of its own, where only its own death would fail it
+    project = load_project(_config(tmp_path, 2))
+    plan.update(dying=0, sleep=0.5)
+    results = sorted(build._run_locally(project, 2, False), key=lambda r: r.number)
+    assert [(r.number, r.error) for r in results] == [(1, "its worker process died while building it"), (2, None)]
+
+
+def test_results_come_as_they_complete_each_probe_built_once(tmp_path: Path, plan: dict) -> None:
+    project = load_project(_config(tmp_path, 2))
+    flag = tmp_path / "released"
+    plan.update(waiting=0, wait_for=flag)
+    results = build._run_locally(project, 2, False)
+    first = next(results)  # probe 2, while probe 1 still waits for it
+    assert first.number == 2 and first.ok
+    flag.touch()
+    rest = list(results)
+    assert [(r.number, r.error) for r in rest] == [(1, None)]
+    assert sorted(_starts(plan["log"])) == ["start 0", "start 1"]
+
+
+def test_at_most_jobs_workers_build_at_once(tmp_path: Path, plan: dict) -> None:
+    project = load_project(_config(tmp_path, 4))
+    plan["sleep"] = 0.2
+    one = {r.label for r in build._run_locally(project, 1, False)}
+    assert len(one) == 1  # one worker built all four
+    two = {r.label for r in build._run_locally(project, 2, False)}
+    assert len(two) == 2
