@@ -386,6 +386,22 @@ EQUIVALENT_FUNCTIONS = {
 
 
 def _rules(removed: str, added: str) -> str | None:
+    # A local build's pools (commands/build._run_locally), on the Python 3.11 of the setup, on Linux.
+    if 'multiprocessing.get_context("fork")' in removed and (
+        "get_context(None)" in added or added.strip() == "context = None"
+    ):
+        return "fork is the default start method of Python 3.11 on Linux: the default context is the same"
+    if "mp_context=context" in removed and ("mp_context=None" in added or "mp_context" not in added):
+        return "without a context a pool takes the default one, which on Linux with Python 3.11 is fork"
+    if "ProcessPoolExecutor(1," in removed and (
+        "ProcessPoolExecutor(None," in added
+        or "ProcessPoolExecutor(2," in added
+        or "ProcessPoolExecutor(mp_context" in added
+    ):
+        return (
+            "a pool given one task builds it in one worker: the larger pool's other workers (forked at once,"
+            " as every fork pool's are) sit idle and are killed with it; every output is the same"
+        )
     if "ratios: dict[int, Node] = {m: Const((1.0,))}" in removed:
         return "R_m = 1 is never read: band m uses the coefficient alone and R_(m+2) subtracts a constant"
     if "self.per_face = np.zeros((6," in removed and "np.zeros((7," in added:
@@ -416,8 +432,10 @@ def _rules(removed: str, added: str) -> str | None:
     if "-AUTO_TARGET * peak(windowed)" in removed and "+AUTO_TARGET" in added:
         return "the target moves from -5e-10 to +5e-10 of the peak: the width moves by about that, below any test"
     if "self.expression(term, 1 if k == 0 else 2)" in removed:
-        return "as_sum flattens every addition on the left spine, so a Sum's terms are products, names, constants"
-        " and conversions, which no context parenthesizes"
+        return (
+            "as_sum flattens every addition on the left spine, so a Sum's terms are products, names, constants"
+            " and conversions, which no context parenthesizes"
+        )
     if "np.pi * ((np.arange(width) + 0.5) / width - 0.5)" in removed and ("+ 0.5)" in added or "- 1.5)" in added):
         return "the azimuth moves by a whole turn: every direction is the same"
     if "top = np.pi * (0.5 - rows / height)" in removed or "bottom = np.pi * (0.5 - (rows + 1) / height)" in removed:
