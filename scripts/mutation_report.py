@@ -18,6 +18,18 @@ ROOT = Path(__file__).resolve().parent.parent
 # Survivors that behave exactly like the original, with why: by mutant name, or by a rule over
 # the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, str] = {
+    "shgen.cmgen_window.x_aligned__mutmut_49": "the float64 matrix's product converts a channel of any real"
+    " type to float64 exactly, as asarray(dtype=float64) does first",
+    "shgen.cmgen_window.x_aligned__mutmut_51": "the float64 matrix's product converts a channel of any real"
+    " type to float64 exactly, as asarray(dtype=float64) does first",
+    "shgen.cmgen_window.x_cutoff__mutmut_3": "every later step takes the channel to float64 exactly (the scaling's"
+    " float product, aligned's np.array and asarray of float64): only the signs of float32 sums decide",
+    "shgen.cmgen_window.x_cutoff__mutmut_5": "every later step takes the channel to float64 exactly (the scaling's"
+    " float product, aligned's np.array and asarray of float64): only the signs of float32 sums decide",
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_28": "the ceiling is set only under --nonfinite clamp"
+    " (ImageOptions.check, checked_pixels); otherwise it is None, and None or 0.0 is 0.0",
+    "shgen.specular.x_halved__mutmut_2": "cube faces are square (every reader and the filter make them so):"
+    " shape[2] is shape[1]",
     "shgen.cli.x_command_reference__mutmut_21": "build_parser(None) declares every command where build_parser(name)"
     " declares one; the page prints only sub.choices[name], whose help does not depend on the other commands",
     "shgen.images.x_srgb_to_linear__mutmut_20": "at exactly 0.04045 both branches of the sRGB curve give"
@@ -386,6 +398,8 @@ EQUIVALENT_FUNCTIONS = {
 
 
 def _rules(removed: str, added: str) -> str | None:
+    if ".astype(np.float64)" in removed and added == removed.replace(".astype(np.float64)", ".astype(None)"):
+        return "astype(None) is float64, the type asked for"
     # A local build's pools (commands/build._run_locally), on the Python 3.11 of the setup, on Linux.
     if 'multiprocessing.get_context("fork")' in removed and (
         "get_context(None)" in added or added.strip() == "context = None"

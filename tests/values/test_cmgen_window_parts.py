@@ -97,3 +97,36 @@ def test_the_scaling_is_an_exact_power_of_two_to_just_below_one(largest: float) 
 def test_a_channel_with_no_finite_scale_is_left_as_it_is(value: float) -> None:
     channel = np.array([value, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
     assert _power_of_two_scaled(channel) is channel
+
+
+def test_a_float32_channel_is_turned_as_its_float64_value_is() -> None:
+    rng = np.random.default_rng(29)
+    for _ in range(20):
+        single = rng.normal(size=9).astype(np.float32)
+        assert np.array_equal(aligned(single), aligned(single.astype(np.float64)))
+
+
+def _bisection(never_negative: bool, high: float = 13.0) -> tuple[float, int]:
+    """cmgen's search over [3, high] when every cut-off is (or none is) free of negativity, in
+    float64: halve until the interval is under 0.1 band, at most 16 times."""
+    low, steps = 3.0, 0
+    while steps < 16 and low + 0.1 < high:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if never_negative else (low, middle)
+        steps += 1
+    return low, steps
+
+
+def test_the_search_stops_once_the_interval_is_under_a_tenth_of_a_band() -> None:
+    from shgen.cmgen_window import cutoff
+
+    low, steps = _bisection(True)
+    assert steps == 7  # 10 / 2^7 < 0.1 <= 10 / 2^6
+    for _ in range(2):  # each channel searches below the last one's cut-off, as cmgen does
+        low, _ = _bisection(True, low)
+    positive = np.zeros((9, 3))
+    positive[0] = 1.0  # a constant: never negative, whatever the window
+    assert cutoff(positive) == pytest.approx(low, abs=1e-5)
+    ringing = np.zeros((9, 3))
+    ringing[0], ringing[2], ringing[6] = 0.05, 1.0, 1.0  # negative under any window of the range
+    assert cutoff(ringing) == pytest.approx(_bisection(False)[0], abs=1e-6) == 3.0
