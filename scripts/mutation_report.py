@@ -18,6 +18,8 @@ ROOT = Path(__file__).resolve().parent.parent
 # Survivors that behave exactly like the original, with why: by mutant name, or by a rule over
 # the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, str] = {
+    "shgen.profiles.xǁThreeProfileǁimport_set__mutmut_2": "the stored kind is only tested for membership in"
+    " (equirect, cube) (EngineProfile.imported): an empty string and None both fall to the default",
     "shgen.cmgen_window.x_aligned__mutmut_49": "the float64 matrix's product converts a channel of any real"
     " type to float64 exactly, as asarray(dtype=float64) does first",
     "shgen.cmgen_window.x_aligned__mutmut_51": "the float64 matrix's product converts a channel of any real"

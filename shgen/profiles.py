@@ -113,8 +113,9 @@ class ThreeProfile(JsonFile):
         if isinstance(document, dict):
             probe = document.get("object", document)
             array = probe.get("sh") if isinstance(probe, dict) else None
-            user = probe.get("userData", {}) if isinstance(probe, dict) else {}
-            stored_kind = user.get("shgen", {}).get("texture") if isinstance(user, dict) else None
+            user = probe.get("userData") if isinstance(probe, dict) else None
+            ours = user.get("shgen") if isinstance(user, dict) else None
+            stored_kind = ours.get("texture") if isinstance(ours, dict) else None
         if not finite_numbers(array, 27):
             raise ShgenError(f"{where}: a three.js probe is 27 finite numbers (SphericalHarmonics3.toArray())")
         return self.imported(np.array(array, dtype=np.float64).reshape(9, 3), where, texture, stored_kind)
