@@ -400,6 +400,9 @@ EQUIVALENT_FUNCTIONS = {
 
 
 def _rules(removed: str, added: str) -> str | None:
+    for codec in ('code("ascii")', 'code("utf-8")'):
+        if codec in removed and added == removed.replace(codec, codec.upper().replace("CODE", "code")):
+            return "Python looks codec names up without regard to case"
     if ".astype(np.float64)" in removed and added == removed.replace(".astype(np.float64)", ".astype(None)"):
         return "astype(None) is float64, the type asked for"
     # A local build's pools (commands/build._run_locally), on the Python 3.11 of the setup, on Linux.

@@ -1,0 +1,120 @@
+"""The projection cache (shgen.cache) entry by entry: a second read is a hit, silent and without
+reading the image, and names the files as given this time; an entry whose record of its sources
+is not one to six {path, sha256} pairs is ignored and rebuilt, with that reason said once, even
+when its content digest has been made to match."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import write_exr
+
+from shgen import cache, diagnostics
+from shgen.coefficients import SourceFile
+from shgen.inputs import ImageOptions
+
+
+@pytest.fixture
+def quiet():
+    diagnostics.discard()
+    yield
+    diagnostics.discard()
+
+
+def _faces(folder: Path) -> list[str]:
+    rng = np.random.default_rng(8)
+    return [str(write_exr(folder / f"face{k}.exr", (1.0 + rng.random((8, 8, 3))).astype(np.float32))) for k in range(6)]
+
+
+def _no_reading(*_: object) -> None:
+    raise AssertionError("a hit reads no image")
+
+
+@pytest.mark.parametrize("count", [1, 6])
+def test_a_second_read_is_a_silent_hit_named_as_given(tmp_path: Path, monkeypatch, quiet: None, count: int) -> None:
+    store = tmp_path / "cache"
+    store.mkdir()
+    if count == 1:
+        paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(2).random((16, 32, 3)).astype(np.float32)))]
+    else:
+        paths = _faces(tmp_path)
+    first = cache.cached_coefficients(paths, 3, ImageOptions(), store)
+    assert len(list(store.iterdir())) == 1
+    moved = tmp_path / "elsewhere"
+    moved.mkdir()
+    again = []
+    for path in paths:
+        target = moved / Path(path).name
+        target.write_bytes(Path(path).read_bytes())
+        again.append(str(target))
+    monkeypatch.setattr(cache, "load_coefficients", _no_reading)
+    hit = cache.cached_coefficients(again, 3, ImageOptions(), store)
+    assert diagnostics.pending() == []
+    assert np.array_equal(hit.values, first.values)
+    digests = [hashlib.sha256(Path(p).read_bytes()).hexdigest() for p in paths]
+    assert hit.sources == tuple(SourceFile(p, d) for p, d in zip(again, digests, strict=True))
+
+
+def _tampered(entry: Path, change) -> None:
+    document = json.loads(entry.read_text())
+    content = json.loads(document["content"])
+    change(content)
+    text = json.dumps(content)
+    document["content"] = text
+    document["content_sha256"] = hashlib.sha256(text.encode("utf-8")).hexdigest()
+    entry.write_text(json.dumps(document))
+
+
+SOURCES = "'sources' must list the one to six files it was made from"
+EACH = "each source is {'path': a file name, 'sha256': 64 hex digits}"
+
+
+def _set(key: str, value: object):
+    def change(content: dict) -> None:
+        if value is KeyError:
+            del content[key]
+        else:
+            content[key] = value
+
+    return change
+
+
+def _source(field: str, value: object):
+    def change(content: dict) -> None:
+        content["sources"][0][field] = value
+
+    return change
+
+
+@pytest.mark.parametrize(
+    ("change", "reason"),
+    [
+        (_set("sources", KeyError), SOURCES),
+        (_set("sources", {"path": "a"}), SOURCES),
+        (_set("sources", []), SOURCES),
+        (lambda c: c.update(sources=c["sources"] * 7), SOURCES),
+        (lambda c: c.update(sources=["sky.exr"]), EACH),
+        (_source("path", 5), EACH),
+        (_source("path", "sky\x1b[2J.exr"), EACH),
+        (_source("sha256", None), EACH),
+        (_source("sha256", "ab" * 31), EACH),
+        (_source("sha256", "AB" * 32), EACH),
+    ],
+)
+def test_an_entry_whose_sources_are_not_a_record_is_rebuilt(tmp_path: Path, quiet: None, change, reason: str) -> None:
+    store = tmp_path / "cache"
+    store.mkdir()
+    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
+    first = cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    (entry,) = store.iterdir()
+    _tampered(entry, change)
+    rebuilt = cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    assert diagnostics.pending() == [
+        f"shgen: warning: cache entry {entry.name} ignored and rebuilt: cache entry: {reason}"
+    ]
+    assert np.array_equal(rebuilt.values, first.values)
+    assert cache.cached_coefficients(paths, 2, ImageOptions(), store).sources == first.sources  # mended
