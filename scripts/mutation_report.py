@@ -400,6 +400,18 @@ EQUIVALENT_FUNCTIONS = {
 
 
 def _rules(removed: str, added: str) -> str | None:
+    if (
+        "dtype=np.float64)" in removed
+        and "/ POLYNOMIAL_SCALE" in removed
+        and (
+            added == removed.replace("dtype=np.float64)", "dtype=None)")
+            or added == removed.replace("dtype=np.float64)", ")")
+        )
+    ):
+        return (
+            "finite_numbers admits only ints and floats of bounded magnitude: NumPy holds them as int64 or float64,"
+            " and the division by the float64 scale converts either exactly as np.array(float64) would"
+        )
     for codec in ('code("ascii")', 'code("utf-8")'):
         if codec in removed and added == removed.replace(codec, codec.upper().replace("CODE", "code")):
             return "Python looks codec names up without regard to case"

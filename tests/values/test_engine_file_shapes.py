@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import shgen
@@ -110,3 +111,22 @@ def test_an_sh_txt_that_is_not_nine_rows_is_refused_in_filaments_words(tmp_path:
     with pytest.raises(shgen.ShgenError) as raised:
         _imported(tmp_path, "sh.txt", _sh_txt(rows), "filament")
     assert str(raised.value) == f"{tmp_path / 'sh.txt'}: {FILAMENT_REFUSAL}"
+
+
+@pytest.mark.parametrize(
+    ("profile", "name", "text"),
+    [
+        ("three", "p.json", json.dumps({"object": {"sh": SH}})),
+        ("unity", "u.json", json.dumps({"SphericalHarmonicsL2": SH})),
+        ("filament", "sh.txt", _sh_txt(ROWS)),
+    ],
+)
+def test_the_texture_asked_for_wins_and_the_file_is_named(tmp_path: Path, profile: str, name: str, text: str) -> None:
+    path = tmp_path / name
+    path.write_text(text)
+    default = shgen.import_coefficients(path, profile=profile)
+    cube = shgen.import_coefficients(path, profile=profile, texture="cube")
+    equirect = shgen.import_coefficients(path, profile=profile, texture="equirect")
+    assert not np.array_equal(cube.coefficients, equirect.coefficients)  # each engine's cube is another world
+    assert np.array_equal(default.coefficients, equirect.coefficients)  # the default: an equirect texture
+    assert [s.path for s in cube.sources] == [str(path)] == [s.path for s in default.sources]
