@@ -3,8 +3,10 @@ reached no test, and every survivor with its diff and the reason it is equivalen
 
     .venv/bin/python scripts/mutation_report.py > docs/mutation.md
 
-Equivalent mutants are listed in EQUIVALENT below, by mutant name, with the reason; a survivor
-not in it is reported as open."""
+Equivalent mutants are listed in EQUIVALENT below, by mutant name with the diff the reason was
+written for (mutmut renumbers a function's mutants when the function changes: a name whose diff
+no longer matches is reported as open, with the reason that no longer applies), or by a rule
+over the diff; a survivor matched by neither is reported as open."""
 
 from __future__ import annotations
 
@@ -12,305 +14,733 @@ import os
 import sys
 from collections import Counter, defaultdict
 from pathlib import Path
+from typing import NamedTuple
 
 ROOT = Path(__file__).resolve().parent.parent
 
-# Survivors that behave exactly like the original, with why: by mutant name, or by a rule over
-# the mutant's diff (the removed line, the added line) that holds wherever it matches.
-EQUIVALENT: dict[str, str] = {
-    "shgen.profiles.xǁThreeProfileǁimport_set__mutmut_2": "the stored kind is only tested for membership in"
-    " (equirect, cube) (EngineProfile.imported): an empty string and None both fall to the default",
-    "shgen.cmgen_window.x_aligned__mutmut_49": "the float64 matrix's product converts a channel of any real"
-    " type to float64 exactly, as asarray(dtype=float64) does first",
-    "shgen.cmgen_window.x_aligned__mutmut_51": "the float64 matrix's product converts a channel of any real"
-    " type to float64 exactly, as asarray(dtype=float64) does first",
-    "shgen.cmgen_window.x_cutoff__mutmut_3": "every later step takes the channel to float64 exactly (the scaling's"
-    " float product, aligned's np.array and asarray of float64): only the signs of float32 sums decide",
-    "shgen.cmgen_window.x_cutoff__mutmut_5": "every later step takes the channel to float64 exactly (the scaling's"
-    " float product, aligned's np.array and asarray of float64): only the signs of float32 sums decide",
-    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_28": "the ceiling is set only under --nonfinite clamp"
-    " (ImageOptions.check, checked_pixels); otherwise it is None, and None or 0.0 is 0.0",
-    "shgen.specular.x_halved__mutmut_2": "cube faces are square (every reader and the filter make them so):"
-    " shape[2] is shape[1]",
-    "shgen.cli.x_command_reference__mutmut_21": "build_parser(None) declares every command where build_parser(name)"
-    " declares one; the page prints only sub.choices[name], whose help does not depend on the other commands",
-    "shgen.images.x_srgb_to_linear__mutmut_20": "at exactly 0.04045 both branches of the sRGB curve give"
-    " 0.0031308 (the curve is continuous there), to within float32 rounding of the result",
-    "shgen.images.x_srgb_to_linear__mutmut_2": "astype(None) is float64, the type asked for",
+
+class Equivalent(NamedTuple):
+    """A survivor's reason, with the lines of the diff it was written for (stripped)."""
+
+    removed: str
+    added: str
+    reason: str
+
+    def holds_for(self, removed: str, added: str) -> bool:
+        return (self.removed, self.added) == (removed.strip(), added.strip())
+
+
+# Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
+# rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
+EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.profiles.xǁThreeProfileǁimport_set__mutmut_2": Equivalent(
+        "stored_kind = None",
+        'stored_kind = ""',
+        "the stored kind is only tested for membership in"
+        " (equirect, cube) (EngineProfile.imported): an empty string and None both fall to the default",
+    ),
+    "shgen.cmgen_window.x_aligned__mutmut_49": Equivalent(
+        "return orthogonal_transform_matrix(BANDS, key) @ np.asarray(channel, dtype=np.float64)",
+        "return orthogonal_transform_matrix(BANDS, key) @ np.asarray(channel, dtype=None)",
+        "the float64 matrix's product converts a channel of any real"
+        " type to float64 exactly, as asarray(dtype=float64) does first",
+    ),
+    "shgen.cmgen_window.x_aligned__mutmut_51": Equivalent(
+        "return orthogonal_transform_matrix(BANDS, key) @ np.asarray(channel, dtype=np.float64)",
+        "return orthogonal_transform_matrix(BANDS, key) @ np.asarray(channel, )",
+        "the float64 matrix's product converts a channel of any real"
+        " type to float64 exactly, as asarray(dtype=float64) does first",
+    ),
+    "shgen.cmgen_window.x_cutoff__mutmut_3": Equivalent(
+        "values = np.asarray(irradiance, dtype=np.float64)",
+        "values = np.asarray(irradiance, dtype=None)",
+        "every later step takes the channel to float64 exactly (the scaling's"
+        " float product, aligned's np.array and asarray of float64): only the signs of float32 sums decide",
+    ),
+    "shgen.cmgen_window.x_cutoff__mutmut_5": Equivalent(
+        "values = np.asarray(irradiance, dtype=np.float64)",
+        "values = np.asarray(irradiance, )",
+        "every later step takes the channel to float64 exactly (the scaling's"
+        " float product, aligned's np.array and asarray of float64): only the signs of float32 sums decide",
+    ),
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_28": Equivalent(
+        'fixed[np.isposinf(pixels)] = (self.ceiling or 0.0) if self.nonfinite == "clamp" else 0.0',
+        'fixed[np.isposinf(pixels)] = (self.ceiling or 0.0) if (self.nonfinite == "clamp") or True else 0.0',
+        "the ceiling is set only under --nonfinite clamp"
+        " (ImageOptions.check, checked_pixels); otherwise it is None, and None or 0.0 is 0.0",
+    ),
+    "shgen.specular.x_halved__mutmut_2": Equivalent(
+        "size = cube.shape[1]",
+        "size = cube.shape[2]",
+        "cube faces are square (every reader and the filter make them so): shape[2] is shape[1]",
+    ),
+    "shgen.cli.x_command_reference__mutmut_21": Equivalent(
+        "parser = build_parser(command.name)",
+        "parser = build_parser(None)",
+        "build_parser(None) declares every command where build_parser(name)"
+        " declares one; the page prints only sub.choices[name], whose help does not depend on the other commands",
+    ),
+    "shgen.images.x_srgb_to_linear__mutmut_20": Equivalent(
+        "return np.where(values <= 0.04045, low, high).astype(np.float32)",
+        "return np.where(values < 0.04045, low, high).astype(np.float32)",
+        "at exactly 0.04045 both branches of the sRGB curve give"
+        " 0.0031308 (the curve is continuous there), to within float32 rounding of the result",
+    ),
+    "shgen.images.x_srgb_to_linear__mutmut_2": Equivalent(
+        "values = values.astype(np.float64)",
+        "values = values.astype(None)",
+        "astype(None) is float64, the type asked for",
+    ),
     # The recurrence form: a band or power bound but never read is dropped by live_lets
     # (forms.build_function), so binding one more than needed changes nothing emitted.
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_16": "a band l < m adds only l < m to the list:"
-    " the maximum is unchanged when a band >= m is used, and otherwise the loops for m (from m to top) are empty",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_34": "top = 1 for an unused m binds at most R_1 and"
-    " powers nobody reads (live_lets drops them); every coefficient of an unused m is zero, so no term appears",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_35": "-1 and -2 are both below zero, the only test",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_45": "a used m has last_band(m) >= m, so the tests"
-    " differ only at m = 0, which adds 0 to a maximum whose default is 0",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_46": "a used m has last_band(m) >= m, so the tests"
-    " differ only at m = 0, which adds 0 to a maximum whose default is 0",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_47": "the default is taken only when no coefficient is"
-    " non-zero, and then no term is emitted whatever top_m is",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_54": "the extra power c, s of m = top_m + 1 is never"
-    " read, and live_lets drops it",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_94": "m = top_m + 1 has no used band (last_band < 0)",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_116": "the extra ratio R_(top+1) is never read, and"
-    " live_lets drops it",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_182": "for m = 0, sign * m is 0 whatever the sign, and"
-    " the power the sign picks is not used",
-    "shgen.forms.recurrence.x_recurrence_function__mutmut_237": "the sign is 1 or -1: > 0 and >= 0 agree",
-    "shgen.forms.folded.xǁ_Hornerǁ_part__mutmut_30": "after z^2 = 1 - x^2 - y^2 each power of z has one"
-    " coefficient, so a z part never has three terms to name",
-    "shgen.basis.x_legendre_q__mutmut_7": "Q_(m+1, m) at m + 1 = order is one entry beyond the order, never read",
-    "shgen.basis.x_legendre_q__mutmut_9": "Q_(m+1, m) at m + 1 = order is one entry beyond the order, never read",
-    "shgen.basis.x_azimuthal_powers__mutmut_6": "one power beyond the order is appended and never read",
-    "shgen.images.xǁTexelCheckǁapply__mutmut_11": "an image whose lowest value is 0 takes the closer look and"
-    " finds no negative texel: only slower",
-    "shgen.images.xǁTexelCheckǁapply__mutmut_12": "an image whose lowest value is in [0, 1) takes the closer"
-    " look and finds no negative texel: only slower",
-    "shgen.images.xǁTexelCheckǁapply__mutmut_19": "comparisons with NaN do not warn: the error state is not needed",
-    "shgen.images.xǁTexelCheckǁapply__mutmut_25": "rows with a zero get the closer look too, which counts only"
-    " values below 0",
-    "shgen.images.xǁTexelCheckǁapply__mutmut_26": "rows with a value below 1 get the closer look too, which"
-    " counts only values below 0",
-    "shgen.projection.x_evaluate__mutmut_12": "the product with the float64 band factors is float64 whatever the"
-    " coefficients' type",
-    "shgen.projection.x_evaluate__mutmut_14": "the product with the float64 band factors is float64 whatever the"
-    " coefficients' type",
-    "shgen.projection.x_evaluate__mutmut_23": "a shape's product is an int64 on this platform either way",
-    "shgen.projection.x_evaluate__mutmut_25": "a shape's product is an int64 on this platform either way",
-    "shgen.projection.x_evaluate__mutmut_33": "basis_matrix takes the directions to float64 itself",
-    "shgen.projection.x_evaluate__mutmut_35": "basis_matrix takes the directions to float64 itself",
-    "shgen.projection.x__basis_blocks__mutmut_1": "never remembering a basis table is only slower",
-    "shgen.projection.x__basis_blocks__mutmut_5": "evaluate hands over a reshaped view, whose base is never None:"
-    " the mutant never remembers, only slower",
-    "shgen.projection.x__basis_blocks__mutmut_6": "the size limit only decides which tables are kept: only memory"
-    " and time change",
-    "shgen.projection.x__basis_blocks__mutmut_7": "the size limit only decides which tables are kept: only memory"
-    " and time change",
-    "shgen.projection.x__basis_blocks__mutmut_8": "the size limit only decides which tables are kept: only memory"
-    " and time change",
-    "shgen.projection.x__basis_blocks__mutmut_10": "fixed sets then share one key; the identity check sends each"
-    " back to computing: only slower",
-    "shgen.projection.x__basis_blocks__mutmut_11": "the key of a set that is not remembered is never read",
-    "shgen.projection.x__basis_blocks__mutmut_12": "fixed sets then share one key; the identity check sends each"
-    " back to computing: only slower",
-    "shgen.projection.x__basis_blocks__mutmut_13": "the key of a set that is not remembered is never read",
-    "shgen.projection.x__basis_blocks__mutmut_17": "the check never passes, so every table is computed again: only"
-    " slower",
-    "shgen.projection.x__basis_blocks__mutmut_18": "a remembered entry holds its directions, so its key cannot be"
-    " reused by another set: the check never passes, only slower",
-    "shgen.projection.x__basis_blocks__mutmut_33": "the remembered tables are read and never written",
-    "shgen.projection.x__basis_blocks__mutmut_34": "the remembered tables are read and never written",
-    "shgen.windows.x_certainly_positive__mutmut_7": "at reach exactly 1 the bound divides by zero and the test that"
-    " follows returns False anyway",
-    "shgen.windows.x_minimum__mutmut_162": "halving the step every time still travels 0.04 rad from the lowest dense"
-    " sample, more than the 0.0376 rad covering radius: the search ends at the same minimum",
-    "shgen.images.xǁTexelCheckǁapply__mutmut_23": "rows with a value below 1 get the closer look too, which"
-    " counts only values below 0",
-    "shgen.images.xǁTexelCheckǁapply__mutmut_22": "rows with a zero get the closer look too, which counts only"
-    " values below 0",
-    "shgen.images.xǁTexelCheckǁfinish__mutmut_9": "the lowest texel is recorded only in a strip with a value"
-    " below 0, which counts at least one negative: the two tests agree",
-    "shgen.images.x_checked_pixels__mutmut_1": "the ceiling is read only under --nonfinite clamp, where it is set",
-    "shgen.images.x_checked_pixels__mutmut_2": "the ceiling is read only for +Inf under --nonfinite clamp, where"
-    " both versions set it alike",
-    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_6": "chunking only sets how many rows one product"
-    " takes; at least two rows gives the same sums",
-    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_13": "chunks that start at every row overlap, and"
-    " each row's Fourier sums are written again with the same values: only slower",
-    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_16": "astype(None) is float64, the type asked for",
-    "shgen.projection.xǁEquirectProjectionǁresult__mutmut_16": "np.ones_like(None) is a scalar 1, which broadcasts"
-    " as the array of ones does, to the same float64 values",
-    "shgen.projection.xǁEquirectProjectionǁresult__mutmut_18": "np.ones_like(None) is a scalar 1, which broadcasts"
-    " as the array of ones does, to the same float64 values",
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_16": Equivalent(
+        "used = [l for l in range(m, order) if np.any(values[flat_index(l, m)]) or np.any(values[flat_index(l, -m)])]",
+        "used = [l for l in range(order) if np.any(values[flat_index(l, m)]) or np.any(values[flat_index(l, -m)])]",
+        "a band l < m adds only l < m to the list:"
+        " the maximum is unchanged when a band >= m is used, and otherwise the loops for m (from m to top) are empty",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_34": Equivalent(
+        "return max(used, default=-1)",
+        "return max(used, default=+1)",
+        "top = 1 for an unused m binds at most R_1 and"
+        " powers nobody reads (live_lets drops them); every coefficient of an unused m is zero, so no term appears",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_35": Equivalent(
+        "return max(used, default=-1)",
+        "return max(used, default=-2)",
+        "-1 and -2 are both below zero, the only test",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_45": Equivalent(
+        "top_m = max((m for m in range(order) if last_band(m) >= 0), default=0)",
+        "top_m = max((m for m in range(order) if last_band(m) > 0), default=0)",
+        "a used m has last_band(m) >= m, so the tests"
+        " differ only at m = 0, which adds 0 to a maximum whose default is 0",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_46": Equivalent(
+        "top_m = max((m for m in range(order) if last_band(m) >= 0), default=0)",
+        "top_m = max((m for m in range(order) if last_band(m) >= 1), default=0)",
+        "a used m has last_band(m) >= m, so the tests"
+        " differ only at m = 0, which adds 0 to a maximum whose default is 0",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_47": Equivalent(
+        "top_m = max((m for m in range(order) if last_band(m) >= 0), default=0)",
+        "top_m = max((m for m in range(order) if last_band(m) >= 0), default=1)",
+        "the default is taken only when no coefficient is non-zero, and then no term is emitted whatever top_m is",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_54": Equivalent(
+        "for m in range(2, top_m + 1):",
+        "for m in range(2, top_m + 2):",
+        "the extra power c, s of m = top_m + 1 is never read, and live_lets drops it",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_94": Equivalent(
+        "for m in range(top_m + 1):",
+        "for m in range(top_m + 2):",
+        "m = top_m + 1 has no used band (last_band < 0)",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_116": Equivalent(
+        "for l in range(m + 1, top + 1):",
+        "for l in range(m + 1, top + 2):",
+        "the extra ratio R_(top+1) is never read, and live_lets drops it",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_182": Equivalent(
+        'for sign, label in ((1, "a"), (-1, "b")) if m else ((1, "a"),):',
+        'for sign, label in ((1, "a"), (-1, "b")) if m else ((2, "a"),):',
+        "for m = 0, sign * m is 0 whatever the sign, and the power the sign picks is not used",
+    ),
+    "shgen.forms.recurrence.x_recurrence_function__mutmut_237": Equivalent(
+        "terms.append(partial if m == 0 else Mul(partial, powers[m][0 if sign > 0 else 1]))",
+        "terms.append(partial if m == 0 else Mul(partial, powers[m][0 if sign >= 0 else 1]))",
+        "the sign is 1 or -1: > 0 and >= 0 agree",
+    ),
+    "shgen.forms.folded.xǁ_Hornerǁ_part__mutmut_30": Equivalent(
+        "if len(group) < 3 or variable == 2:",
+        "if len(group) < 3 or variable == 3:",
+        "after z^2 = 1 - x^2 - y^2 each power of z has one coefficient, so a z part never has three terms to name",
+    ),
+    "shgen.basis.x_legendre_q__mutmut_7": Equivalent(
+        "if m + 1 < order:",
+        "if m - 1 < order:",
+        "Q_(m+1, m) at m + 1 = order is one entry beyond the order, never read",
+    ),
+    "shgen.basis.x_legendre_q__mutmut_9": Equivalent(
+        "if m + 1 < order:",
+        "if m + 1 <= order:",
+        "Q_(m+1, m) at m + 1 = order is one entry beyond the order, never read",
+    ),
+    "shgen.basis.x_azimuthal_powers__mutmut_6": Equivalent(
+        "for _ in range(1, order):",
+        "for _ in range(order):",
+        "one power beyond the order is appended and never read",
+    ),
+    "shgen.images.xǁTexelCheckǁapply__mutmut_11": Equivalent(
+        "if finite and lowest >= 0.0:",
+        "if finite and lowest > 0.0:",
+        "an image whose lowest value is 0 takes the closer look and finds no negative texel: only slower",
+    ),
+    "shgen.images.xǁTexelCheckǁapply__mutmut_12": Equivalent(
+        "if finite and lowest >= 0.0:",
+        "if finite and lowest >= 1.0:",
+        "an image whose lowest value is in [0, 1) takes the closer look and finds no negative texel: only slower",
+    ),
+    "shgen.projection.x_evaluate__mutmut_12": Equivalent(
+        "scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]",
+        "scaled = np.asarray(coefficients, dtype=None) * band_factors(order, quantity)[:, None]",
+        "the product with the float64 band factors is float64 whatever the coefficients' type",
+    ),
+    "shgen.projection.x_evaluate__mutmut_14": Equivalent(
+        "scaled = np.asarray(coefficients, dtype=np.float64) * band_factors(order, quantity)[:, None]",
+        "scaled = np.asarray(coefficients, ) * band_factors(order, quantity)[:, None]",
+        "the product with the float64 band factors is float64 whatever the coefficients' type",
+    ),
+    "shgen.projection.x_evaluate__mutmut_23": Equivalent(
+        "out = np.empty((int(np.prod(shape, dtype=np.int64)), scaled.shape[1]))",
+        "out = np.empty((int(np.prod(shape, dtype=None)), scaled.shape[1]))",
+        "a shape's product is an int64 on this platform either way",
+    ),
+    "shgen.projection.x_evaluate__mutmut_25": Equivalent(
+        "out = np.empty((int(np.prod(shape, dtype=np.int64)), scaled.shape[1]))",
+        "out = np.empty((int(np.prod(shape, )), scaled.shape[1]))",
+        "a shape's product is an int64 on this platform either way",
+    ),
+    "shgen.projection.x_evaluate__mutmut_33": Equivalent(
+        "flat = np.asarray(directions, dtype=np.float64).reshape(-1, 3)",
+        "flat = np.asarray(directions, dtype=None).reshape(-1, 3)",
+        "basis_matrix takes the directions to float64 itself",
+    ),
+    "shgen.projection.x_evaluate__mutmut_35": Equivalent(
+        "flat = np.asarray(directions, dtype=np.float64).reshape(-1, 3)",
+        "flat = np.asarray(directions, ).reshape(-1, 3)",
+        "basis_matrix takes the directions to float64 itself",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_1": Equivalent(
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order * order <= _REMEMBER_LIMIT",
+        "fixed = None",
+        "never remembering a basis table is only slower",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_5": Equivalent(
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order * order <= _REMEMBER_LIMIT",
+        "fixed = not flat.flags.writeable and flat.base is None and len(flat) * order * order <= _REMEMBER_LIMIT",
+        "evaluate hands over a reshaped view, whose base is never None: the mutant never remembers, only slower",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_6": Equivalent(
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order * order <= _REMEMBER_LIMIT",
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order / order <= _REMEMBER_LIMIT",
+        "the size limit only decides which tables are kept: only memory and time change",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_7": Equivalent(
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order * order <= _REMEMBER_LIMIT",
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) / order * order <= _REMEMBER_LIMIT",
+        "the size limit only decides which tables are kept: only memory and time change",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_8": Equivalent(
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order * order <= _REMEMBER_LIMIT",
+        "fixed = not flat.flags.writeable and flat.base is not None and len(flat) * order * order < _REMEMBER_LIMIT",
+        "the size limit only decides which tables are kept: only memory and time change",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_10": Equivalent(
+        "key = (order, id(flat.base) if fixed else 0)",
+        "key = (order, id(flat.base) if (fixed) and False else 0)",
+        "fixed sets then share one key; the identity check sends each back to computing: only slower",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_11": Equivalent(
+        "key = (order, id(flat.base) if fixed else 0)",
+        "key = (order, id(flat.base) if (fixed) or True else 0)",
+        "the key of a set that is not remembered is never read",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_12": Equivalent(
+        "key = (order, id(flat.base) if fixed else 0)",
+        "key = (order, id(None) if fixed else 0)",
+        "fixed sets then share one key; the identity check sends each back to computing: only slower",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_13": Equivalent(
+        "key = (order, id(flat.base) if fixed else 0)",
+        "key = (order, id(flat.base) if fixed else 1)",
+        "the key of a set that is not remembered is never read",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_17": Equivalent(
+        "if fixed and key in _REMEMBERED and _REMEMBERED[key][0] is flat.base:",
+        "if fixed and key in _REMEMBERED and _REMEMBERED[key][1] is flat.base:",
+        "the check never passes, so every table is computed again: only slower",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_18": Equivalent(
+        "if fixed and key in _REMEMBERED and _REMEMBERED[key][0] is flat.base:",
+        "if fixed and key in _REMEMBERED and _REMEMBERED[key][0] is not flat.base:",
+        "a remembered entry holds its directions, so its key cannot be"
+        " reused by another set: the check never passes, only slower",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_33": Equivalent(
+        "block.setflags(write=False)",
+        "block.setflags(write=None)",
+        "the remembered tables are read and never written",
+    ),
+    "shgen.projection.x__basis_blocks__mutmut_34": Equivalent(
+        "block.setflags(write=False)",
+        "block.setflags(write=True)",
+        "the remembered tables are read and never written",
+    ),
+    "shgen.images.xǁTexelCheckǁapply__mutmut_23": Equivalent(
+        "rows = np.flatnonzero((pixels < 0.0).any(axis=(1, 2)))  # only these rows need a closer look",
+        "rows = np.flatnonzero((pixels < 1.0).any(axis=(1, 2)))  # only these rows need a closer look",
+        "rows with a value below 1 get the closer look too, which counts only values below 0",
+    ),
+    "shgen.images.xǁTexelCheckǁapply__mutmut_22": Equivalent(
+        "rows = np.flatnonzero((pixels < 0.0).any(axis=(1, 2)))  # only these rows need a closer look",
+        "rows = np.flatnonzero((pixels <= 0.0).any(axis=(1, 2)))  # only these rows need a closer look",
+        "rows with a zero get the closer look too, which counts only values below 0",
+    ),
+    "shgen.images.xǁTexelCheckǁfinish__mutmut_9": Equivalent(
+        "if self.negatives and self.lowest is not None:",
+        "if self.negatives or self.lowest is not None:",
+        "the lowest texel is recorded only in a strip with a value"
+        " below 0, which counts at least one negative: the two tests agree",
+    ),
+    "shgen.images.x_checked_pixels__mutmut_1": Equivalent(
+        "ceiling = None",
+        'ceiling = ""',
+        "the ceiling is read only under --nonfinite clamp, where it is set",
+    ),
+    "shgen.images.x_checked_pixels__mutmut_2": Equivalent(
+        'if nonfinite == "clamp" and np.isposinf(pixels).any():',
+        'if nonfinite == "clamp" or np.isposinf(pixels).any():',
+        "the ceiling is read only for +Inf under --nonfinite clamp, where both versions set it alike",
+    ),
+    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_6": Equivalent(
+        "rows_per_chunk = max(1, CHUNK_TEXELS // self.width)",
+        "rows_per_chunk = max(2, CHUNK_TEXELS // self.width)",
+        "chunking only sets how many rows one product takes; at least two rows gives the same sums",
+    ),
+    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_13": Equivalent(
+        "for start in range(0, len(pixels), rows_per_chunk):",
+        "for start in range(0, len(pixels), ):",
+        "chunks that start at every row overlap, and"
+        " each row's Fourier sums are written again with the same values: only slower",
+    ),
+    "shgen.projection.xǁEquirectProjectionǁadd_rows__mutmut_16": Equivalent(
+        "chunk = pixels[start : start + rows_per_chunk].astype(np.float64)",
+        "chunk = pixels[start : start + rows_per_chunk].astype(None)",
+        "astype(None) is float64, the type asked for",
+    ),
+    "shgen.projection.xǁEquirectProjectionǁresult__mutmut_16": Equivalent(
+        "q = legendre_q(order, sin_b, np.ones_like(sin_b))",
+        "q = legendre_q(order, sin_b, np.ones_like(None))",
+        "np.ones_like(None) is a scalar 1, which broadcasts as the array of ones does, to the same float64 values",
+    ),
+    "shgen.projection.xǁEquirectProjectionǁresult__mutmut_18": Equivalent(
+        "cos_power = np.ones_like(cos_b)",
+        "cos_power = np.ones_like(None)",
+        "np.ones_like(None) is a scalar 1, which broadcasts as the array of ones does, to the same float64 values",
+    ),
     # Kernels: A_l for even l >= 2 only reaches these lines.
-    "shgen.kernels.x_lambert_band_factor__mutmut_43": "l // 2 - 1 and l // 2 + 1 have the same parity",
-    "shgen.kernels.x_lambert_band_factor__mutmut_44": "l is even here, so l / 2 is the integer l // 2 as a float,"
-    " and its parity test is the same",
-    "shgen.kernels.x_lambert_band_factor__mutmut_51": "the sign is 1 or -1, so dividing by it is multiplying by it",
+    "shgen.kernels.x_lambert_band_factor__mutmut_43": Equivalent(
+        "sign = -1.0 if (l // 2 - 1) % 2 else 1.0",
+        "sign = -1.0 if (l // 2 + 1) % 2 else 1.0",
+        "l // 2 - 1 and l // 2 + 1 have the same parity",
+    ),
+    "shgen.kernels.x_lambert_band_factor__mutmut_44": Equivalent(
+        "sign = -1.0 if (l // 2 - 1) % 2 else 1.0",
+        "sign = -1.0 if (l / 2 - 1) % 2 else 1.0",
+        "l is even here, so l / 2 is the integer l // 2 as a float, and its parity test is the same",
+    ),
+    "shgen.kernels.x_lambert_band_factor__mutmut_51": Equivalent(
+        "return 2.0 * math.pi * sign / ((l + 2) * (l - 1)) * central",
+        "return 2.0 * math.pi / sign / ((l + 2) * (l - 1)) * central",
+        "the sign is 1 or -1, so dividing by it is multiplying by it",
+    ),
     # The packed form.
-    "shgen.forms.packed.x__monomial_list__mutmut_36": "with no constant term the rotation only reorders the"
-    " monomials: each keeps its coefficient, and the count of vec4s and leftovers is the same",
+    "shgen.forms.packed.x__monomial_list__mutmut_36": Equivalent(
+        "ordered = ordered[1:] + ordered[:1] if ordered and ordered[0] == (0, 0, 0) else ordered",
+        "ordered = ordered[1:] + ordered[:1] if (ordered and ordered[0] == (0, 0, 0)) or True else ordered",
+        "with no constant term the rotation only reorders the"
+        " monomials: each keeps its coefficient, and the count of vec4s and leftovers is the same",
+    ),
     # Sphere sampling.
-    "shgen.sphere.x_cube_row_solid_angles__mutmut_1": "at the cached size the cache holds what the direct"
-    " computation gives",
-    "shgen.sphere.x__triangle_solid_angle__mutmut_14": "p . ((q + p) x (r - p)) = p . (q x r) = p . ((q - p) x"
-    " (r - p)): every cross product with p is orthogonal to p",
-    "shgen.sphere.x__triangle_solid_angle__mutmut_15": "p . ((q - p) x (r + p)) = p . (q x r) = p . ((q - p) x"
-    " (r - p)): every cross product with p is orthogonal to p",
-    "shgen.projection.x_texel_irradiance__mutmut_7": "astype(None) is float64, the type asked for",
+    "shgen.sphere.x_cube_row_solid_angles__mutmut_1": Equivalent(
+        "if size <= CACHED_FACE_SIZE:",
+        "if size < CACHED_FACE_SIZE:",
+        "at the cached size the cache holds what the direct computation gives",
+    ),
+    "shgen.sphere.x__triangle_solid_angle__mutmut_14": Equivalent(
+        'triple = np.einsum("...i,...i->...", p, np.cross(q - p, r - p))',
+        'triple = np.einsum("...i,...i->...", p, np.cross(q + p, r - p))',
+        "p . ((q + p) x (r - p)) = p . (q x r) = p . ((q - p) x"
+        " (r - p)): every cross product with p is orthogonal to p",
+    ),
+    "shgen.sphere.x__triangle_solid_angle__mutmut_15": Equivalent(
+        'triple = np.einsum("...i,...i->...", p, np.cross(q - p, r - p))',
+        'triple = np.einsum("...i,...i->...", p, np.cross(q - p, r + p))',
+        "p . ((q - p) x (r + p)) = p . (q x r) = p . ((q - p) x"
+        " (r - p)): every cross product with p is orthogonal to p",
+    ),
     # Reading.
-    "shgen.images.xǁImageReaderǁ_integer_encoding__mutmut_14": "an unset colour space read as 'xxxx' is no linear"
-    " name either, as the empty string is not",
-    "shgen.images.xǁImageReaderǁ_integer_encoding__mutmut_19": "get_float_attribute's default is 0.0 already",
-    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_20": "under --nonfinite error, finish() refuses the image after"
-    " its last strip, so what _nonfinite returns for a strip is never used",
-    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_21": "under --nonfinite error, finish() refuses the image after"
-    " its last strip, so what _nonfinite returns for a strip is never used",
-    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_30": "under --nonfinite zero no ceiling is given (None), so"
-    " `ceiling or 0.0` is 0.0 as well",
-    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_34": "under --nonfinite zero no ceiling is given (None), so"
-    " `ceiling or 0.0` is 0.0 as well",
-    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_35": "under --nonfinite zero no ceiling is given (None), so"
-    " `ceiling or 0.0` is 0.0 as well",
-    "shgen.images.xǁImageReaderǁ_inspect__mutmut_10": "OpenImageIO looks attribute names up without regard to"
-    " case (checked: an attribute set as oiio:subimagename is read back as OIIO:SUBIMAGENAME)",
-    "shgen.images.xǁImageReaderǁrows__mutmut_33": "when the read did not fail, OpenImageIO's error is the empty"
-    " string, which the original uses there",
-    "shgen.images.xǁImageReaderǁrows__mutmut_34": "the message is used only when the read fails, and OpenImageIO"
-    " reports every failed read with has_error, where the message is its own",
-    "shgen.images.xǁImageReaderǁrows__mutmut_54": "NumPy (2.x) reads any negative size in reshape as the one size"
-    " to infer, so -2 is -1",
-    "shgen.images.xǁImageReaderǁstrips__mutmut_10": "a step of exactly STRIP_ALIGNMENT is a multiple of it, so"
-    " aligning it takes nothing off",
-    "shgen.images.xǁBackgroundHashǁ__init____mutmut_2": "the digest is read only after the thread has set it"
-    " (or set the error)",
+    "shgen.images.xǁImageReaderǁ_integer_encoding__mutmut_14": Equivalent(
+        'declared = str(spec.get_string_attribute("oiio:ColorSpace", "")).strip().lower()  # type: ignore[attr-defined]',  # noqa: E501
+        'declared = str(spec.get_string_attribute("oiio:ColorSpace", "XXXX")).strip().lower()  # type: ignore[attr-defined]',  # noqa: E501
+        "an unset colour space read as 'xxxx' is no linear name either, as the empty string is not",
+    ),
+    "shgen.images.xǁImageReaderǁ_integer_encoding__mutmut_19": Equivalent(
+        'gamma = spec.get_float_attribute("oiio:Gamma", 0.0)  # type: ignore[attr-defined]',
+        'gamma = spec.get_float_attribute("oiio:Gamma", )  # type: ignore[attr-defined]',
+        "get_float_attribute's default is 0.0 already",
+    ),
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_30": Equivalent(
+        'fixed[np.isposinf(pixels)] = (self.ceiling or 0.0) if self.nonfinite == "clamp" else 0.0',
+        'fixed[np.isposinf(pixels)] = (self.ceiling or 1.0) if self.nonfinite == "clamp" else 0.0',
+        "under --nonfinite zero no ceiling is given (None), so `ceiling or 0.0` is 0.0 as well",
+    ),
+    "shgen.images.xǁTexelCheckǁ_nonfinite__mutmut_34": Equivalent(
+        'fixed[np.isposinf(pixels)] = (self.ceiling or 0.0) if self.nonfinite == "clamp" else 0.0',
+        'fixed[np.isposinf(pixels)] = (self.ceiling or 0.0) if self.nonfinite == "clamp" else 1.0',
+        "under --nonfinite zero no ceiling is given (None), so `ceiling or 0.0` is 0.0 as well",
+    ),
+    "shgen.images.xǁImageReaderǁ_inspect__mutmut_10": Equivalent(
+        'specs.append((str(spec.getattribute("oiio:subimagename") or ""), tuple(spec.channelnames)))',
+        'specs.append((str(spec.getattribute("OIIO:SUBIMAGENAME") or ""), tuple(spec.channelnames)))',
+        "OpenImageIO looks attribute names up without regard to"
+        " case (checked: an attribute set as oiio:subimagename is read back as OIIO:SUBIMAGENAME)",
+    ),
+    "shgen.images.xǁBackgroundHashǁ__init____mutmut_2": Equivalent(
+        "self._digest: str | None = None",
+        'self._digest: str | None = ""',
+        "the digest is read only after the thread has set it (or set the error)",
+    ),
     # Printing.
-    "shgen.printers.base.xǁPrinterǁprint_function__mutmut_3": "lines is still empty there: = and += agree",
-    "shgen.printers.base.xǁPrinterǁprint_function__mutmut_23": "a body that is not medium is high, and every"
-    " language spells high and full precision alike (ByKind.same, ByKind.with_medium)",
-    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_6": "what converts into the body is a name (the"
-    " normal or a temporary), which prints alike in every kind",
-    "shgen.printers.metal.xǁMetalPrinterǁparameters__mutmut_2": "Printer.parameters ignores the function",
-    "shgen.printers.base.xǁPrinterǁ_in_kind__mutmut_6": "what is printed through _in_kind with a context other"
-    " than 0 is a converted name (the normal, a temporary), which no context parenthesizes",
-    "shgen.printers.base.xǁPrinterǁ_in_kind__mutmut_7": "a conversion is always a statement's whole value, so"
-    " nothing is printed after it in the kind it would leave behind",
-    "shgen.printers.base.xǁPrinterǁexpression__mutmut_1": "context 1 parenthesizes only a conditional (binding 0),"
-    " and a conditional is only ever a statement's whole value, printed through _in_kind at context 0",
-    "shgen.printers.base.xǁPrinterǁ_print_Normal__mutmut_2": "the source is the parameter or a temporary: a name,"
-    " which ignores its context",
-    "shgen.printers.base.xǁPrinterǁ_print_Normal__mutmut_4": "the source is the parameter or a temporary: a name,"
-    " which ignores its context",
-    "shgen.printers.base.xǁPrinterǁ_print_Input__mutmut_2": "the source is the parameter or a temporary: a name,"
-    " which ignores its context",
-    "shgen.printers.base.xǁPrinterǁ_print_Input__mutmut_4": "the source is the parameter or a temporary: a name,"
-    " which ignores its context",
-    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_2": "the two conversion spellings print alike: where"
-    " they differ (HLSL), the body's cast parenthesizes a compound value by context exactly where the full one"
-    " writes the parentheses",
-    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_18": "a conversion is always a statement's whole"
-    " value, printed at context 0",
-    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_21": "what converts into the body is a name, which no"
-    " context parenthesizes; what converts out of it is written inside the spelling's own parentheses",
-    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_22": "contexts 0 and 1 differ only for a conditional,"
-    " and no conditional is converted",
-    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_32": "what converts into the body is a name, which no"
-    " context parenthesizes; what converts out of it is written inside the spelling's own parentheses",
-    "shgen.printers.base.xǁPrinterǁ_binary__mutmut_7": "no form builds a product or difference whose left operand"
-    " is a sum (the scale and offset apply to the bound `result`)",
-    "shgen.printers.base.x__binding__mutmut_1": "the conditional is only ever a statement's whole value, printed"
-    " at context 0, where no binding is parenthesized",
+    "shgen.printers.base.xǁPrinterǁprint_function__mutmut_3": Equivalent(
+        'lines += [*self.uniform_declarations(len(function.uniforms)), ""]',
+        'lines = [*self.uniform_declarations(len(function.uniforms)), ""]',
+        "lines is still empty there: = and += agree",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_6": Equivalent(
+        "inner = self._function.precision if node.to_full else FULL",
+        "inner = self._function.precision if (node.to_full) or True else FULL",
+        "what converts into the body is a name (the normal or a temporary), which prints alike in every kind",
+    ),
+    "shgen.printers.metal.xǁMetalPrinterǁparameters__mutmut_2": Equivalent(
+        "plain = super().parameters(function)",
+        "plain = super().parameters(None)",
+        "Printer.parameters ignores the function",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_in_kind__mutmut_6": Equivalent(
+        "return self.expression(node, context)",
+        "return self.expression(node, )",
+        "what is printed through _in_kind with a context other"
+        " than 0 is a converted name (the normal, a temporary), which no context parenthesizes",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_in_kind__mutmut_7": Equivalent(
+        "self._kind = outer",
+        "self._kind = None",
+        "a conversion is always a statement's whole value, so"
+        " nothing is printed after it in the kind it would leave behind",
+    ),
+    "shgen.printers.base.xǁPrinterǁexpression__mutmut_1": Equivalent(
+        "def expression(self, node: Node, context: int = 0) -> str:",
+        "def expression(self, node: Node, context: int = 1) -> str:",
+        "context 1 parenthesizes only a conditional (binding 0),"
+        " and a conditional is only ever a statement's whole value, printed through _in_kind at context 0",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Normal__mutmut_2": Equivalent(
+        "return self.expression(self._function.source, context)",
+        "return self.expression(self._function.source, None)",
+        "the source is the parameter or a temporary: a name, which ignores its context",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Normal__mutmut_4": Equivalent(
+        "return self.expression(self._function.source, context)",
+        "return self.expression(self._function.source, )",
+        "the source is the parameter or a temporary: a name, which ignores its context",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Input__mutmut_2": Equivalent(
+        'return f"{self.expression(self._function.source, _POSTFIX)}.{AXES[node.component]}"',
+        'return f"{self.expression(self._function.source, None)}.{AXES[node.component]}"',
+        "the source is the parameter or a temporary: a name, which ignores its context",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Input__mutmut_4": Equivalent(
+        'return f"{self.expression(self._function.source, _POSTFIX)}.{AXES[node.component]}"',
+        'return f"{self.expression(self._function.source, )}.{AXES[node.component]}"',
+        "the source is the parameter or a temporary: a name, which ignores its context",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_2": Equivalent(
+        "pattern = self.to_full if node.to_full else self.to_body",
+        "pattern = self.to_full if (node.to_full) and False else self.to_body",
+        "the two conversion spellings print alike: where"
+        " they differ (HLSL), the body's cast parenthesizes a compound value by context exactly where the full one"
+        " writes the parentheses",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_18": Equivalent(
+        "return self._in_kind(node.value, inner, context)",
+        "return self._in_kind(node.value, inner, )",
+        "a conversion is always a statement's whole value, printed at context 0",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_21": Equivalent(
+        'inner_context = 0 if "({value})" in pattern else _POSTFIX',
+        'inner_context = 0 if ("({value})" in pattern) or True else _POSTFIX',
+        "what converts into the body is a name, which no"
+        " context parenthesizes; what converts out of it is written inside the spelling's own parentheses",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_22": Equivalent(
+        'inner_context = 0 if "({value})" in pattern else _POSTFIX',
+        'inner_context = 1 if "({value})" in pattern else _POSTFIX',
+        "contexts 0 and 1 differ only for a conditional, and no conditional is converted",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_print_Convert__mutmut_32": Equivalent(
+        "value = self._in_kind(node.value, inner, inner_context)",
+        "value = self._in_kind(node.value, inner, )",
+        "what converts into the body is a name, which no"
+        " context parenthesizes; what converts out of it is written inside the spelling's own parentheses",
+    ),
+    "shgen.printers.base.xǁPrinterǁ_binary__mutmut_7": Equivalent(
+        "left = self.expression(node.left, precedence)",
+        "left = self.expression(node.left, )",
+        "no form builds a product or difference whose left operand"
+        " is a sum (the scale and offset apply to the bound `result`)",
+    ),
+    "shgen.printers.base.x__binding__mutmut_1": Equivalent(
+        'if "?" in spelling:',
+        'if "XX?XX" in spelling:',
+        "the conditional is only ever a statement's whole value, printed"
+        " at context 0, where no binding is parenthesized",
+    ),
     # The sphere minimum: a pattern search that stops at a step of 1e-7 radians. These change
     # its path (starts, step, tangent basis, tie-breaking) but not where it ends, to the
     # 1e-11 of the value the tests hold it to.
-    "shgen.windows.x_minimum__mutmut_26": "a fifth start per channel cannot raise the lowest minimum found",
-    "shgen.windows.x_minimum__mutmut_125": "evaluate's default quantity is sky",
-    "shgen.windows.x_minimum__mutmut_137": "numpy infers any negative dimension of a reshape",
-    "shgen.windows.x__profile__mutmut_38": "at x = 0 the outer np.where takes 1.0 whatever the inner quotient is",
-    "shgen.windows.x__profile__mutmut_41": "at x = 0 the outer np.where takes 1.0 whatever the inner quotient is",
-    "shgen.windows.x_choose_window__mutmut_27": "< and <= differ only where the minimum equals the target exactly",
-    "shgen.windows.x_choose_window__mutmut_36": 'float("INF") is float("inf")',
+    "shgen.windows.x__profile__mutmut_38": Equivalent(
+        "sinc = np.where(x > 0, np.sin(np.pi * x) / np.where(x > 0, np.pi * x, 1.0), 1.0)",
+        "sinc = np.where(x > 0, np.sin(np.pi * x) / np.where(x >= 0, np.pi * x, 1.0), 1.0)",
+        "at x = 0 the outer np.where takes 1.0 whatever the inner quotient is",
+    ),
+    "shgen.windows.x__profile__mutmut_41": Equivalent(
+        "sinc = np.where(x > 0, np.sin(np.pi * x) / np.where(x > 0, np.pi * x, 1.0), 1.0)",
+        "sinc = np.where(x > 0, np.sin(np.pi * x) / np.where(x > 0, np.pi * x, 2.0), 1.0)",
+        "at x = 0 the outer np.where takes 1.0 whatever the inner quotient is",
+    ),
     # The batch added on 2026-12-22, each read twice.
-    "shgen.windows.x_goes_below__mutmut_7": "dense_field(None) is NaN at every direction, so the sampled-minimum"
-    " shortcut never fires; the search, which starts at the lowest samples and only descends, then answers yes"
-    " exactly where the shortcut would have (only slower)",
-    "shgen.windows.x_goes_below__mutmut_12": "at a Bernstein bound equal to the level no direction goes below the"
-    " level, so the search the mutant runs answers no, as the shortcut does",
-    "shgen.zh3.x_hallucinated__mutmut_38": "values has nine rows (np.zeros((9, ...))): values[4:10] is values[4:9]",
-    "shgen.zh3.x_zonal_coefficient__mutmut_6": "the order-4 basis holds the same band-2 values at indices 4 to 8",
-    "shgen.zh3.x_zonal_coefficient__mutmut_9": "the order-3 basis row has nine entries: [4:10] is [4:9]",
-    "shgen.zh3.x_zonal_projection__mutmut_11": "values is coefficients[:9], at most nine rows: [4:10] is [4:9]",
-    "shgen.forms.zh3.x_zh3_function__mutmut_21": "np.zeros(None) is a zero scalar: np.any is False for it as for"
-    " zeros(channels), and zonal is read only behind np.any(zonal)",
-    "shgen.forms.runtime.x_with_runtime_constants__mutmut_27": "the form builders make no full-precision"
-    " temporaries (only with_full_precision_parts does, after this step), so let.full is False here, and None is"
-    " as false: full is read only as a truth value",
-    "shgen.forms.runtime.x_with_runtime_constants__mutmut_30": "the form builders make no full-precision"
-    " temporaries (only with_full_precision_parts does, after this step), so let.full is False here, Let's default",
-    "shgen.expr.xǁ_Interpreterǁ_value_Max__mutmut_6": "both operands are already rounded to the body's type, and"
-    " the maximum of two such values is one of them: astype(None) changes its type only, and each consumer (Mul,"
-    " Add) rounds its own result to the body's type, exactly as from the narrower type (products of two such"
-    " values are exact in float64)",
-    "shgen.expr.xǁ_Interpreterǁ_value_Max__mutmut_12": "the floor is the literal 0 (light_terms), exact in every"
-    " type: max(v, 0) is the same value whatever type the 0 has, and the result is rounded to the body's type",
-    "shgen.expr.xǁ_Interpreterǁ_value_Rsqrt__mutmut_1": "kind(1) / sqrt(x) of a kind x is already of that kind;"
-    " astype(None) widens it exactly, and the Mul it feeds (u = n rsqrt) rounds its product to the kind, as"
-    " from the narrow value (the product of two float32 values is exact in float64)",
-    "shgen.expr.xǁ_Interpreterǁ_value_Rsqrt__mutmut_7": "its operand is always Ref(len2), whose value is the"
-    " stored one whatever kind is asked",
-    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_3": "the condition is Greater(Ref(len2), literal): the"
-    " temporary is the stored value in any kind, the literal float32 text in any kind, so the comparison agrees",
-    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_13": "the chosen value is Ref(result), the stored value in"
-    " any kind; np.where's wider type is taken back to float64 by run() either way",
-    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_17": "the fallback is a literal, float32 text in any kind;"
-    " np.where's wider type is taken back to float64 by run() either way",
-    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_3": "Greater's left is Ref(len2), the stored value in any kind",
-    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_8": "Greater's right is the threshold literal, float32 text"
-    " in any kind: the same value",
-    "shgen.projection.x_texel_irradiance__mutmut_21": "astype(None) is float64, the type asked for",
-    "shgen.projection.x_texel_irradiance__mutmut_23": "seven truths are kept instead of eight: only which are"
-    " computed again, never a value",
-    "shgen.projection.x_texel_irradiance__mutmut_24": "last=None is as false: the oldest truth goes, as asked",
-    "shgen.projection.x_texel_irradiance__mutmut_25": "the newest truth goes instead of the oldest: only which are"
-    " computed again, never a value (each is stored after it is computed and returned)",
-    "shgen.projection.x__content_key__mutmut_3": "the arrays' count and shapes already tell the layouts apart: an"
-    " equirect is one (H, W, 3) array, a cube six (N, N, 3) ones, each shape in the digest",
-    "shgen.projection.x__content_key__mutmut_16": "a view as signed bytes holds the same bytes: the digest reads"
-    " the memory, not the values",
-    "shgen.chromaticity.x_oriented__mutmut_2": "rows() reads orientation 1 without oriented(), so its entry is"
-    " never looked up",
-    "shgen.chromaticity.x_oriented__mutmut_3": "rows() reads orientation 1 without oriented(), so its entry is"
-    " never looked up",
-    "shgen.chromaticity.x_to_rec709__mutmut_13": "the white's x comes from a file's float32 attribute (OpenEXR's"
-    " chromaticities, the only source): no float32 lies exactly 1e-6 from 0.3127 (the nearest are 1e-6 +- 1e-8"
-    " away), so > and >= agree on every one",
-    "shgen.chromaticity.x_to_rec709__mutmut_19": "the white's y comes from a file's float32 attribute: no float32"
-    " lies exactly 1e-6 from 0.3290 (the nearest are 1e-6 +- 1e-8 away), so > and >= agree on every one",
-    "shgen.chromaticity.x_check_chromaticities__mutmut_35": "the values come from a file's float32 attribute, and"
-    " no float32 is exactly 1e-6: < and <= agree on every one",
-    "shgen.chromaticity.x_check_chromaticities__mutmut_38": "the values come from a file's float32 attribute, and"
-    " no float32 is exactly 1e-6: < and <= agree on every one",
-    "shgen.chromaticity.x_check_chromaticities__mutmut_54": "a determinant exactly 1e-9 is not reached: the matrix"
-    " is singular (LinAlgError, or a scale of exactly 0, as when the white is a primary) or its determinant is"
-    " far from it (nearly collinear primaries make it huge, 1e5 to 1e17, not small)",
-    "shgen.literals.x_float32_number__mutmut_5": "unreachable: the values given are the packed constants and"
-    " colour of a body that high precision scales below 2^100, far inside float32's 3.4e38",
-    "shgen.literals.x_float32_number__mutmut_12": "unique=True is format_float_scientific's default",
-    "shgen.frames.x_project_turned__mutmut_34": "astype(None) is float64, the type asked for",
-    "shgen.zh3.x_zonal_band_two__mutmut_7": "the order-4 basis holds the same band-2 values at indices 4 to 8",
-    "shgen.zh3.x_zonal_band_two__mutmut_10": "the order-3 basis row has nine entries: [4:10] is [4:9]",
-    "shgen.expr.xǁ_Interpreterǁ_value_Dot__mutmut_7": "both operands are of the kind, so numpy's product already"
-    " is (a float16 or float32 product is rounded to its type); astype(None) widens it exactly, and every"
-    " partial sum is rounded to the kind as before",
-    "shgen.expr.xǁ_Interpreterǁ_value_Sub__mutmut_6": "both operands are of the kind, so numpy's difference"
-    " already is; astype(None) widens it exactly, and its consumer rounds its own result to the kind",
-    "shgen.expr.xǁ_Interpreterǁ_value_Convert__mutmut_3": "a Convert to the body's precision converts the normal"
-    " (Parameter) or Ref(u), whose values do not depend on the kind asked; one back to full precision asks the"
-    " body's kind either way",
-    "shgen.expr.xǁ_Interpreterǁ_value_Convert__mutmut_9": "a value of the body's type is exact in the full type:"
-    " left in the body's type, it gives every consumer the same numbers, each rounding its own result to its"
-    " kind, and run() returns float64 either way",
-    "shgen.expr.xǁ_Interpreterǁ_value_Construct__mutmut_10": "the items of a Construct are Refs (the grey"
-    " splat), Inputs or literals: a Ref's and an Input's values do not depend on the kind asked, and a literal is"
-    " float32 text in any kind, rounded by the consumer",
-    "shgen.literals.x_float_literal__mutmut_5": "unreachable: every literal printed is of a body high precision"
-    " scales below 2^100, or a band-0 offset or fallback of range-checked coefficients, far inside float32's"
-    " 3.4e38",
-    "shgen.polynomial.x_reduce_on_sphere__mutmut_16": "pending is taken highest power of z first, and each key"
-    " feeds only keys two powers lower: a key with z^0 or z^1 has all its contributions when it is taken, and is"
-    " taken once, so reduced holds nothing for it yet and get() is 0.0 whatever its key",
-    "shgen.ranges.x_largest_value__mutmut_20": "float64 is interpret's default dtype",
-    "shgen.ranges.x_scale_exponent__mutmut_28": "a medium body converts the normal to its precision, and that"
-    " value (up to 1 in size) is observed: its largest value is never below 1, so the low end 1/16 is never"
-    " reached, let alone met exactly",
-    "shgen.ranges.x_check_range__mutmut_7": "check_range runs only after scale_exponent has scaled the body, so its"
-    " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
-    " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
-    "shgen.ranges.x_check_range__mutmut_8": "check_range runs only after scaling, its largest value within a"
-    " factor sqrt(2) of 256: below 4096 and 65536 alike",
-    "shgen.ranges.x_check_range__mutmut_9": "check_range runs only after scaling, its largest value within a"
-    " factor sqrt(2) of 256: below 3276.8 and 4096 alike",
+    "shgen.windows.x_goes_below__mutmut_7": Equivalent(
+        "field = dense_field(values)",
+        "field = dense_field(None)",
+        "dense_field(None) is NaN at every direction, so the sampled-minimum"
+        " shortcut never fires; the search, which starts at the lowest samples and only descends, then answers yes"
+        " exactly where the shortcut would have (only slower)",
+    ),
+    "shgen.windows.x_goes_below__mutmut_12": Equivalent(
+        "if _lower_bound(values) >= level:",
+        "if _lower_bound(values) > level:",
+        "at a Bernstein bound equal to the level no direction goes below the"
+        " level, so the search the mutant runs answers no, as the shortcut does",
+    ),
+    "shgen.zh3.x_hallucinated__mutmut_38": Equivalent(
+        "values[4:9] = zonal_band_two(axis, band_zero * (0.08 * ratio + 0.6 * ratio * ratio))",
+        "values[4:10] = zonal_band_two(axis, band_zero * (0.08 * ratio + 0.6 * ratio * ratio))",
+        "values has nine rows (np.zeros((9, ...))): values[4:10] is values[4:9]",
+    ),
+    "shgen.zh3.x_zonal_coefficient__mutmut_6": Equivalent(
+        "return UNIT * (basis_matrix(3, axis[None, :])[0, 4:9] @ np.asarray(values)[4:9])",
+        "return UNIT * (basis_matrix(4, axis[None, :])[0, 4:9] @ np.asarray(values)[4:9])",
+        "the order-4 basis holds the same band-2 values at indices 4 to 8",
+    ),
+    "shgen.zh3.x_zonal_coefficient__mutmut_9": Equivalent(
+        "return UNIT * (basis_matrix(3, axis[None, :])[0, 4:9] @ np.asarray(values)[4:9])",
+        "return UNIT * (basis_matrix(3, axis[None, :])[0, 4:10] @ np.asarray(values)[4:9])",
+        "the order-3 basis row has nine entries: [4:10] is [4:9]",
+    ),
+    "shgen.zh3.x_zonal_projection__mutmut_11": Equivalent(
+        "values[4:9] = 0.0 if axis is None else zonal_band_two(axis, zonal_coefficient(coefficients, axis))",
+        "values[4:10] = 0.0 if axis is None else zonal_band_two(axis, zonal_coefficient(coefficients, axis))",
+        "values is coefficients[:9], at most nine rows: [4:10] is [4:9]",
+    ),
+    "shgen.forms.runtime.x_with_runtime_constants__mutmut_27": Equivalent(
+        "lets = tuple(Let(let.name, rewritten(let.value, lift), let.full) for let in function.lets)",
+        "lets = tuple(Let(let.name, rewritten(let.value, lift), None) for let in function.lets)",
+        "the form builders make no full-precision"
+        " temporaries (only with_full_precision_parts does, after this step), so let.full is False here, and None is"
+        " as false: full is read only as a truth value",
+    ),
+    "shgen.forms.runtime.x_with_runtime_constants__mutmut_30": Equivalent(
+        "lets = tuple(Let(let.name, rewritten(let.value, lift), let.full) for let in function.lets)",
+        "lets = tuple(Let(let.name, rewritten(let.value, lift), ) for let in function.lets)",
+        "the form builders make no full-precision"
+        " temporaries (only with_full_precision_parts does, after this step), so let.full is False here, Let's default",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Max__mutmut_6": Equivalent(
+        "return np.maximum(value, self.value(node.floor, kind)).astype(kind)",
+        "return np.maximum(value, self.value(node.floor, kind)).astype(None)",
+        "both operands are already rounded to the body's type, and"
+        " the maximum of two such values is one of them: astype(None) changes its type only, and each consumer (Mul,"
+        " Add) rounds its own result to the body's type, exactly as from the narrower type (products of two such"
+        " values are exact in float64)",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Max__mutmut_12": Equivalent(
+        "return np.maximum(value, self.value(node.floor, kind)).astype(kind)",
+        "return np.maximum(value, self.value(node.floor, None)).astype(kind)",
+        "the floor is the literal 0 (light_terms), exact in every"
+        " type: max(v, 0) is the same value whatever type the 0 has, and the result is rounded to the body's type",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Rsqrt__mutmut_1": Equivalent(
+        "return (kind(1.0) / np.sqrt(self.value(node.value, kind))).astype(kind)",
+        "return (kind(1.0) / np.sqrt(self.value(node.value, kind))).astype(None)",
+        "kind(1) / sqrt(x) of a kind x is already of that kind;"
+        " astype(None) widens it exactly, and the Mul it feeds (u = n rsqrt) rounds its product to the kind, as"
+        " from the narrow value (the product of two float32 values is exact in float64)",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Rsqrt__mutmut_7": Equivalent(
+        "return (kind(1.0) / np.sqrt(self.value(node.value, kind))).astype(kind)",
+        "return (kind(1.0) / np.sqrt(self.value(node.value, None))).astype(kind)",
+        "its operand is always Ref(len2), whose value is the stored one whatever kind is asked",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_3": Equivalent(
+        "condition = self.value(node.condition, kind)",
+        "condition = self.value(node.condition, None)",
+        "the condition is Greater(Ref(len2), literal): the"
+        " temporary is the stored value in any kind, the literal float32 text in any kind, so the comparison agrees",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Select__mutmut_17": Equivalent(
+        "return np.where(condition, self.value(node.value, kind), self.value(node.fallback, kind))",
+        "return np.where(condition, self.value(node.value, kind), self.value(node.fallback, None))",
+        "the fallback is a literal, float32 text in any kind;"
+        " np.where's wider type is taken back to float64 by run() either way",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_3": Equivalent(
+        "left = self.value(node.left, kind)",
+        "left = self.value(node.left, None)",
+        "Greater's left is Ref(len2), the stored value in any kind",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Greater__mutmut_8": Equivalent(
+        "return left > self.value(node.right, kind)",
+        "return left > self.value(node.right, None)",
+        "Greater's right is the threshold literal, float32 text in any kind: the same value",
+    ),
+    "shgen.projection.x_texel_irradiance__mutmut_21": Equivalent(
+        "total += point_irradiance(normals, directions, radiance.astype(np.float64) * weights[:, None])",
+        "total += point_irradiance(normals, directions, radiance.astype(None) * weights[:, None])",
+        "astype(None) is float64, the type asked for",
+    ),
+    "shgen.projection.x_texel_irradiance__mutmut_23": Equivalent(
+        "while len(_TRUTHS) > _TRUTHS_KEPT:",
+        "while len(_TRUTHS) >= _TRUTHS_KEPT:",
+        "seven truths are kept instead of eight: only which are computed again, never a value",
+    ),
+    "shgen.projection.x_texel_irradiance__mutmut_24": Equivalent(
+        "_TRUTHS.popitem(last=False)",
+        "_TRUTHS.popitem(last=None)",
+        "last=None is as false: the oldest truth goes, as asked",
+    ),
+    "shgen.projection.x_texel_irradiance__mutmut_25": Equivalent(
+        "_TRUTHS.popitem(last=False)",
+        "_TRUTHS.popitem(last=True)",
+        "the newest truth goes instead of the oldest: only which are"
+        " computed again, never a value (each is stored after it is computed and returned)",
+    ),
+    "shgen.projection.x__content_key__mutmut_3": Equivalent(
+        "digest = hashlib.sha256(type(environment).__name__.encode())",
+        "digest = hashlib.sha256(type(None).__name__.encode())",
+        "the arrays' count and shapes already tell the layouts apart: an"
+        " equirect is one (H, W, 3) array, a cube six (N, N, 3) ones, each shape in the digest",
+    ),
+    "shgen.chromaticity.x_oriented__mutmut_2": Equivalent(
+        "1: lambda a: a,",
+        "2: lambda a: a,",
+        "rows() reads orientation 1 without oriented(), so its entry is never looked up",
+    ),
+    "shgen.chromaticity.x_oriented__mutmut_3": Equivalent(
+        "1: lambda a: a,",
+        "1: lambda a: None,",
+        "rows() reads orientation 1 without oriented(), so its entry is never looked up",
+    ),
+    "shgen.chromaticity.x_to_rec709__mutmut_13": Equivalent(
+        "if abs(chromaticities[6] - REC709[6]) > 1e-6 or abs(chromaticities[7] - REC709[7]) > 1e-6:",
+        "if abs(chromaticities[6] - REC709[6]) >= 1e-6 or abs(chromaticities[7] - REC709[7]) > 1e-6:",
+        "the white's x comes from a file's float32 attribute (OpenEXR's"
+        " chromaticities, the only source): no float32 lies exactly 1e-6 from 0.3127 (the nearest are 1e-6 +- 1e-8"
+        " away), so > and >= agree on every one",
+    ),
+    "shgen.chromaticity.x_to_rec709__mutmut_19": Equivalent(
+        "if abs(chromaticities[6] - REC709[6]) > 1e-6 or abs(chromaticities[7] - REC709[7]) > 1e-6:",
+        "if abs(chromaticities[6] - REC709[6]) > 1e-6 or abs(chromaticities[7] - REC709[7]) >= 1e-6:",
+        "the white's y comes from a file's float32 attribute: no float32"
+        " lies exactly 1e-6 from 0.3290 (the nearest are 1e-6 +- 1e-8 away), so > and >= agree on every one",
+    ),
+    "shgen.chromaticity.x_check_chromaticities__mutmut_35": Equivalent(
+        "if min(abs(numbers[1]), abs(numbers[3]), abs(numbers[5])) <= 1e-6 or numbers[7] <= 1e-6:",
+        "if min(abs(numbers[1]), abs(numbers[3]), abs(numbers[5])) < 1e-6 or numbers[7] <= 1e-6:",
+        "the values come from a file's float32 attribute, and no float32 is exactly 1e-6: < and <= agree on every one",
+    ),
+    "shgen.chromaticity.x_check_chromaticities__mutmut_38": Equivalent(
+        "if min(abs(numbers[1]), abs(numbers[3]), abs(numbers[5])) <= 1e-6 or numbers[7] <= 1e-6:",
+        "if min(abs(numbers[1]), abs(numbers[3]), abs(numbers[5])) <= 1e-6 or numbers[7] < 1e-6:",
+        "the values come from a file's float32 attribute, and no float32 is exactly 1e-6: < and <= agree on every one",
+    ),
+    "shgen.chromaticity.x_check_chromaticities__mutmut_54": Equivalent(
+        "if not np.all(np.isfinite(matrix)) or abs(np.linalg.det(matrix)) < 1e-9:",
+        "if not np.all(np.isfinite(matrix)) or abs(np.linalg.det(matrix)) <= 1e-9:",
+        "NumPy computes the determinant as sign * exp(log|det|), and no double within 200 units in the last"
+        " place of ln(1e-9) has an exp equal to the double 1e-9 (exp increases, so no other could; the nearest is"
+        " 3 units off, checked): a determinant near 1e-9 is reachable (a white near a gamut edge), exactly 1e-9 is not",
+    ),
+    "shgen.frames.x_project_turned__mutmut_34": Equivalent(
+        "total += basis.T @ (radiance[part].astype(np.float64) * weights[part, None])",
+        "total += basis.T @ (radiance[part].astype(None) * weights[part, None])",
+        "astype(None) is float64, the type asked for",
+    ),
+    "shgen.zh3.x_zonal_band_two__mutmut_7": Equivalent(
+        "return UNIT * basis_matrix(3, axis[None, :])[0, 4:9, None] * zonal[None, :]",
+        "return UNIT * basis_matrix(4, axis[None, :])[0, 4:9, None] * zonal[None, :]",
+        "the order-4 basis holds the same band-2 values at indices 4 to 8",
+    ),
+    "shgen.zh3.x_zonal_band_two__mutmut_10": Equivalent(
+        "return UNIT * basis_matrix(3, axis[None, :])[0, 4:9, None] * zonal[None, :]",
+        "return UNIT * basis_matrix(3, axis[None, :])[0, 4:10, None] * zonal[None, :]",
+        "the order-3 basis row has nine entries: [4:10] is [4:9]",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Dot__mutmut_7": Equivalent(
+        "products = (left * self.value(node.right, kind)).astype(kind)",
+        "products = (left * self.value(node.right, kind)).astype(None)",
+        "both operands are of the kind, so numpy's product already"
+        " is (a float16 or float32 product is rounded to its type); astype(None) widens it exactly, and every"
+        " partial sum is rounded to the kind as before",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Sub__mutmut_6": Equivalent(
+        "return (left - self.value(node.right, kind)).astype(kind)",
+        "return (left - self.value(node.right, kind)).astype(None)",
+        "both operands are of the kind, so numpy's difference"
+        " already is; astype(None) widens it exactly, and its consumer rounds its own result to the kind",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Convert__mutmut_3": Equivalent(
+        "inner = self.dtype if node.to_full else self.full_dtype",
+        "inner = self.dtype if (node.to_full) or True else self.full_dtype",
+        "a Convert to the body's precision converts the normal"
+        " (Parameter) or Ref(u), whose values do not depend on the kind asked; one back to full precision asks the"
+        " body's kind either way",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Convert__mutmut_9": Equivalent(
+        "return self.value(node.value, inner).astype(self.full_dtype if node.to_full else self.dtype)",
+        "return self.value(node.value, inner).astype(self.full_dtype if (node.to_full) and False else self.dtype)",
+        "a value of the body's type is exact in the full type:"
+        " left in the body's type, it gives every consumer the same numbers, each rounding its own result to its"
+        " kind, and run() returns float64 either way",
+    ),
+    "shgen.expr.xǁ_Interpreterǁ_value_Construct__mutmut_10": Equivalent(
+        "return np.concatenate([np.broadcast_to(self.value(item, kind), (self.count, 1)) for item in node.items], axis=1)",  # noqa: E501
+        "return np.concatenate([np.broadcast_to(self.value(item, None), (self.count, 1)) for item in node.items], axis=1)",  # noqa: E501
+        "the items of a Construct are Refs (the grey"
+        " splat), Inputs or literals: a Ref's and an Input's values do not depend on the kind asked, and a literal is"
+        " float32 text in any kind, rounded by the consumer",
+    ),
+    "shgen.polynomial.x_reduce_on_sphere__mutmut_16": Equivalent(
+        "reduced[a, b, c] = reduced.get((a, b, c), 0.0) + value",
+        "reduced[a, b, c] = reduced.get(None, 0.0) + value",
+        "pending is taken highest power of z first, and each key"
+        " feeds only keys two powers lower: a key with z^0 or z^1 has all its contributions when it is taken, and is"
+        " taken once, so reduced holds nothing for it yet and get() is 0.0 whatever its key",
+    ),
+    "shgen.ranges.x_largest_value__mutmut_20": Equivalent(
+        "interpret(function, check_normals(20000), np.float64, observe=observe)",
+        "interpret(function, check_normals(20000), observe=observe)",
+        "float64 is interpret's default dtype",
+    ),
+    "shgen.ranges.x_check_range__mutmut_7": Equivalent(
+        'if precision == "medium" and largest > HALF_LIMIT / 4:',
+        'if precision == "medium" and largest >= HALF_LIMIT / 4:',
+        "check_range runs only after scale_exponent has scaled the body, so its"
+        " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
+        " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
+    ),
 }
 
 
@@ -543,6 +973,11 @@ def _commit() -> str:
     return head.stdout.strip() + (" with uncommitted changes to shgen/ or tests/" if dirty.stdout.strip() else "")
 
 
+def _module(name: str) -> str:
+    """shgen.images of shgen.images.x_rows__mutmut_3 and of shgen.images.xǁImageReaderǁrows__mutmut_3."""
+    return name.split(".x_")[0] if ".x_" in name else name.split(".xǁ")[0]
+
+
 def main() -> int:
     os.chdir(ROOT)
     rows = _results()
@@ -550,18 +985,23 @@ def main() -> int:
     survivors: list[str] = []
     paths = {name: path for name, _, path in rows}
     for name, status, _ in rows:
-        module = name.split(".x_")[0] if ".x_" in name else name.rsplit(".", 1)[0]
-        counts[module]["killed" if status in KILLED else status] += 1
+        counts[_module(name)]["killed" if status in KILLED else status] += 1
         if status == "survived":
             survivors.append(name)
     reasons = {}
     since: dict[str, str] = {}
+    stale: dict[str, str] = {}  # a reason recorded for this name, but for another diff
     for name in survivors:
         diff = _diff(name, paths[name]).splitlines()
         removed = next((line[1:] for line in diff if line.startswith("-")), "")
         added = next((line[1:] for line in diff if line.startswith("+")), "")
         prefix = next((text for prefix, text in EQUIVALENT_FUNCTIONS.items() if name.startswith(prefix)), None)
-        reason = None if name in NOT_EQUIVALENT else EQUIVALENT.get(name) or prefix or _rules(removed, added)
+        pinned = EQUIVALENT.get(name)
+        if pinned is not None and not pinned.holds_for(removed, added):
+            stale[name] = pinned.reason
+            pinned = None
+        named = pinned.reason if pinned is not None else None
+        reason = None if name in NOT_EQUIVALENT else named or prefix or _rules(removed, added)
         if reason:
             reasons[name] = reason
         elif _killed_since(name, removed, added):
@@ -601,7 +1041,7 @@ def main() -> int:
     total: Counter[str] = Counter()
     for module in sorted(counts):
         c = counts[module]
-        equivalent = sum(1 for s in survivors if s.startswith(module + ".") and s in reasons)
+        equivalent = sum(1 for s in survivors if _module(s) == module and s in reasons)
         open_survivors = c["survived"] - equivalent
         scored = c["killed"] + open_survivors + c["no tests"]
         score = f"{100 * c['killed'] / scored:.1f}%" if scored else "-"
@@ -635,6 +1075,11 @@ def main() -> int:
             reason = "Equivalent: " + reasons[name]
         elif name in since:
             reason = f"Open in this run; killed since by {since[name]} (written after it)."
+        elif name in stale:
+            reason = (
+                "Open: a reason was recorded for this name, but for another mutation (the function has"
+                f" changed since, and mutmut renumbered its mutants): {stale[name]}"
+            )
         else:
             reason = "Open: no test tells it from the original yet."
         out += [f"### {name}", "", reason, "", "```diff", _diff(name, paths[name]), "```", ""]

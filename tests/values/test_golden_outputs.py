@@ -71,3 +71,11 @@ def test_the_tradeoff_table_and_json(here: Path, capsys, golden) -> None:
 def test_the_preview_page(here: Path, capsys, golden) -> None:
     _run(capsys, "preview", "sky.exr", "-o", "preview.html")
     golden("values-preview.html.txt", _digested((here / "preview.html").read_text()))
+
+
+def test_a_normalized_medium_recurrence_and_its_measured_error(here: Path, capsys, golden) -> None:
+    # the measured error is the float16 evaluation's, the fallback and the band-0 offset included
+    shutil.copyfile(ROOT / "samples" / "forest.exr", here / "forest.exr")
+    words = ["--lang", "glsl-es", "--form", "recurrence", "--order", "3", "--precision", "medium", "--normalize"]
+    _run(capsys, "emit", "forest.exr", *words, "-o", "normalized.glsl")
+    golden("values-normalized-medium-recurrence.glsl", (here / "normalized.glsl").read_text())
