@@ -737,9 +737,9 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.ranges.x_check_range__mutmut_7": Equivalent(
         'if precision == "medium" and largest > HALF_LIMIT / 4:',
         'if precision == "medium" and largest >= HALF_LIMIT / 4:',
-        "check_range runs only after scale_exponent has scaled the body, so its"
-        " largest value is within a factor sqrt(2) of 256 (scaled values are linear in the coefficients; the rest,"
-        " monomials and recurrence factors, stay below the order): never near 4096, where > and >= differ",
+        "> and >= differ only at a largest value of exactly 4096: the scaled values lie in [181, 362], and"
+        " the recurrence form's ratios, which are not scaled, were computed at every node up to order 101"
+        " (the second reading, docs/mutation-review.md section 4): the closest is 4086.15, none is 4096",
     ),
 }
 
