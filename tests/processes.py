@@ -197,7 +197,7 @@ def run_shgen(
 # `python -m MODULE` with the mutation set-up of a server child: the mutated code on the path,
 # mutmut's configuration read from its copy, and the functions called written out at the end.
 MODULE = r"""
-import json, os, runpy, sys
+import importlib, json, os, sys
 code, hits, module = sys.argv[1:4]
 if code:
     sys.path.insert(1, code)
@@ -208,8 +208,8 @@ if hits:
     mutmut.configuration.config()
     os.chdir(here)
 status = 0
-try:
-    runpy.run_module(module, run_name="__main__", alter_sys=True)
+try:  # its main(), as `if __name__ == "__main__"` calls it: run as __main__, mutmut would not see its name
+    status = importlib.import_module(module).main()
 except SystemExit as stop:
     status = stop.code if isinstance(stop.code, int) else 1
 if hits:
