@@ -33,10 +33,6 @@ def project(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
         ' {{ lang = "hlsl", path = "out/{1}.hlsl" }}]\n\n'
     )
     config.write_text(probe.format(HANDMADE, "a") + probe.format(HANDMADE, "b") + probe.format("broken.exr", "c"))
-        probe.format(HANDMADE, "a")
-        + probe.format(HANDMADE, "b").replace("order", "order")
-        + probe.format("broken.exr", "c")
-    )
     assert build.run_build(str(config), {}, quiet=True, stdout=io.StringIO(), stderr=io.StringIO()) == 2
     return config
 
