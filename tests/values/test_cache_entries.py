@@ -118,3 +118,81 @@ def test_an_entry_whose_sources_are_not_a_record_is_rebuilt(tmp_path: Path, quie
     ]
     assert np.array_equal(rebuilt.values, first.values)
     assert cache.cached_coefficients(paths, 2, ImageOptions(), store).sources == first.sources  # mended
+
+
+DETAILS = "'layout' and 'encoding' are not what shgen writes"
+SIZE = "the map's size is not what shgen writes"
+TEXT = "its content is not what shgen writes for the values in it"
+
+
+@pytest.mark.parametrize(
+    ("change", "reason"),
+    [
+        (_set("layout", "auto"), DETAILS),
+        (_set("layout", "sphere"), DETAILS),
+        (_set("encoding", "float"), DETAILS),
+        (_set("encoding", ["float", "hdr"]), DETAILS),
+        (_set("encoding", ["float", "linear", "srgb"]), TEXT),  # a record shgen could write: read, then unlike
+        (_set("size", [32]), SIZE),
+        (_set("size", 5), SIZE),
+        (_set("size", [0, 16]), SIZE),
+        (_set("size", [True, 16]), SIZE),
+        (_set("size", [2**31, 16]), SIZE),
+        (_set("size", [2**31 - 1, 16]), TEXT),
+        (_set("size", [1, 16]), TEXT),
+    ],
+)
+def test_an_entry_whose_details_are_not_a_record_is_rebuilt(tmp_path: Path, quiet: None, change, reason: str) -> None:
+    store = tmp_path / "cache"
+    store.mkdir()
+    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
+    first = cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    (entry,) = store.iterdir()
+    _tampered(entry, change)
+    rebuilt = cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    where = "" if reason == TEXT else "cache entry: "
+    assert diagnostics.pending() == [f"shgen: warning: cache entry {entry.name} ignored and rebuilt: {where}{reason}"]
+    assert np.array_equal(rebuilt.values, first.values)
+
+
+def test_a_cube_entry_records_its_face_size(tmp_path: Path, monkeypatch, quiet: None) -> None:
+    store = tmp_path / "cache"
+    store.mkdir()
+    paths = _faces(tmp_path)
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    (entry,) = store.iterdir()
+    content = json.loads(json.loads(entry.read_text())["content"])
+    assert content["layout"] == "faces" and content["face_size"] == 8
+    _tampered(entry, _set("face_size", 0))
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    assert diagnostics.pending() == [
+        f"shgen: warning: cache entry {entry.name} ignored and rebuilt: cache entry: {SIZE}"
+    ]
+
+
+def test_an_entry_with_lights_is_a_silent_hit(tmp_path: Path, monkeypatch, quiet: None) -> None:
+    store = tmp_path / "cache"
+    store.mkdir()
+    pixels = np.full((32, 64, 3), 0.2, np.float32)
+    pixels[10, 20] = 5000.0  # a sun
+    paths = [str(write_exr(tmp_path / "sun.exr", pixels))]
+    options = ImageOptions.from_values({"lights": 1})
+    first = cache.cached_coefficients(paths, 2, options, store)
+    assert first.lights and "light_search" in first.details
+    monkeypatch.setattr(cache, "load_coefficients", _no_reading)
+    hit = cache.cached_coefficients(paths, 2, options, store)
+    assert diagnostics.pending() == [] and hit.lights == first.lights and hit.details == first.details
+
+
+@pytest.mark.parametrize(
+    ("text", "reason"), [("{", "it is not valid JSON"), ("[" * 200000 + "]" * 200000, "it is nested too deeply")]
+)
+def test_an_entry_that_is_not_json_is_rebuilt_saying_why(tmp_path: Path, quiet: None, text: str, reason: str) -> None:
+    store = tmp_path / "cache"
+    store.mkdir()
+    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    (entry,) = store.iterdir()
+    entry.write_text(text)
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    assert diagnostics.pending() == [f"shgen: warning: cache entry {entry.name} ignored and rebuilt: {reason}"]

@@ -107,3 +107,14 @@ def test_a_generated_file_too_large_to_read_is_said_so(project: Path) -> None:
         f"{TEXT_LIMIT + 1} bytes is larger than a generated file can be ({TEXT_LIMIT} bytes)"
     )
     os.unlink(target)
+
+
+def test_options_on_the_command_line_win_over_the_config(project: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from shgen.cli import main
+
+    (project.parent / "broken.exr").unlink()
+    project.write_text("[[probe]]".join(project.read_text().split("[[probe]]")[:3]))
+    assert main(["build", "--config", str(project), "--quiet"]) == 0
+    assert main(["check", "--config", str(project)]) == 0
+    assert main(["check", "--config", str(project), "--order", "2"]) == 1  # made at the input file's own order, 3
+    capsys.readouterr()
