@@ -79,3 +79,20 @@ def test_a_normalized_medium_recurrence_and_its_measured_error(here: Path, capsy
     words = ["--lang", "glsl-es", "--form", "recurrence", "--order", "3", "--precision", "medium", "--normalize"]
     _run(capsys, "emit", "forest.exr", *words, "-o", "normalized.glsl")
     golden("values-normalized-medium-recurrence.glsl", (here / "normalized.glsl").read_text())
+
+
+def test_the_preview_page_of_six_faces(here: Path, capsys, golden) -> None:
+    faces = []
+    for k in range(6):
+        shutil.copyfile(ROOT / "tests" / "data" / "golden_faces" / f"face{k}.exr", here / f"face{k}.exr")
+        faces.append(f"face{k}.exr")
+    _run(capsys, "preview", *faces, "-o", "faces.html")
+    golden("values-preview-faces.html.txt", _digested((here / "faces.html").read_text()))
+
+
+def test_the_preview_page_of_a_turned_map_finer_than_its_sphere(here: Path, capsys, golden) -> None:
+    # forest.exr is finer than the sphere's reference: the page states how far that reference is
+    # from the measurement's integration, here with the map turned
+    shutil.copyfile(ROOT / "samples" / "forest.exr", here / "forest.exr")
+    _run(capsys, "preview", "forest.exr", "--rotate", "30,0,0", "-o", "forest.html")
+    golden("values-preview-forest.html.txt", _digested((here / "forest.html").read_text()))
