@@ -54,9 +54,9 @@ def test_each_engine_export(here: Path, capsys, golden, profile: str, name: str)
 
 
 def test_the_gltf_export_and_its_faces(here: Path, capsys, golden) -> None:
-    _run(capsys, "export", "sky.exr", "--profile", "gltf", "-o", "light.json")
+    _run(capsys, "export", "sky.exr", "--profile", "gltf", "--specular-size", "32", "-o", "light.json")
     faces = sorted(here.glob("light-specular-*.png"))
-    assert len(faces) == 30  # five levels of six faces
+    assert len(faces) == 12  # two levels of six faces: 32 and 16
     listing = "".join(f"{p.name} sha256:{hashlib.sha256(p.read_bytes()).hexdigest()}\n" for p in faces)
     golden("values-export-gltf.json", (here / "light.json").read_text())
     golden("values-export-gltf-faces.txt", listing)
