@@ -33,6 +33,38 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.cmgen_window.x_aligned__mutmut_23": Equivalent(
+        "x_axis = np.cross(-direction, [0.0, 1.0, 0.0])",
+        "x_axis = np.cross(-direction, [0.0, 2.0, 0.0])",
+        "the cross product is linear in +y's length, and the x axis is normalized on the next line: the same axis",
+    ),
+    "shgen.cmgen_window.x_factors__mutmut_2": Equivalent(
+        "return np.array([sinc4(math.isqrt(i), cutoff) for i in range(BANDS * BANDS)], dtype=np.float32)",
+        "return np.array([sinc4(math.isqrt(i), cutoff) for i in range(BANDS * BANDS)], dtype=None)",
+        "sinc4 returns np.float32 scalars, from which NumPy makes a float32 array without being told",
+    ),
+    "shgen.cmgen_window.x_factors__mutmut_4": Equivalent(
+        "return np.array([sinc4(math.isqrt(i), cutoff) for i in range(BANDS * BANDS)], dtype=np.float32)",
+        "return np.array([sinc4(math.isqrt(i), cutoff) for i in range(BANDS * BANDS)], )",
+        "sinc4 returns np.float32 scalars, from which NumPy makes a float32 array without being told",
+    ),
+    "shgen.cmgen_window.x_sloan_minimum__mutmut_71": Equivalent(
+        "m0min = m0min_z if (a > 0 and -1 <= zmin <= 1) else m0min_b",
+        "m0min = m0min_z if (a >= 0 and -1 <= zmin <= 1) else m0min_b",
+        "at a = 0 the vertex -b / 2a is infinite or NaN, never in [-1, 1]: both conditions fall to the ends' minimum",
+    ),
+    "shgen.cmgen_window.x_sloan_minimum__mutmut_75": Equivalent(
+        "m0min = m0min_z if (a > 0 and -1 <= zmin <= 1) else m0min_b",
+        "m0min = m0min_z if (a > 0 and -1 < zmin <= 1) else m0min_b",
+        "at a vertex of exactly -1 the vertex's value a*1*1 - b + c is the float32 sum (a - b) + c of"
+        " that end, and it is the smaller end (b = 2a > 0): both branches give the same number",
+    ),
+    "shgen.cmgen_window.x_sloan_minimum__mutmut_76": Equivalent(
+        "m0min = m0min_z if (a > 0 and -1 <= zmin <= 1) else m0min_b",
+        "m0min = m0min_z if (a > 0 and -1 <= zmin < 1) else m0min_b",
+        "at a vertex of exactly 1 the vertex's value a*1*1 + b + c is the float32 sum (a + b) + c of"
+        " that end, and it is the smaller end (b = -2a < 0): both branches give the same number",
+    ),
     "shgen.profiles.xǁThreeProfileǁimport_set__mutmut_2": Equivalent(
         "stored_kind = None",
         'stored_kind = ""',

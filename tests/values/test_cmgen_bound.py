@@ -49,7 +49,8 @@ def _newton(f: np.ndarray) -> float:
         root = math.sqrt(1 - z * z)
         slope = 2 * a * z + b + d * (root - z * z / root)
         curvature = 2 * a + d * (-z / root - (2 * z * root + z**3 / root) / (root * root))
-        step = slope / curvature
+        # a flat g: the step is infinite (z leaves the interval), or 0 / 0
+        step = slope / curvature if curvature else (math.nan if slope == 0 else math.copysign(math.inf, slope))
         value = g(z)
         z -= step
         if not (abs(z) <= 1 and abs(step) > 1e-5):
@@ -110,6 +111,10 @@ def test_a_channel_near_negative_takes_newtons_stationary_value() -> None:
         {2: 1.0, 5: 3.0},  # a = 0, b != 0: -b / 0
         {5: 3.0},  # a = 0 and b = 0: 0 / 0
         {2: 1.0, 6: 1e-30, 5: 3.0},  # a tiny: the vertex's square overflows float32
+        {2: 1.0, 6: 6e-40, 5: 3.0},  # a subnormal: the vertex -b / 2a itself overflows
+        {2: 1.0},  # a = 0 and d = 0: Newton's step divides by zero
+        {0: -0.1},  # only a negative constant: Newton's step is 0 / 0
+        {2: 1.0, 5: 5e-41},  # d subnormal: Newton's step overflows
     ],
 )
 def test_degenerate_quadratics_raise_no_floating_point_warning(terms: dict[int, float]) -> None:
@@ -121,3 +126,11 @@ def test_degenerate_quadratics_raise_no_floating_point_warning(terms: dict[int, 
         warnings.simplefilter("error")
         result = float(sloan_minimum(f))
     assert math.isfinite(result) and result == pytest.approx(_newton(f), rel=1e-4, abs=1e-4)
+
+
+def test_a_channel_is_rounded_to_float32_first_as_cmgen_holds_it() -> None:
+    rng = np.random.default_rng(11)
+    for _ in range(200):
+        f = rng.normal(size=9)
+        f[1] = f[3] = 0.0
+        assert sloan_minimum(f) == sloan_minimum(f.astype(np.float32))
