@@ -862,6 +862,13 @@ EQUIVALENT_FUNCTIONS = {
 
 
 def _rules(removed: str, added: str) -> str | None:
+    if "spirv.check_with_glslang(" in removed and '".frag"' in removed and '".frag"' not in added:
+        return "glslang is told the stage (-S frag): the temporary file's name, whatever it ends in, changes nothing"
+    if "np.random.default_rng(0)" in removed and "np.random.default_rng(1)" in added and "1024 * 1024" in removed:
+        return (
+            "another fixed seed draws another million directions spread as evenly: the time a GPU takes over"
+            " them is the same measurement (and no two timings repeat to the last digit anyway)"
+        )
     if (
         "dtype=np.float64)" in removed
         and "/ POLYNOMIAL_SCALE" in removed

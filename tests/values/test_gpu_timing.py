@@ -115,3 +115,17 @@ def test_time_per_normal_is_the_function_less_an_identity_over_a_million_normals
 def test_a_function_timed_below_the_identity_costs_nothing(monkeypatch: pytest.MonkeyPatch) -> None:
     result, calls = _recorded(1.0e6, 3.0e6, IDENTITY, monkeypatch)
     assert result == 0.0 and calls[0][2] is None
+
+
+def test_time_per_normal_repeats_twenty_times_over_the_same_normals(monkeypatch: pytest.MonkeyPatch) -> None:
+    calls: list[tuple[np.ndarray, int]] = []
+
+    def median_draw_time(source: str, normals: np.ndarray, constants: object, repeats: int) -> float:
+        calls.append((normals, repeats))
+        return 1.0
+
+    monkeypatch.setattr(gl, "median_draw_time", median_draw_time)
+    measure.time_per_normal(IDENTITY)
+    measure.time_per_normal(IDENTITY)
+    assert [repeats for _, repeats in calls] == [20] * 4
+    np.testing.assert_array_equal(calls[0][0], calls[2][0])  # a fixed set: runs are comparable
