@@ -33,6 +33,11 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.cache.x_read_entry__mutmut_45": Equivalent(
+        'stored = parse_coefficient_text(content, "cache entry", digests[0], keep_details=True)',
+        'stored = parse_coefficient_text(content, "cache entry", None, keep_details=True)',
+        "with keep_details the sources are the entry's own record (_recorded_sources); the digest given is read only without it (parse_coefficient_text)",
+    ),
     "shgen.cmgen_window.x_aligned__mutmut_23": Equivalent(
         "x_axis = np.cross(-direction, [0.0, 1.0, 0.0])",
         "x_axis = np.cross(-direction, [0.0, 2.0, 0.0])",

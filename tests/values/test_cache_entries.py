@@ -196,3 +196,64 @@ def test_an_entry_that_is_not_json_is_rebuilt_saying_why(tmp_path: Path, quiet: 
     entry.write_text(text)
     cache.cached_coefficients(paths, 2, ImageOptions(), store)
     assert diagnostics.pending() == [f"shgen: warning: cache entry {entry.name} ignored and rebuilt: {reason}"]
+
+
+def _entry_of(tmp_path: Path) -> tuple[list[str], Path, Path]:
+    store = tmp_path / "cache"
+    store.mkdir()
+    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    (entry,) = store.iterdir()
+    return paths, store, entry
+
+
+def _rewritten(entry: Path, change) -> None:
+    document = json.loads(entry.read_text())
+    change(document)
+    entry.write_text(json.dumps(document))
+
+
+def _other_inputs(document: dict) -> None:
+    # the key is kept, the recorded digest changed in shgen's own spelling of the file
+    content = document["content"]
+    digest = json.loads(content)["sources"][0]["sha256"]
+    document["content"] = content.replace(digest, "0" * 64)
+    document["content_sha256"] = hashlib.sha256(document["content"].encode("utf-8")).hexdigest()
+
+
+@pytest.mark.parametrize(
+    ("change", "reason"),
+    [
+        (lambda d: d.clear(), "it is not a shgen cache entry"),
+        (lambda d: d.update(extra=1), "it is not a shgen cache entry"),
+        (lambda d: d.update(key="another"), "it was made for other inputs or options"),
+        (lambda d: d.update(content=d["content"] + " "), "its content does not match its digest"),
+        (lambda d: d.update(content=5), "its content does not match its digest"),
+        (_other_inputs, "it names other inputs"),
+    ],
+)
+def test_each_way_an_entry_is_not_a_hit_is_said(tmp_path: Path, quiet: None, change, reason: str) -> None:
+    paths, store, entry = _entry_of(tmp_path)
+    _rewritten(entry, change)
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    assert diagnostics.pending() == [f"shgen: warning: cache entry {entry.name} ignored and rebuilt: {reason}"]
+
+
+def test_an_entry_not_the_users_own_is_not_read(tmp_path: Path, quiet: None) -> None:
+    paths, store, entry = _entry_of(tmp_path)
+    entry.chmod(0o664)
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    assert diagnostics.pending() == [
+        f"shgen: warning: cache entry {entry.name} ignored and rebuilt: others may write it"
+    ]
+
+
+def test_an_entry_too_large_is_said_to_be_a_cache_entry(tmp_path: Path, quiet: None) -> None:
+    from shgen.reading import TEXT_LIMIT
+
+    paths, store, entry = _entry_of(tmp_path)
+    with open(entry, "r+b") as handle:
+        handle.truncate(TEXT_LIMIT + 1)
+    cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    (line,) = diagnostics.pending()
+    assert line.endswith(f"{TEXT_LIMIT + 1} bytes is larger than a cache entry can be ({TEXT_LIMIT} bytes)")

@@ -96,3 +96,11 @@ def test_the_preview_page_of_a_turned_map_finer_than_its_sphere(here: Path, caps
     shutil.copyfile(ROOT / "samples" / "forest.exr", here / "forest.exr")
     _run(capsys, "preview", "forest.exr", "--rotate", "30,0,0", "-o", "forest.html")
     golden("values-preview-forest.html.txt", _digested((here / "forest.html").read_text()))
+
+
+def test_the_gltf_scene_with_embedded_images(here: Path, capsys, golden) -> None:
+    words = ["--profile", "gltf", "--specular-size", "32", "--specular-images", "embedded"]
+    _run(capsys, "export", "sky.exr", *words, "--gltf-scene", "scene.gltf", "-o", "light.json")
+    assert not list(here.glob("*.png"))  # every image inside the documents
+    golden("values-export-gltf-embedded.json.txt", _digested((here / "light.json").read_text()))
+    golden("values-export-gltf-scene.gltf.txt", _digested((here / "scene.gltf").read_text()))
