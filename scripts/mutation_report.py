@@ -36,7 +36,8 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.cache.x_read_entry__mutmut_45": Equivalent(
         'stored = parse_coefficient_text(content, "cache entry", digests[0], keep_details=True)',
         'stored = parse_coefficient_text(content, "cache entry", None, keep_details=True)',
-        "with keep_details the sources are the entry's own record (_recorded_sources); the digest given is read only without it (parse_coefficient_text)",
+        "with keep_details the sources are the entry's own record (_recorded_sources); the digest given"
+        " is read only without it (parse_coefficient_text)",
     ),
     "shgen.cmgen_window.x_aligned__mutmut_23": Equivalent(
         "x_axis = np.cross(-direction, [0.0, 1.0, 0.0])",
