@@ -33,6 +33,12 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.profiles.x__gltf_rotation__mutmut_26": Equivalent(
+        "if abs(length - 1.0) > 1e-3:",
+        "if abs(length - 1.0) >= 1e-3:",
+        "no double length L has |L - 1| equal to the double 1e-3: near 1 the subtraction is exact, and"
+        " 1e-3 has bits ten places below a double's last near 1, so > and >= never differ",
+    ),
     "shgen.cache.x_read_entry__mutmut_45": Equivalent(
         'stored = parse_coefficient_text(content, "cache entry", digests[0], keep_details=True)',
         'stored = parse_coefficient_text(content, "cache entry", None, keep_details=True)',
