@@ -33,6 +33,24 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.rgbd.x__chunk__mutmut_9": Equivalent(
+        'return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))',
+        'return struct.pack(">i", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))',
+        "a chunk's length is below 2^31 (the PNG specification's limit; a face's rows are far shorter),"
+        " where a signed and an unsigned big-endian 32-bit integer have the same bytes",
+    ),
+    "shgen.rgbd.x_png__mutmut_39": Equivalent(
+        'header = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)  # 8 bits, RGBA, deflate, no filter, no interlace',  # noqa: E501
+        'header = struct.pack(">iibbbbb", width, height, 8, 6, 0, 0, 0)  # 8 bits, RGBA, deflate, no filter, no interlace',  # noqa: E501
+        "the width and height are below 2^31 and the five bytes 8, 6, 0, 0, 0 below 128, where signed"
+        " and unsigned big-endian packings have the same bytes",
+    ),
+    "shgen.rgbd.x_encoded__mutmut_34": Equivalent(
+        "scaled = np.clip(colour * (divisor / 255.0)[..., None], 0.0, 1.0) ** (1.0 / GAMMA)",
+        "scaled = np.clip(colour * (divisor / 255.0)[..., None], None, 1.0) ** (1.0 / GAMMA)",
+        "the colour is already at least 0 (np.maximum above) and the divisor positive: a lower bound of"
+        " 0 clips nothing",
+    ),
     "shgen.profiles.x__gltf_rotation__mutmut_26": Equivalent(
         "if abs(length - 1.0) > 1e-3:",
         "if abs(length - 1.0) >= 1e-3:",
