@@ -34,6 +34,16 @@ def _no_reading(*_: object) -> None:
     raise AssertionError("a hit reads no image")
 
 
+def _entry_of(tmp_path: Path) -> tuple[list[str], Path, Path, object]:
+    """A map, a cache holding its one entry, the entry, and the coefficients it holds."""
+    store = tmp_path / "cache"
+    store.mkdir()
+    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
+    first = cache.cached_coefficients(paths, 2, ImageOptions(), store)
+    (entry,) = store.iterdir()
+    return paths, store, entry, first
+
+
 @pytest.mark.parametrize("count", [1, 6])
 def test_a_second_read_is_a_silent_hit_named_as_given(tmp_path: Path, monkeypatch, quiet: None, count: int) -> None:
     store = tmp_path / "cache"
@@ -106,11 +116,7 @@ def _source(field: str, value: object):
     ],
 )
 def test_an_entry_whose_sources_are_not_a_record_is_rebuilt(tmp_path: Path, quiet: None, change, reason: str) -> None:
-    store = tmp_path / "cache"
-    store.mkdir()
-    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
-    first = cache.cached_coefficients(paths, 2, ImageOptions(), store)
-    (entry,) = store.iterdir()
+    paths, store, entry, first = _entry_of(tmp_path)
     _tampered(entry, change)
     rebuilt = cache.cached_coefficients(paths, 2, ImageOptions(), store)
     assert diagnostics.pending() == [
@@ -143,11 +149,7 @@ TEXT = "its content is not what shgen writes for the values in it"
     ],
 )
 def test_an_entry_whose_details_are_not_a_record_is_rebuilt(tmp_path: Path, quiet: None, change, reason: str) -> None:
-    store = tmp_path / "cache"
-    store.mkdir()
-    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
-    first = cache.cached_coefficients(paths, 2, ImageOptions(), store)
-    (entry,) = store.iterdir()
+    paths, store, entry, first = _entry_of(tmp_path)
     _tampered(entry, change)
     rebuilt = cache.cached_coefficients(paths, 2, ImageOptions(), store)
     where = "" if reason == TEXT else "cache entry: "
@@ -188,23 +190,10 @@ def test_an_entry_with_lights_is_a_silent_hit(tmp_path: Path, monkeypatch, quiet
     ("text", "reason"), [("{", "it is not valid JSON"), ("[" * 200000 + "]" * 200000, "it is nested too deeply")]
 )
 def test_an_entry_that_is_not_json_is_rebuilt_saying_why(tmp_path: Path, quiet: None, text: str, reason: str) -> None:
-    store = tmp_path / "cache"
-    store.mkdir()
-    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
-    cache.cached_coefficients(paths, 2, ImageOptions(), store)
-    (entry,) = store.iterdir()
+    paths, store, entry, _ = _entry_of(tmp_path)
     entry.write_text(text)
     cache.cached_coefficients(paths, 2, ImageOptions(), store)
     assert diagnostics.pending() == [f"shgen: warning: cache entry {entry.name} ignored and rebuilt: {reason}"]
-
-
-def _entry_of(tmp_path: Path) -> tuple[list[str], Path, Path]:
-    store = tmp_path / "cache"
-    store.mkdir()
-    paths = [str(write_exr(tmp_path / "sky.exr", np.random.default_rng(3).random((16, 32, 3)).astype(np.float32)))]
-    cache.cached_coefficients(paths, 2, ImageOptions(), store)
-    (entry,) = store.iterdir()
-    return paths, store, entry
 
 
 def _rewritten(entry: Path, change) -> None:
@@ -233,14 +222,14 @@ def _other_inputs(document: dict) -> None:
     ],
 )
 def test_each_way_an_entry_is_not_a_hit_is_said(tmp_path: Path, quiet: None, change, reason: str) -> None:
-    paths, store, entry = _entry_of(tmp_path)
+    paths, store, entry, _ = _entry_of(tmp_path)
     _rewritten(entry, change)
     cache.cached_coefficients(paths, 2, ImageOptions(), store)
     assert diagnostics.pending() == [f"shgen: warning: cache entry {entry.name} ignored and rebuilt: {reason}"]
 
 
 def test_an_entry_not_the_users_own_is_not_read(tmp_path: Path, quiet: None) -> None:
-    paths, store, entry = _entry_of(tmp_path)
+    paths, store, entry, _ = _entry_of(tmp_path)
     entry.chmod(0o664)
     cache.cached_coefficients(paths, 2, ImageOptions(), store)
     assert diagnostics.pending() == [
@@ -251,7 +240,7 @@ def test_an_entry_not_the_users_own_is_not_read(tmp_path: Path, quiet: None) -> 
 def test_an_entry_too_large_is_said_to_be_a_cache_entry(tmp_path: Path, quiet: None) -> None:
     from shgen.reading import TEXT_LIMIT
 
-    paths, store, entry = _entry_of(tmp_path)
+    paths, store, entry, _ = _entry_of(tmp_path)
     with open(entry, "r+b") as handle:
         handle.truncate(TEXT_LIMIT + 1)
     cache.cached_coefficients(paths, 2, ImageOptions(), store)
