@@ -33,6 +33,16 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.commands.preview.x__block_sums__mutmut_7": Equivalent(
+        "rows = np.add.reduceat(values, np.arange(0, values.shape[0], factor), axis=0)",
+        "rows = np.add.reduceat(values, np.arange(0, values.shape[0], factor), )",
+        "axis=0 is np.add.reduceat's default",
+    ),
+    "shgen.commands.preview.x_reference_agreement__mutmut_19": Equivalent(
+        "peak = max(float(np.abs(truth.values).max()), np.finfo(float).tiny)",
+        "peak = max(float(np.abs(truth.values).max()), np.finfo(None).tiny)",
+        "np.finfo(None) is float64's, as np.finfo(float) is",
+    ),
     "shgen.rgbd.x__chunk__mutmut_9": Equivalent(
         'return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))',
         'return struct.pack(">i", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))',
