@@ -41,7 +41,8 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.commands.preview.x_reference_agreement__mutmut_19": Equivalent(
         "peak = max(float(np.abs(truth.values).max()), np.finfo(float).tiny)",
         "peak = max(float(np.abs(truth.values).max()), np.finfo(None).tiny)",
-        "np.finfo(None) is float64's, as np.finfo(float) is",
+        "np.finfo(None) is float64's, as np.finfo(float) is (NumPy 2 deprecates None with a"
+        " DeprecationWarning, which Python shows only for code run as __main__, never shgen's modules)",
     ),
     "shgen.rgbd.x__chunk__mutmut_9": Equivalent(
         'return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))',
