@@ -33,6 +33,12 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.specular.x__splatted__mutmut_7": Equivalent(
+        "totals = np.zeros((4, count))",
+        "totals = np.zeros((5, count))",
+        "the fifth row of the totals is never written or read: rows 0 to 2 hold the weighted radiance,"
+        " row 3 the solid angle",
+    ),
     "shgen.commands.preview.x__block_sums__mutmut_7": Equivalent(
         "rows = np.add.reduceat(values, np.arange(0, values.shape[0], factor), axis=0)",
         "rows = np.add.reduceat(values, np.arange(0, values.shape[0], factor), )",
