@@ -3,7 +3,7 @@ hand, run on lavapipe, against NumPy's float32 and float16 of the same arithmeti
 worker's text helpers on inputs whose answers are written out.
 
 The worker is started as shgen starts it, a process of its own (tests/processes.module_process:
-under mutmut it runs the mutated code and reports what it called)."""
+under mutmut it runs the mutated code, its main() included, and reports what it called)."""
 
 from __future__ import annotations
 
