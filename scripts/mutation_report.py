@@ -33,6 +33,20 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.profiles.xǁThreeProfileǁimport_set__mutmut_55": Equivalent(
+        "return self.imported(np.array(array, dtype=np.float64).reshape(9, 3), where, texture, stored_kind)",
+        "return self.imported(np.array(array, dtype=None).reshape(9, 3), where, texture, stored_kind)",
+        "an array of whole numbers is held as int64 instead, and leaves only through"
+        " coefficient_file_text (repr(float(v))) and shgen.Coefficients (float64): the same file and"
+        " values, as test_engine_file_shapes.py checks with whole and dotted numbers",
+    ),
+    "shgen.profiles.xǁThreeProfileǁimport_set__mutmut_57": Equivalent(
+        "return self.imported(np.array(array, dtype=np.float64).reshape(9, 3), where, texture, stored_kind)",
+        "return self.imported(np.array(array, ).reshape(9, 3), where, texture, stored_kind)",
+        "an array of whole numbers is held as int64 instead, and leaves only through"
+        " coefficient_file_text (repr(float(v))) and shgen.Coefficients (float64): the same file and"
+        " values, as test_engine_file_shapes.py checks with whole and dotted numbers",
+    ),
     "shgen.specular.x__splatted__mutmut_7": Equivalent(
         "totals = np.zeros((4, count))",
         "totals = np.zeros((5, count))",
