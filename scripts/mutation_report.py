@@ -942,9 +942,13 @@ def _rules(removed: str, added: str) -> str | None:
             "finite_numbers admits only ints and floats of bounded magnitude: NumPy holds them as int64 or float64,"
             " and the division by the float64 scale converts either exactly as np.array(float64) would"
         )
-    for codec in ('code("ascii")', 'code("utf-8")'):
+    for codec in ('code("ascii"', 'code("utf-8"'):
         if codec in removed and added == removed.replace(codec, codec.upper().replace("CODE", "code")):
             return "Python looks codec names up without regard to case"
+    if '.decode("utf-8", errors=' in removed and added == removed.replace(
+        '.decode("utf-8", errors=', ".decode(errors="
+    ):
+        return "UTF-8 is bytes.decode's default codec"
     if ".astype(np.float64)" in removed and added == removed.replace(".astype(np.float64)", ".astype(None)"):
         return "astype(None) is float64, the type asked for"
     # A local build's pools (commands/build._run_locally), on the Python 3.11 of the setup, on Linux.

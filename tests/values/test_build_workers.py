@@ -149,3 +149,24 @@ def test_at_most_jobs_workers_build_at_once(tmp_path: Path, plan: dict) -> None:
     assert len(one) == 1  # one worker built all four
     two = {r.label for r in build._run_locally(project, 2, False)}
     assert len(two) == 2
+
+
+def test_a_worker_uses_the_cache_when_asked(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, restored_signals: None
+) -> None:
+    import numpy as np
+    from conftest import write_exr
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    folder = tmp_path / "images"
+    (folder / "out").mkdir(parents=True)
+    write_exr(folder / "sky.exr", np.random.default_rng(5).random((16, 32, 3)).astype(np.float32))
+    (folder / "shgen.toml").write_text(
+        '[[probe]]\ninputs = ["sky.exr"]\noutputs = [{ lang = "glsl", path = "out/sky.glsl" }]\n'
+    )
+    project = load_project(folder / "shgen.toml")
+    build._start_worker(project)
+    assert build._probe_in_worker((0, False)).ok
+    assert not list((tmp_path / "cache").rglob("*.json"))  # not asked: nothing remembered
+    assert build._probe_in_worker((0, True)).ok
+    assert len(list((tmp_path / "cache").rglob("*.json"))) == 1

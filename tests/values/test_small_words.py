@@ -31,7 +31,8 @@ def test_the_build_report_names_each_probe_its_files_and_its_failure(
     config.write_text(
         f'[[probe]]\ninputs = ["{HANDMADE}"]\noutputs = [{{ lang = "glsl", path = "out/a.glsl" }},'
         ' { lang = "hlsl", path = "out/a.hlsl" }]\n\n'
-        '[[probe]]\ninputs = ["broken.exr"]\noutputs = [{ lang = "glsl", path = "out/b.glsl" }]\n'
+        '[[probe]]\ninputs = ["broken.exr"]\noutputs = [{ lang = "glsl", path = "out/b.glsl" }]\n\n'
+        f'[[probe]]\ninputs = ["{HANDMADE}"]\noutputs = [{{ lang = "metal", path = "out/c.metal" }}]\n'
     )
     clock = iter([100.0])
     monkeypatch.setattr(build.time, "perf_counter", lambda: next(clock, 100.23456))
@@ -39,14 +40,14 @@ def test_the_build_report_names_each_probe_its_files_and_its_failure(
     code = build.run_build(str(config), {}, output_format="json", stdout=out, stderr=err)
     assert code == 2
     report = json.loads(out.getvalue())
-    first, second = report["results"]
+    first, second, third = report["results"]
     assert isinstance(second["error"], str) and second["error"].strip() and "\n" not in second["error"]
     labels = [probe.label for probe in load_project(config).probes]
     assert report == {
         "config": str(config),
-        "probes": 2,
+        "probes": 3,
         "failed": 1,
-        "written": 2,
+        "written": 3,
         "seconds": 0.235,
         "results": [
             {
@@ -58,6 +59,7 @@ def test_the_build_report_names_each_probe_its_files_and_its_failure(
                 "warnings": [],
             },
             {"probe": 2, "label": labels[1], "status": "failed", "files": [], "error": second["error"], "warnings": []},
+            {"probe": 3, "label": labels[2], "status": "ok", "files": third["files"], "error": None, "warnings": []},
         ],
     }
     assert [Path(path).name for path in first["files"]] == ["a.glsl", "a.hlsl"]
