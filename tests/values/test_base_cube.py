@@ -59,3 +59,16 @@ def test_a_fine_cube_is_averaged_block_by_block() -> None:
         blocks = (faces[face] * weights[..., None]).reshape(size, step, size, step, 3).sum(axis=(1, 3))
         expected = blocks / weights.reshape(size, step, size, step).sum(axis=(1, 3))[..., None]
         np.testing.assert_allclose(result[face], expected, rtol=2e-6)
+
+
+def test_a_fine_cube_turned_is_splatted_texel_by_texel() -> None:
+    from reference import face_directions
+
+    fine, size = 128, 32
+    faces = tuple(np.random.default_rng(47 + k).random((fine, fine, 3)).astype(np.float32) for k in range(6))
+    turn = rotation("30,20,10")
+    directions = np.concatenate([face_directions(fine, k).reshape(-1, 3) for k in range(6)])
+    weights = np.tile(face_solid_angles(fine).reshape(-1), 6)
+    radiance = np.concatenate([face.reshape(-1, 3) for face in faces]).astype(np.float64)
+    expected = _splat(directions @ turn.matrix.T, weights, radiance, size)
+    np.testing.assert_allclose(base_cube(CubeMap(faces), size, turn), expected, rtol=2e-6)
