@@ -33,6 +33,21 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.profiles.xǁBabylonProfileǁexport_text__mutmut_5": Equivalent(
+        "harmonics = radiance * (LAMBERTIAN * BABYLON_SIGNS)[:, None]",
+        "harmonics = radiance * (LAMBERTIAN / BABYLON_SIGNS)[:, None]",
+        "BABYLON_SIGNS holds only 1 and -1, and dividing by either is multiplying by it, exactly",
+    ),
+    "shgen.commands.build.x_run_check__mutmut_1": Equivalent(
+        'output_format: str = "text",',
+        'output_format: str = "XXtextXX",',
+        "the format is only ever compared with json: any other default is the text report, as text is",
+    ),
+    "shgen.commands.build.x_run_check__mutmut_2": Equivalent(
+        'output_format: str = "text",',
+        'output_format: str = "TEXT",',
+        "the format is only ever compared with json: any other default is the text report, as text is",
+    ),
     "shgen.profiles.xǁThreeProfileǁimport_set__mutmut_55": Equivalent(
         "return self.imported(np.array(array, dtype=np.float64).reshape(9, 3), where, texture, stored_kind)",
         "return self.imported(np.array(array, dtype=None).reshape(9, 3), where, texture, stored_kind)",

@@ -118,3 +118,16 @@ def test_options_on_the_command_line_win_over_the_config(project: Path, capsys: 
     assert main(["check", "--config", str(project)]) == 0
     assert main(["check", "--config", str(project), "--order", "2"]) == 1  # made at the input file's own order, 3
     capsys.readouterr()
+
+
+def test_check_uses_and_fills_the_projection_cache(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import numpy as np
+    from conftest import write_exr
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    (tmp_path / "out").mkdir()
+    write_exr(tmp_path / "sky.exr", np.random.default_rng(6).random((16, 32, 3)).astype(np.float32))
+    config = tmp_path / "shgen.toml"
+    config.write_text('[[probe]]\ninputs = ["sky.exr"]\noutputs = [{ lang = "glsl", path = "out/sky.glsl" }]\n')
+    assert build.run_check(str(config), {}, stdout=io.StringIO(), stderr=io.StringIO()) == 1  # nothing built yet
+    assert len(list((tmp_path / "cache").rglob("*.json"))) == 1
