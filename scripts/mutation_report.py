@@ -33,6 +33,20 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.projection.x_basis_chunk__mutmut_4": Equivalent(
+        "return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, 16384))",
+        "return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, None))",
+        "for every order >= 1 the exponent 16 - 2 floor(log2(order + 1)) is at most 14, so the upper"
+        " bound 16384 never binds: no order's chunk changes (the second reading,"
+        " docs/mutation-review.md)",
+    ),
+    "shgen.projection.x_basis_chunk__mutmut_19": Equivalent(
+        "return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, 16384))",
+        "return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, 16385))",
+        "for every order >= 1 the exponent 16 - 2 floor(log2(order + 1)) is at most 14, so the upper"
+        " bound 16384 never binds: no order's chunk changes (the second reading,"
+        " docs/mutation-review.md)",
+    ),
     "shgen.profiles.xǁBabylonProfileǁexport_text__mutmut_5": Equivalent(
         "harmonics = radiance * (LAMBERTIAN * BABYLON_SIGNS)[:, None]",
         "harmonics = radiance * (LAMBERTIAN / BABYLON_SIGNS)[:, None]",
@@ -926,8 +940,6 @@ def _killed_since(name: str, removed: str, added: str) -> str | None:
 
 # Survivors equivalent for a reason that holds for a whole function: by name prefix.
 EQUIVALENT_FUNCTIONS = {
-    "shgen.projection.x_basis_chunk__": "the chunk size only sets how many directions one basis block holds:"
-    " every positive size gives the same values, to rounding in the last place of a sum",
     "shgen.printers.base.xǁPrinterǁ__init__": "print_function sets the function and _in_kind the kind before"
     " anything is printed: the initial values are never read",
     "shgen.printers.base.xǁPrinterǁ_print_Greater": "a comparison's operands are a dot product and a literal,"
@@ -1007,8 +1019,6 @@ def _rules(removed: str, added: str) -> str | None:
         return "einsum takes any letter for an index: the contraction is the same"
     if '"oiio:Gamma"' in removed and ('"oiio:gamma"' in added or '"OIIO:GAMMA"' in added):
         return "OpenImageIO looks attribute names up without regard to case"
-    if "high < 64.0 * order" in removed or "high * 2.0" in removed:
-        return "the bracket still holds the same transition, which the bisection finds to 2^-24 of the bracket"
     if "-AUTO_TARGET * peak(windowed)" in removed and "+AUTO_TARGET" in added:
         return "the target moves from -5e-10 to +5e-10 of the peak: the width moves by about that, below any test"
     if "self.expression(term, 1 if k == 0 else 2)" in removed:
