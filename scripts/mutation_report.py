@@ -33,6 +33,27 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.profiles.xǁBabylonProfileǁimport_set__mutmut_22": Equivalent(
+        "engine = np.array(rows, dtype=np.float64) / (LAMBERTIAN * BABYLON_SIGNS)[:, None]",
+        "engine = np.array(rows, dtype=np.float64) / (LAMBERTIAN / BABYLON_SIGNS)[:, None]",
+        "BABYLON_SIGNS holds only 1 and -1, and dividing by either is multiplying by it, exactly",
+    ),
+    "shgen.toolchain.webgpu.x_as_f32__mutmut_15": Equivalent(
+        'text = text.replace("<f16>", "<f32>")',
+        'text = text.replace("XX<f16>XX", "<f32>")',
+        "the substitution after it turns every whole-word f16 into f32, those inside <f16> included: the same text",
+    ),
+    "shgen.toolchain.webgpu.x_as_f32__mutmut_16": Equivalent(
+        'text = text.replace("<f16>", "<f32>")',
+        'text = text.replace("<F16>", "<f32>")',
+        "the substitution after it turns every whole-word f16 into f32, those inside <f16> included: the same text",
+    ),
+    "shgen.toolchain.webgpu.x_as_f32__mutmut_37": Equivalent(
+        'return re.sub(r"(\\d(?:\\.\\d*)?(?:[eE][+-]?\\d+)?)h\\b", r"\\1", text)',
+        'return re.sub(r"(\\d(?:\\.\\d*)?(?:[ee][+-]?\\d+)?)h\\b", r"\\1", text)',
+        "the suffix h always follows a digit, and where the longer match fails on an upper-case E the"
+        " search finds that digit alone: the same h is removed, the same text results",
+    ),
     "shgen.projection.x_basis_chunk__mutmut_4": Equivalent(
         "return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, 16384))",
         "return int(np.clip(1 << (16 - 2 * int(np.log2(order + 1))), 1024, None))",

@@ -170,3 +170,25 @@ def test_a_worker_uses_the_cache_when_asked(
     assert not list((tmp_path / "cache").rglob("*.json"))  # not asked: nothing remembered
     assert build._probe_in_worker((0, True)).ok
     assert len(list((tmp_path / "cache").rglob("*.json"))) == 1
+
+
+def _sleeps(task: tuple[int, bool]) -> build.ProbeResult:
+    """Probe 1 at once, probe 2 after a minute."""
+    if task[0] == 1:
+        time.sleep(60)
+    return build.ProbeResult(task[0] + 1, "built")
+
+
+def test_a_stopped_build_leaves_no_worker_running(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import multiprocessing
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    project = load_project(_config(tmp_path, 2))
+    monkeypatch.setattr(build, "_probe_in_worker", _sleeps)
+    results = build._run_locally(project, 2, False)
+    assert next(results).number == 1  # probe 2's worker is still busy
+    results.close()  # the build stops here, as on Ctrl-C
+    deadline = time.monotonic() + 5
+    while multiprocessing.active_children() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert multiprocessing.active_children() == []

@@ -246,3 +246,11 @@ def test_an_entry_too_large_is_said_to_be_a_cache_entry(tmp_path: Path, quiet: N
     cache.cached_coefficients(paths, 2, ImageOptions(), store)
     (line,) = diagnostics.pending()
     assert line.endswith(f"{TEXT_LIMIT + 1} bytes is larger than a cache entry can be ({TEXT_LIMIT} bytes)")
+
+
+def test_an_entry_is_written_as_shgen_writes_it(tmp_path: Path, quiet: None) -> None:
+    _, _, entry, _ = _entry_of(tmp_path)
+    text = entry.read_text()
+    document = json.loads(text)
+    assert list(document) == ["key", "content_sha256", "content"]
+    assert text == json.dumps(document, indent=1) + "\n"  # the same bytes for the same projection

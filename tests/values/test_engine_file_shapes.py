@@ -130,3 +130,14 @@ def test_the_texture_asked_for_wins_and_the_file_is_named(tmp_path: Path, profil
     assert not np.array_equal(cube.coefficients, equirect.coefficients)  # each engine's cube is another world
     assert np.array_equal(default.coefficients, equirect.coefficients)  # the default: an equirect texture
     assert [s.path for s in cube.sources] == [str(path)] == [s.path for s in default.sources]
+
+
+def test_a_babylon_file_reads_from_its_document_or_its_bare_rows(tmp_path: Path) -> None:
+    rows = [[0.5 + 0.01 * k, 0.4, 0.3] for k in range(9)]
+    document = _imported(tmp_path, "b.json", json.dumps({"harmonics": rows}), "babylon")
+    bare = _imported(tmp_path, "rows.json", json.dumps(rows), "babylon")
+    assert np.array_equal(document.coefficients, bare.coefficients)
+    assert [s.path for s in bare.sources] == [str(tmp_path / "rows.json")]
+    cube = shgen.import_coefficients(tmp_path / "rows.json", profile="babylon", texture="cube")
+    equirect = shgen.import_coefficients(tmp_path / "rows.json", profile="babylon", texture="equirect")
+    assert not np.array_equal(cube.coefficients, equirect.coefficients)
