@@ -980,7 +980,7 @@ def _rules(removed: str, added: str) -> str | None:
         )
     if (
         "dtype=np.float64)" in removed
-        and "/ POLYNOMIAL_SCALE" in removed
+        and ("/ POLYNOMIAL_SCALE" in removed or "/ (LAMBERTIAN" in removed)
         and (
             added == removed.replace("dtype=np.float64)", "dtype=None)")
             or added == removed.replace("dtype=np.float64)", ")")
