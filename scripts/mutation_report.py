@@ -33,6 +33,12 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.profiles.xǁGltfProfileǁimport_set__mutmut_6": Equivalent(
+        "rows, intensity, rotation = document, 1.0, (0.0, 0.0, 0.0, 1.0)",
+        "rows, intensity, rotation = document, 1.0, (0.0, 0.0, 0.0, 2.0)",
+        "the default rotation is used only for bare rows, and with x = y = z = 0 every term of"
+        " quaternion_matrix that w enters is a product with x, y or z: the identity for any w",
+    ),
     "shgen.profiles.xǁBabylonProfileǁimport_set__mutmut_22": Equivalent(
         "engine = np.array(rows, dtype=np.float64) / (LAMBERTIAN * BABYLON_SIGNS)[:, None]",
         "engine = np.array(rows, dtype=np.float64) / (LAMBERTIAN / BABYLON_SIGNS)[:, None]",
