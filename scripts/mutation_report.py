@@ -33,6 +33,26 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.specular.x__lookup__mutmut_15": Equivalent(
+        "u = np.arctan2(directions[:, 2], directions[:, 0]) / (2.0 * math.pi) + 0.5",
+        "u = np.arctan2(directions[:, 2], directions[:, 0]) / (2.0 * math.pi) + 1.5",
+        "an offset of a whole turn: the column is floor(u * width) modulo the width, the same column",
+    ),
+    "shgen.specular.x__lookup__mutmut_5": Equivalent(
+        "u = np.arctan2(directions[:, 2], directions[:, 0]) / (2.0 * math.pi) + 0.5",
+        "u = np.arctan2(directions[:, 2], directions[:, 0]) / (2.0 * math.pi) - 0.5",
+        "an offset of a whole turn: the column is floor(u * width) modulo the width, the same column",
+    ),
+    "shgen.profiles.xǁGltfProfileǁlight__mutmut_15": Equivalent(
+        "irradiance = held * (math.pi * LAMBERTIAN * BABYLON_SIGNS)[:, None]",
+        "irradiance = held * (math.pi * LAMBERTIAN / BABYLON_SIGNS)[:, None]",
+        "BABYLON_SIGNS holds only 1 and -1, and dividing by either is multiplying by it, exactly",
+    ),
+    "shgen.specular.x_lobe_weight__mutmut_9": Equivalent(
+        "return np.where(c > 0.0, c / (a + b * c) ** 2, 0.0)",
+        "return np.where(c >= 0.0, c / (a + b * c) ** 2, 0.0)",
+        "at c = 0 exactly both branches give 0: c / (a + b c)^2 is 0 / a^2, and a = (1 + alpha^2) / 2 is positive",
+    ),
     "shgen.profiles.xǁGltfProfileǁimport_set__mutmut_6": Equivalent(
         "rows, intensity, rotation = document, 1.0, (0.0, 0.0, 0.0, 1.0)",
         "rows, intensity, rotation = document, 1.0, (0.0, 0.0, 0.0, 2.0)",
