@@ -8,7 +8,8 @@
 #   bash scripts/mutation.sh 'shgen.images.*'   only those mutants (mutmut's own patterns)
 #
 # mutmut's verdicts live in mutants/, which is not committed; the script copies its records
-# (one .meta per module, with each function's hash, plus which tests reach what) to
+# (one .meta per module, plus mutmut-stats.json, gzipped: which tests reach what, each
+# function's hash) to
 # docs/mutation-records/ after a run and back before the next, so a fresh checkout goes on
 # where the last run stopped: mutmut re-runs only the mutants of functions that changed.
 set -euo pipefail
@@ -21,6 +22,9 @@ if [ "${1:-}" = "--fresh" ]; then
 elif [ -d "$records" ] && [ ! -d mutants ]; then
     mkdir -p mutants
     cp -r "$records"/. mutants/
+    if [ -f mutants/mutmut-stats.json.gz ]; then
+        gunzip -f mutants/mutmut-stats.json.gz
+    fi
 fi
 save() {
     # Only mutmut's own records: mutants/ also holds copies of docs/ (and so of these records).
@@ -30,8 +34,9 @@ save() {
     local fresh="$records.new"
     rm -rf "$fresh"
     (cd mutants && find shgen -name '*.meta' -print0 | xargs -0 -I{} install -D -m 644 {} "../$fresh/{}")
-    install -m 644 mutants/mutmut-stats.json "$fresh/mutmut-stats.json"
-    if find "$fresh" -type f -print0 | xargs -0 .venv/bin/python -c \
+    # mutmut's stats (which tests reach what, every function's hash: 10 MB of JSON) go compressed
+    gzip -9n -c mutants/mutmut-stats.json > "$fresh/mutmut-stats.json.gz"
+    if gzip -t "$fresh/mutmut-stats.json.gz" && find "$fresh" -name '*.meta' -print0 | xargs -0 .venv/bin/python -c \
         'import json, sys; [json.load(open(p, encoding="utf-8")) for p in sys.argv[1:]]' 2>/dev/null; then
         rm -rf "$records.old"
         if [ -d "$records" ]; then mv "$records" "$records.old"; fi
