@@ -61,15 +61,7 @@ def _environment(without_half: bool) -> dict[str, str]:
     return environment
 
 
-def test_the_adapter_is_lavapipe_and_says_when_half_is_emulated() -> None:
-    with module_process(WORKER, _environment(False)) as worker:
-        status, (name, half) = _ask(worker, ("describe",))
-    assert worker.returncode == 0  # end of input is a clean exit
-    assert status == "ok" and half is True  # lavapipe offers shader-f16
-    assert re.fullmatch(r"llvmpipe \(LLVM [^)]*\), Vulkan \(Mesa [^)]*\)\)", name), name
-    with module_process(WORKER, _environment(True)) as worker:
-        assert _ask(worker, ("describe",)) == ("ok", (name + NO_HALF, False))
-
+NAME = r"llvmpipe \(LLVM [^)]*\), Vulkan \(Mesa [^)]*\)\)"
 
 CONSTANT_SNIPPETS = """
 @group(0) @binding(0) var<uniform> first_packed: array<vec4<f32>, 2>;
@@ -86,26 +78,6 @@ fn second(n: vec3<f32>) -> vec3<f32> {
 """
 
 
-def test_functions_with_and_without_constants_each_get_their_own_block() -> None:
-    normals = _normals()
-    first = np.array([[0.5, -1.25, 3.0, 0.0], [2.0, 0.0, 0.0, 0.0]], np.float32)
-    second = np.array([[1.5, 0.25, -4.0, 0.0], [0.0, 0.0, 0.0, 0.75]], np.float32)
-    uploads = [("first", first), ("plain", None), ("second", second)]
-    with module_process(WORKER) as worker:
-        status, blocks = _ask(
-            worker, ("run", _module(CONSTANT_SNIPPETS, ["first", "plain", "second"]), normals, uploads)
-        )
-    assert status == "ok" and len(blocks) == 3
-    expected = [
-        first[0, :3] + normals * first[1, 0],
-        np.stack([normals[:, 2], normals[:, 1] * 2, -normals[:, 0]], axis=1),
-        second[0, :3] * normals[:, 1:2] + second[1, 3],
-    ]
-    for block, want in zip(blocks, expected, strict=True):
-        assert block.dtype == np.float64 and block.shape == (COUNT, 3)
-        np.testing.assert_allclose(block, want, rtol=2e-7, atol=2e-7)
-
-
 HALF_SNIPPETS = """
 enable f16;
 fn scaled(n: vec3<f32>) -> vec3<f32> {
@@ -118,15 +90,30 @@ fn fifth(n: vec3<f32>) -> vec3<f32> {
 }
 """
 
-
 NO_CONSTANTS = [("scaled", None), ("fifth", None)]  # every function is listed, with or without
 
 
-@pytest.mark.parametrize("without_half", [False, True])
-def test_half_runs_in_f16_where_offered_and_at_f32_otherwise(without_half: bool) -> None:
+def _constant_runs(worker: Any) -> None:
     normals = _normals()
-    with module_process(WORKER, _environment(without_half)) as worker:
-        status, blocks = _ask(worker, ("run", _module(HALF_SNIPPETS, ["scaled", "fifth"]), normals, NO_CONSTANTS))
+    first = np.array([[0.5, -1.25, 3.0, 0.0], [2.0, 0.0, 0.0, 0.0]], np.float32)
+    second = np.array([[1.5, 0.25, -4.0, 0.0], [0.0, 0.0, 0.0, 0.75]], np.float32)
+    uploads = [("first", first), ("plain", None), ("second", second)]
+    module = _module(CONSTANT_SNIPPETS, ["first", "plain", "second"])
+    status, blocks = _ask(worker, ("run", module, normals, uploads))
+    assert status == "ok" and len(blocks) == 3
+    expected = [
+        first[0, :3] + normals * first[1, 0],
+        np.stack([normals[:, 2], normals[:, 1] * 2, -normals[:, 0]], axis=1),
+        second[0, :3] * normals[:, 1:2] + second[1, 3],
+    ]
+    for block, want in zip(blocks, expected, strict=True):
+        assert block.dtype == np.float64 and block.shape == (COUNT, 3)
+        np.testing.assert_allclose(block, want, rtol=2e-7, atol=2e-7)
+
+
+def _half_runs(worker: Any, without_half: bool) -> None:
+    normals = _normals()
+    status, blocks = _ask(worker, ("run", _module(HALF_SNIPPETS, ["scaled", "fifth"]), normals, NO_CONSTANTS))
     assert status == "ok" and len(blocks) == 2
     if without_half:
         expected = [normals * np.float32(1.5), normals * np.float32(0.2)]
@@ -141,13 +128,28 @@ def test_half_runs_in_f16_where_offered_and_at_f32_otherwise(without_half: bool)
     assert np.abs(normals * np.float32(0.2) - (normals.astype(np.float16) * np.float16(0.2))).max() > 1e-5
 
 
-def test_a_module_naga_rejects_is_a_failure_with_its_place() -> None:
+def test_a_worker_on_an_adapter_with_shader_f16() -> None:
+    # one worker for every request, as shgen keeps one: it goes on after naga refuses a module
     broken = "fn plain(n: vec3<f32>) -> vec3<f32> {\n    return n +;\n}\n"
-    with module_process(WORKER) as worker:
+    with module_process(WORKER, _environment(False)) as worker:
+        status, (name, half) = _ask(worker, ("describe",))
+        assert status == "ok" and half is True  # lavapipe offers shader-f16
+        assert re.fullmatch(NAME, name), name
+        _constant_runs(worker)
+        _half_runs(worker, without_half=False)
         reply = _ask(worker, ("run", _module(broken, ["plain"]), _normals(), [("plain", None)]))
-        status, blocks = _ask(worker, ("run", _module(CONSTANT_SNIPPETS, ["plain"]), _normals(), [("plain", None)]))
-    assert reply == ("failure", 'naga: parsing error: expected expression, found ";" (at wgsl:2:15)')
-    assert status == "ok" and len(blocks) == 1  # the worker goes on after a failure
+        assert reply == ("failure", 'naga: parsing error: expected expression, found ";" (at wgsl:2:15)')
+        _constant_runs(worker)
+    assert worker.returncode == 0  # end of input is a clean exit
+
+
+def test_a_worker_told_the_adapter_has_no_shader_f16() -> None:
+    with module_process(WORKER, _environment(True)) as worker:
+        status, (name, half) = _ask(worker, ("describe",))
+        assert status == "ok" and half is False
+        assert name.endswith(NO_HALF) and re.fullmatch(NAME, name.removesuffix(NO_HALF)), name
+        _half_runs(worker, without_half=True)
+    assert worker.returncode == 0
 
 
 def test_as_f32_turns_every_half_spelling_into_single() -> None:
