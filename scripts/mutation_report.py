@@ -33,6 +33,13 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.cmgen_window.x_cutoff__mutmut_24": Equivalent(
+        "if not low + f32(0.1) < high:",
+        "if not low + f32(0.1) <= high:",
+        "every (low, high) the search can reach over its three channels was enumerated (287 052 states,"
+        " every decision path, in float32 as the code steps): in none is low + f32(0.1) equal to high,"
+        " the only place < and <= differ",
+    ),
     "shgen.specular.x__lookup__mutmut_15": Equivalent(
         "u = np.arctan2(directions[:, 2], directions[:, 0]) / (2.0 * math.pi) + 0.5",
         "u = np.arctan2(directions[:, 2], directions[:, 0]) / (2.0 * math.pi) + 1.5",

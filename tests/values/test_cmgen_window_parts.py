@@ -130,3 +130,37 @@ def test_the_search_stops_once_the_interval_is_under_a_tenth_of_a_band() -> None
     ringing = np.zeros((9, 3))
     ringing[0], ringing[2], ringing[6] = 0.05, 1.0, 1.0  # negative under any window of the range
     assert cutoff(ringing) == pytest.approx(_bisection(False)[0], abs=1e-6) == 3.0
+
+
+def _search(channels: list[np.ndarray]) -> float:
+    """cmgen's search written out in float32 step by step, on shgen's bound: a cut-off is
+    negative when the windowed channel's bound is below 0 (cmgen's `shmin(...) < 0`)."""
+    from shgen.cmgen_window import _power_of_two_scaled, sloan_minimum
+
+    f32 = np.float32
+    found = f32(13.0)
+    for channel in channels:
+        turned = aligned(_power_of_two_scaled(channel))
+        low, high = f32(3.0), found
+        for _ in range(16):
+            if not low + f32(0.1) < high:
+                break
+            middle = f32(f32(0.5) * (low + high))
+            if turned is not None and sloan_minimum(turned * factors(float(middle))) < 0:
+                high = middle
+            else:
+                low = middle
+        found = min(found, low)
+    return float(found)
+
+
+def test_a_bound_of_exactly_zero_is_not_negative() -> None:
+    from shgen.cmgen_window import _power_of_two_scaled, cutoff, sloan_minimum
+
+    # found by a search over float32 neighbours: at the first cut-off tried, 8, this channel's
+    # bound is exactly 0 in float32, which cmgen's `< 0` does not count as negative
+    channel = np.zeros(9)
+    channel[0], channel[2] = 0.7809978723526003, 0.50000003
+    assert sloan_minimum(aligned(_power_of_two_scaled(channel)) * factors(8.0)) == 0.0
+    irradiance = np.tile(channel[:, None], (1, 3))
+    assert cutoff(irradiance) == _search([channel] * 3)
