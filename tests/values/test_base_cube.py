@@ -72,3 +72,17 @@ def test_a_fine_cube_turned_is_splatted_texel_by_texel() -> None:
     radiance = np.concatenate([face.reshape(-1, 3) for face in faces]).astype(np.float64)
     expected = _splat(directions @ turn.matrix.T, weights, radiance, size)
     np.testing.assert_allclose(base_cube(CubeMap(faces), size, turn), expected, rtol=2e-6)
+
+
+def test_a_direction_a_rounding_error_past_a_pole_looks_up_the_poles_row() -> None:
+    from shgen.specular import _lookup
+
+    pixels = np.arange(4 * 8 * 3, dtype=np.float32).reshape(4, 8, 3)
+    look = _lookup(Equirect(pixels))
+    past = np.nextafter(1.0, 2.0)
+    directions = np.array([[0.0, past, 0.0], [0.0, -past, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]])
+    found = look(directions)
+    np.testing.assert_array_equal(found[0], found[2])  # the top row
+    np.testing.assert_array_equal(found[1], found[3])  # the bottom row
+    assert any(np.array_equal(found[2], texel) for texel in pixels[0])
+    assert any(np.array_equal(found[3], texel) for texel in pixels[3])
