@@ -33,6 +33,60 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.commands.build.x__kill_workers__mutmut_11": Equivalent(
+        "pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]",
+        "pool.shutdown(wait=None, cancel_futures=True)  # type: ignore[attr-defined]",
+        "the workers are killed (SIGKILL) before the pool is shut down: no queued probe can run whether"
+        " or not it is cancelled, and the manager thread, finding them dead, ends at once, so waiting"
+        " for it or not changes nothing either",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_12": Equivalent(
+        "pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]",
+        "pool.shutdown(wait=False, cancel_futures=None)  # type: ignore[attr-defined]",
+        "the workers are killed (SIGKILL) before the pool is shut down: no queued probe can run whether"
+        " or not it is cancelled, and the manager thread, finding them dead, ends at once, so waiting"
+        " for it or not changes nothing either",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_13": Equivalent(
+        "pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]",
+        "pool.shutdown(cancel_futures=True)  # type: ignore[attr-defined]",
+        "the workers are killed (SIGKILL) before the pool is shut down: no queued probe can run whether"
+        " or not it is cancelled, and the manager thread, finding them dead, ends at once, so waiting"
+        " for it or not changes nothing either",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_14": Equivalent(
+        "pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]",
+        "pool.shutdown(wait=False, )  # type: ignore[attr-defined]",
+        "the workers are killed (SIGKILL) before the pool is shut down: no queued probe can run whether"
+        " or not it is cancelled, and the manager thread, finding them dead, ends at once, so waiting"
+        " for it or not changes nothing either",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_15": Equivalent(
+        "pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]",
+        "pool.shutdown(wait=True, cancel_futures=True)  # type: ignore[attr-defined]",
+        "the workers are killed (SIGKILL) before the pool is shut down: no queued probe can run whether"
+        " or not it is cancelled, and the manager thread, finding them dead, ends at once, so waiting"
+        " for it or not changes nothing either",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_16": Equivalent(
+        "pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]",
+        "pool.shutdown(wait=False, cancel_futures=False)  # type: ignore[attr-defined]",
+        "the workers are killed (SIGKILL) before the pool is shut down: no queued probe can run whether"
+        " or not it is cancelled, and the manager thread, finding them dead, ends at once, so waiting"
+        " for it or not changes nothing either",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_17": Equivalent(
+        "process.join(timeout=1)",
+        "process.join(timeout=None)",
+        "each process was sent SIGKILL just before, so its join returns as soon as it is reaped, well"
+        " within any of these timeouts",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_18": Equivalent(
+        "process.join(timeout=1)",
+        "process.join(timeout=2)",
+        "each process was sent SIGKILL just before, so its join returns as soon as it is reaped, well"
+        " within any of these timeouts",
+    ),
     "shgen.cmgen_window.x_cutoff__mutmut_24": Equivalent(
         "if not low + f32(0.1) < high:",
         "if not low + f32(0.1) <= high:",
