@@ -33,6 +33,12 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.commands.build.x__run_locally__mutmut_30": Equivalent(
+        "continue",
+        "break",
+        "the futures left in running by the break are done, so the next wait returns them at once: the"
+        " same results, each yielded once (their order among futures done together is a set's anyway)",
+    ),
     "shgen.commands.build.x__kill_workers__mutmut_11": Equivalent(
         "pool.shutdown(wait=False, cancel_futures=True)  # type: ignore[attr-defined]",
         "pool.shutdown(wait=None, cancel_futures=True)  # type: ignore[attr-defined]",

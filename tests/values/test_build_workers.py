@@ -192,3 +192,19 @@ def test_a_stopped_build_leaves_no_worker_running(tmp_path: Path, monkeypatch: p
     while multiprocessing.active_children() and time.monotonic() < deadline:
         time.sleep(0.05)
     assert multiprocessing.active_children() == []
+
+
+def _dying_run_probe(project: object, probe: object, use_cache: bool) -> build.ProbeResult:
+    """run_probe as a worker process sees it: probe 1 kills its worker, every time."""
+    if probe.number == 1:  # type: ignore[attr-defined]
+        os._exit(3)
+    return build.ProbeResult(probe.number, probe.label)  # type: ignore[attr-defined]
+
+
+def test_the_pools_a_lost_probe_is_rebuilt_in_are_set_up_as_workers(tmp_path: Path, monkeypatch) -> None:
+    # the real _probe_in_worker runs here, which needs the project a worker is started with
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    project = load_project(_config(tmp_path, 3))
+    monkeypatch.setattr(build, "run_probe", _dying_run_probe)
+    results = sorted(build._run_locally(project, 2, False), key=lambda r: r.number)
+    assert [(r.number, r.error) for r in results] == [(1, build.LOST), (2, None), (3, None)]
