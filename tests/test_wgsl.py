@@ -31,7 +31,8 @@ def test_the_function_and_its_module(sky, tmp_path: Path) -> None:
     assert run_cli("emit", image, "--lang", "wgsl", "--precision", "medium", "-o", medium).code == 0
     high_text, medium_text = high.read_text(), medium.read_text()
     assert "fn shRadiance(n: vec3<f32>) -> vec3<f32>" in high_text
-    assert "enable f16;" not in high_text and "f16" not in high_text
+    code = "\n".join(line for line in high_text.splitlines() if not line.lstrip().startswith("//"))
+    assert "enable f16;" not in high_text and "f16" not in code  # the banner's digests may hold "f16"
     assert medium_text.startswith("enable f16;\n")  # above every declaration, as WGSL requires
     assert "vec3<f16>" in medium_text
     assert not [line for line in medium_text.splitlines() if line.startswith("#")]  # no preprocessor lines
