@@ -208,3 +208,43 @@ def test_the_pools_a_lost_probe_is_rebuilt_in_are_set_up_as_workers(tmp_path: Pa
     monkeypatch.setattr(build, "run_probe", _dying_run_probe)
     results = sorted(build._run_locally(project, 2, False), key=lambda r: r.number)
     assert [(r.number, r.error) for r in results] == [(1, build.LOST), (2, None), (3, None)]
+
+
+def _staged(task: tuple[int, bool]) -> build.ProbeResult:
+    """Probe 1 kills its worker every time; probe 2 is slow the first time (so it is lost with
+    the first pool) and, rebuilt alone, waits until the test has seen probe 1's failure; probe 3
+    is quick. Each start is logged."""
+    index = task[0]
+    _log(f"start {index}")
+    if index == 0:
+        os._exit(3)
+    if index == 1:
+        flag = _PLAN["wait_for"]
+        if _starts(_PLAN["log"]).count("start 1") == 1:  # type: ignore[arg-type]
+            time.sleep(2.0)
+        else:
+            deadline = time.monotonic() + 20
+            while not flag.exists() and time.monotonic() < deadline:  # type: ignore[union-attr]
+                time.sleep(0.01)
+            if not flag.exists():  # type: ignore[union-attr]
+                return build.ProbeResult(2, "late", error="never released")
+    return build.ProbeResult(index + 1, "built")
+
+
+def test_lost_probes_are_rebuilt_jobs_at_a_time_each_said_as_it_completes(tmp_path: Path, plan: dict) -> None:
+    project = load_project(_config(tmp_path, 3))
+    flag = tmp_path / "released"
+    plan["wait_for"] = flag
+    build_probe = build._probe_in_worker
+    try:
+        build._probe_in_worker = _staged  # type: ignore[assignment]
+        results = build._run_locally(project, 2, False)
+        first = next(results)  # probe 1, failed alone while probe 2 waits beside it
+        assert (first.number, first.error) == (1, build.LOST)
+        time.sleep(0.5)  # time enough for a third pool's worker to have started, were there one
+        assert "start 2" not in _starts(plan["log"])  # probe 3 not rebuilt yet: two pools at a time
+        flag.touch()
+        rest = sorted(results, key=lambda r: r.number)
+    finally:
+        build._probe_in_worker = build_probe  # type: ignore[assignment]
+    assert [(r.number, r.error) for r in rest] == [(2, None), (3, None)]
