@@ -248,3 +248,22 @@ def test_lost_probes_are_rebuilt_jobs_at_a_time_each_said_as_it_completes(tmp_pa
     finally:
         build._probe_in_worker = build_probe  # type: ignore[assignment]
     assert [(r.number, r.error) for r in rest] == [(2, None), (3, None)]
+
+
+def test_a_build_stopped_while_rebuilding_lost_probes_leaves_no_worker(tmp_path: Path, plan: dict) -> None:
+    import multiprocessing
+
+    project = load_project(_config(tmp_path, 3))
+    plan["wait_for"] = tmp_path / "never"
+    build_probe = build._probe_in_worker
+    try:
+        build._probe_in_worker = _staged  # type: ignore[assignment]
+        results = build._run_locally(project, 2, False)
+        assert next(results).number == 1  # failed alone; probe 2's pool still waits
+        results.close()  # stopped here, as on Ctrl-C
+    finally:
+        build._probe_in_worker = build_probe  # type: ignore[assignment]
+    deadline = time.monotonic() + 5
+    while multiprocessing.active_children() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert multiprocessing.active_children() == []
