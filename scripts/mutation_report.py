@@ -33,6 +33,34 @@ class Equivalent(NamedTuple):
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.specular.x__supersampled__mutmut_50": Equivalent(
+        "for row_start in range(0, size, STRIP_ROWS):",
+        "for row_start in range(0, STRIP_ROWS):",
+        "strips that start at every row up to 63 overlap, each writing its rows with their own means:"
+        " every row of the cube is written, with the same value each time (only slower)",
+    ),
+    "shgen.specular.x__supersampled__mutmut_17": Equivalent(
+        "steps = int(np.clip(math.ceil(2.0 * _texels_per_quarter_turn(environment) / size), 1, 4))",
+        "steps = int(np.clip(math.ceil(2.0 * _texels_per_quarter_turn(environment) / size), 1, 5))",
+        "the supersampled path is taken only when a quarter turn holds fewer than twice the cube's"
+        " texels, so 2 x that / size is under 4 and its ceiling at most 4: an upper bound of 5 never"
+        " binds",
+    ),
+    "shgen.specular.x__supersampled__mutmut_39": Equivalent(
+        "cube = np.zeros((6, size, size, 3), dtype=np.float64)",
+        "cube = np.zeros((6, size, size, 3), dtype=None)",
+        "np.zeros makes float64 when no dtype is given",
+    ),
+    "shgen.specular.x__supersampled__mutmut_41": Equivalent(
+        "cube = np.zeros((6, size, size, 3), dtype=np.float64)",
+        "cube = np.zeros((6, size, size, 3), )",
+        "np.zeros makes float64 when no dtype is given",
+    ),
+    "shgen.commands.build.x__kill_workers__mutmut_8": Equivalent(
+        'processes = dict(getattr(pool, "_processes", None) or {})',
+        'processes = dict(getattr(pool, "_processes", ) or {})',
+        "a ProcessPoolExecutor always has _processes (set in its constructor), so getattr's default is never taken",
+    ),
     "shgen.commands.build.x__run_locally__mutmut_30": Equivalent(
         "continue",
         "break",

@@ -86,3 +86,36 @@ def test_a_direction_a_rounding_error_past_a_pole_looks_up_the_poles_row() -> No
     np.testing.assert_array_equal(found[1], found[3])  # the bottom row
     assert any(np.array_equal(found[2], texel) for texel in pixels[0])
     assert any(np.array_equal(found[3], texel) for texel in pixels[3])
+
+
+def _equirect_texel(pixels: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """The texel an equirect map holds at each direction (CONVENTIONS: u = atan2(z, x) / 2 pi + 1/2,
+    v = 1/2 - asin(y) / pi), nearest."""
+    height, width = pixels.shape[:2]
+    u = np.arctan2(d[:, 2], d[:, 0]) / (2 * np.pi) + 0.5
+    v = 0.5 - np.arcsin(np.clip(d[:, 1], -1, 1)) / np.pi
+    return pixels[np.clip(np.floor(v * height), 0, height - 1).astype(int), np.floor(u * width).astype(int) % width]
+
+
+def test_a_coarse_equirect_is_sampled_at_s_by_s_points_per_texel() -> None:
+    from reference import face_vectors
+
+    height, width, size = 240, 480, 80  # a quarter turn is 120 texels, under twice the cube's 80
+    steps = 3  # ceil(2 x 120 / 80)
+    pixels = np.random.default_rng(53).random((height, width, 3)).astype(np.float32)
+    offsets = ((np.arange(steps) + 0.5) / steps - 0.5) * (2.0 / size)
+    centres = 2.0 * (np.arange(size) + 0.5) / size - 1.0
+    for turn in (None, rotation("40,-15,5")):
+        result = base_cube(Equirect(pixels), size, turn)
+        assert result.shape == (6, size, size, 3) and result.dtype == np.float32
+        for face in range(6):
+            total = np.zeros((size, size, 3))
+            for db in offsets:
+                for da in offsets:
+                    b, a = np.meshgrid(centres + db, centres + da, indexing="ij")
+                    d = face_vectors(face, a, b).reshape(-1, 3)
+                    d /= np.linalg.norm(d, axis=1, keepdims=True)
+                    if turn is not None:
+                        d = turn.seen_from(d)
+                    total += _equirect_texel(pixels, d).reshape(size, size, 3)
+            np.testing.assert_allclose(result[face], total / steps**2, rtol=2e-6, atol=1e-7)
