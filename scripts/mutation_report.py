@@ -39,13 +39,6 @@ EQUIVALENT: dict[str, Equivalent] = {
         "strips that start at every row up to 63 overlap, each writing its rows with their own means:"
         " every row of the cube is written, with the same value each time (only slower)",
     ),
-    "shgen.specular.x__supersampled__mutmut_17": Equivalent(
-        "steps = int(np.clip(math.ceil(2.0 * _texels_per_quarter_turn(environment) / size), 1, 4))",
-        "steps = int(np.clip(math.ceil(2.0 * _texels_per_quarter_turn(environment) / size), 1, 5))",
-        "the supersampled path is taken only when a quarter turn holds fewer than twice the cube's"
-        " texels, so 2 x that / size is under 4 and its ceiling at most 4: an upper bound of 5 never"
-        " binds",
-    ),
     "shgen.specular.x__supersampled__mutmut_39": Equivalent(
         "cube = np.zeros((6, size, size, 3), dtype=np.float64)",
         "cube = np.zeros((6, size, size, 3), dtype=None)",
