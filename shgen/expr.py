@@ -123,6 +123,29 @@ class Rsqrt:
 
 
 @dataclass(frozen=True)
+class Abs:
+    """|value|, componentwise."""
+
+    value: Node
+
+
+@dataclass(frozen=True)
+class Exp2:
+    """2^value, componentwise."""
+
+    value: Node
+
+
+@dataclass(frozen=True)
+class Pow:
+    """base^exponent, componentwise, for a base that is never negative (every target leaves a
+    negative base undefined)."""
+
+    base: Node
+    exponent: Node
+
+
+@dataclass(frozen=True)
 class Greater:
     """left > right, a scalar truth value (NaN compares false)."""
 
@@ -150,6 +173,9 @@ class Convert:
 Node = (
     (Input | Normal | Parameter | Const | Uniform | Ref | Add | Sub | Mul | Sum | Dot | Construct | Swizzle | Max)
     | Rsqrt
+    | Abs
+    | Exp2
+    | Pow
     | Greater
     | Select
     | Convert
@@ -271,7 +297,7 @@ class _Widths:
         return max(width(child) for child in children(node))
 
     _width_Add = _width_Sub = _width_Mul = _width_Sum = _width_Max = _widest_operand
-    _width_Rsqrt = _width_Convert = _widest_operand
+    _width_Rsqrt = _width_Convert = _width_Abs = _width_Exp2 = _width_Pow = _widest_operand
 
 
 _WIDTHS = _Widths()
@@ -459,6 +485,16 @@ class _Interpreter:
 
     def _value_Rsqrt(self, node: Rsqrt, kind: type) -> np.ndarray:
         return (kind(1.0) / np.sqrt(self.value(node.value, kind))).astype(kind)
+
+    def _value_Abs(self, node: Abs, kind: type) -> np.ndarray:
+        return np.abs(self.value(node.value, kind)).astype(kind)
+
+    def _value_Exp2(self, node: Exp2, kind: type) -> np.ndarray:
+        return np.exp2(self.value(node.value, kind)).astype(kind)
+
+    def _value_Pow(self, node: Pow, kind: type) -> np.ndarray:
+        base = self.value(node.base, kind)
+        return np.power(base, self.value(node.exponent, kind)).astype(kind)
 
     def _value_Select(self, node: Select, kind: type) -> np.ndarray:
         condition = self.value(node.condition, kind)

@@ -20,6 +20,7 @@ from shgen.expr import Construct, Function, Input, interpret
 from shgen.forms import ALL_FORMS, FORM_ORDERS, FORM_RECORDS, FORM_TABLE, PRECISIONS, form_coefficients, prepare
 from shgen.forms.prepare import light_terms
 from shgen.frames import Rotation
+from shgen.gaussians import DEFAULT_LOBES
 from shgen.inputs import (
     ImageOptions,
     is_coefficient_file,
@@ -52,20 +53,27 @@ class Measured:
     gpu_ms_per_million_normals: float | None
     front: frozenset[str] = frozenset()  # the targets on whose Pareto front it is
     lights: int = 0  # compact lights modelled analytically beside the SH sum
+    lobes: int | None = None  # of a form that takes --lobes
     function: Function | None = field(default=None, compare=False, repr=False)  # what was measured
 
     @property
     def label(self) -> str:
-        """order 3, or order 3 + 1 light."""
+        """order 3, order 3 + 1 light, or 12 lobes fitted to order 9."""
+        base = f"order {self.order}"
+        if FORM_RECORDS[self.form].fitted:
+            base = f"fitted to order {self.order}"
+            if self.lobes is not None:
+                base = f"{self.lobes} lobes {base}"
         if not self.lights:
-            return f"order {self.order}"
-        return f"order {self.order} + {self.lights} light{'s' if self.lights > 1 else ''}"
+            return base
+        return f"{base} + {self.lights} light{'s' if self.lights > 1 else ''}"
 
     def as_dict(self) -> dict[str, object]:
         return {
             "order": self.order,
             "lights": self.lights,
             "form": self.form,
+            **({"lobes": self.lobes} if self.lobes is not None else {}),
             "precision": self.precision,
             "max_error": self.max_error,
             "rms_error": self.rms_error,
@@ -236,10 +244,11 @@ def measure(
     prune: float = 0.0,
     window: str = "none",
     targets: tuple[str, ...] = ("spirv",),
+    lobes: int = DEFAULT_LOBES,
 ) -> list[Measured]:
     """Every (order, form, precision) of every coefficient set (one per light count), with its
     figures on each target, sorted by the first target's cost, each target's Pareto front marked."""
-    built = list(_variants(sets, quantity, orders, forms, precisions, prune, window))
+    built = list(_variants(sets, quantity, orders, forms, precisions, prune, window, lobes))
     jobs = [(function, TARGETS[name]) for *_, function in built for name in targets]
     # Counting a cost runs compilers: processes, which run side by side.
     with ThreadPoolExecutor(max_workers=max(2, min(8, os.cpu_count() or 1))) as pool:
@@ -250,8 +259,11 @@ def measure(
         timing = time_per_normal(function) if gl.has_hardware_gpu() else None
         result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
         errors_found = errors(result, truth.values)
+        lobed = lobes if FORM_RECORDS[form].lobed else None
         measured.append(
-            Measured(order, form, precision, costs, *errors_found, timing, lights=lights, function=function)
+            Measured(
+                order, form, precision, costs, *errors_found, timing, lights=lights, lobes=lobed, function=function
+            )
         )
     first = TARGETS[targets[0]]
     return mark_pareto(sorted(measured, key=lambda m: (*m.rank(first), m.max_error)), targets)
@@ -265,6 +277,7 @@ def _variants(
     precisions: tuple[str, ...],
     prune: float,
     window: str,
+    lobes: int,
 ) -> Iterator[tuple[int, int, str, str, Function]]:
     """(lights, order, form, precision, function) of every variant asked for."""
     for coefficients in sets:
@@ -279,11 +292,14 @@ def _variants(
             for form in forms:
                 if FORM_ORDERS.get(form, order) != order or (form in FORM_ORDERS and prune > 0.0):
                     continue  # ZH3 is one order (and keeps one term for band 2: nothing to prune)
+                if FORM_RECORDS[form].fitted and (order != max(orders) or prune > 0.0):
+                    continue  # fitted once, to the highest order measured; not a sum of terms to prune
                 prepared = plain
                 if form in FORM_ORDERS:
                     prepared = prepare(form_coefficients(values, form), quantity, prune, window, coefficients.lights)
                 for precision in precisions:
-                    yield lights, order, form, precision, make_function(prepared, form, precision).function
+                    function = make_function(prepared, form, precision, lobes=lobes).function
+                    yield lights, order, form, precision, function
 
 
 def mark_pareto(measured: list[Measured], targets: tuple[str, ...]) -> list[Measured]:

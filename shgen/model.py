@@ -28,6 +28,7 @@ from shgen.forms import (
 )
 from shgen.forms.prepare import LightTerm, scaled
 from shgen.frames import in_frame, lights_in_frame
+from shgen.gaussians import DEFAULT_LOBES, LOBES
 from shgen.lights import Light, clamped_cosines
 from shgen.projection import evaluate
 from shgen.sphere import check_normals
@@ -51,6 +52,7 @@ class Variant:
     window: str = "none"
     normalize: bool = False
     frame: str = "gl"  # the world the function's normals are in (shgen.frames)
+    lobes: int = DEFAULT_LOBES  # of the sg form
 
 
 @dataclass(frozen=True)
@@ -70,6 +72,7 @@ class Built:
     target: np.ndarray  # the SH coefficients the snippet stands for: windowed and pruned
     max_error: float  # of the emitted evaluation against the float64 SH sum of `target`, fraction of max
     float32_error: float  # the same with the body in float32: what a float32 backend must reach
+    fit_error: float | None = None  # a fitted form's fit against the SH sum of `target`, fraction of max
 
     @property
     def function(self) -> Function:
@@ -90,6 +93,11 @@ def variant_problem(order: int, variant: Variant) -> str | None:
         return f"the {variant.form} form is built from SH order {wanted}: use --order {wanted}"
     if wanted is not None and variant.prune > 0.0:
         return f"--prune is not for the {variant.form} form: it keeps one zonal term for band 2 already"
+    fitted = FORM_RECORDS[variant.form].fitted
+    if fitted and variant.prune > 0.0:
+        return f"--prune is not for the {variant.form} form: it is fitted to the whole function, not a sum of SH terms"
+    if variant.lobes not in LOBES:
+        return f"--lobes takes {LOBES[0]} to {LOBES[-1]}, not {variant.lobes}"
     if FORM_RECORDS[variant.form].expands and order > EXPANDED_ORDER_LIMIT:
         return (
             f"the {variant.form} form expands the SH sum into monomials, which cancel beyond float32 above"
@@ -117,7 +125,7 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
             f"the {variant.quantity} reaches {prepared.peak:.3g}, beyond what a float32 shader can hold"
             f" ({FLOAT32_LIMIT:.3g}); scale the map down"
         )
-    shaped = make_function(prepared, variant.form, variant.precision, variant.normalize)
+    shaped = make_function(prepared, variant.form, variant.precision, variant.normalize, variant.lobes)
     target = coefficients
     if prepared.window is not None:
         target = coefficients * per_coefficient(prepared.window.factors)[:, None]
@@ -125,7 +133,9 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
         target = target.copy()
         target[list(prepared.dropped)] = 0.0
     normals = check_normals()
-    reference = evaluate(target, normals, variant.quantity) + light_values(prepared.lights, normals)
+    reference = form_values(prepared, variant.form, normals, variant.lobes, target) + light_values(
+        prepared.lights, normals
+    )
     scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
 
     def error(dtype: type) -> float:
@@ -133,7 +143,11 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
 
     measured = error(EVALUATION_TYPES[variant.precision])
     float32 = measured if variant.precision == "high" else error(np.float32)
-    return Built(variant, prepared, shaped, target, measured, float32)
+    fit_error = None
+    if FORM_RECORDS[variant.form].fitted:
+        sh_sum = evaluate(target, normals, variant.quantity) + light_values(prepared.lights, normals)
+        fit_error = float(np.abs(reference - sh_sum).max() / max(float(np.abs(sh_sum).max()), np.finfo(float).tiny))
+    return Built(variant, prepared, shaped, target, measured, float32, fit_error)
 
 
 @lru_cache(maxsize=32)
@@ -147,7 +161,23 @@ def build_cached(coefficients: np.ndarray, variant: Variant, lights: tuple[Light
     return _build_from_bytes(values.tobytes(), values.shape, variant, lights)
 
 
-def make_function(prepared: Prepared, form: str, precision: str, normalize: bool = False) -> Shaped:
+def form_values(prepared: Prepared, form: str, normals: np.ndarray, lobes: int, coefficients: np.ndarray) -> np.ndarray:
+    """What a form's function stands for at (K, 3) normals, without the lights, in float64: the
+    SH sum of `coefficients` (windowed and pruned as the function is), or a fitted form's fit."""
+    reference = FORM_RECORDS[form].reference
+    if reference is None:
+        return evaluate(coefficients, normals, prepared.quantity)
+    values = reference(prepared.values, normals, lobes)
+    return (
+        values * np.array(prepared.colour)[None, :]
+        if prepared.colour is not None
+        else np.broadcast_to(values, (len(normals), 3))
+    )
+
+
+def make_function(
+    prepared: Prepared, form: str, precision: str, normalize: bool = False, lobes: int = DEFAULT_LOBES
+) -> Shaped:
     """The form's expression, with what surrounds the body at full precision.
 
     A medium body leaves out the band-0 term (the average, usually the largest part of the
@@ -161,10 +191,10 @@ def make_function(prepared: Prepared, form: str, precision: str, normalize: bool
         values = prepared.values.copy()
         values[0] = 0.0
         body = replace(prepared, values=values)
-    function = build_function(body, form)
+    function = build_function(body, form, lobes)
     exponent = ranges.scale_exponent(function, precision, body.values)
     if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
-        function = build_function(scaled(body, 2.0**-exponent), form)
+        function = build_function(scaled(body, 2.0**-exponent), form, lobes)
         ranges.check_range(function, precision)
     fallback = average_value(prepared) if normalize else (0.0, 0.0, 0.0)
     scale = 2.0**exponent

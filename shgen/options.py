@@ -9,6 +9,7 @@ import argparse
 from dataclasses import dataclass
 
 from shgen.errors import ShgenError
+from shgen.gaussians import DEFAULT_LOBES, LOBES
 from shgen.inputs import ImageOptions
 from shgen.kernels import QUANTITIES
 from shgen.optionset import Option, OptionSet, nested, option, positive_integer
@@ -44,6 +45,26 @@ ORDER = Option(
     "SH order N: bands 0..N-1, N*N coefficients (default 3, or a coefficient file's order)",
     parse=positive_integer("order"),
     metavar="N",
+)
+
+
+def lobe_count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"the number of lobes must be an integer, got {text!r}") from None
+    if value not in LOBES:
+        raise argparse.ArgumentTypeError(f"the number of lobes is {LOBES[0]} to {LOBES[-1]}, got {value}")
+    return value
+
+
+LOBES_OPTION = Option(
+    "--lobes",
+    f"the sg form's number of spherical Gaussians, {LOBES[0]} to {LOBES[-1]}",
+    parse=lobe_count,
+    default=DEFAULT_LOBES,
+    metavar="N",
+    quiet_default=True,
 )
 
 

@@ -228,7 +228,9 @@ def test_tradeoff_table_json_and_plot(tmp_path) -> None:
     document = json.loads(report.read_text())
     assert document["targets"] == list(targets) and set(document["cost_rules"]) == set(targets)
     variants = document["variants"]
-    assert len(variants) == 3 * 4 * 2 + 2 * 2  # and ZH3 at order 3, its estimate at order 2, both precisions
+    # four forms at three orders, ZH3 at order 3 and its estimate at order 2, and the three fitted
+    # forms fitted to order 3, each at both precisions
+    assert len(variants) == 3 * 4 * 2 + 2 * 2 + 3 * 2
     for key in ("order", "form", "precision", "max_error", "rms_error", *targets):
         assert all(key in v for v in variants)
     assert all("scalar_ops" in v["spirv"] and "cycles" in v["mali-g57"] for v in variants)

@@ -117,7 +117,9 @@ def test_tradeoff_lists_zh3_and_light_variants_and_max_error_picks_a_light(tmp_p
     variants = json.loads(report.read_text())["variants"]
     kinds = {(v["order"], v["form"], v["lights"]) for v in variants}
     assert (3, "zh3", 0) in kinds and (2, "zh3-hallucinated", 1) in kinds and (3, "zh3-hallucinated", 0) not in kinds
-    assert len(variants) == 2 * (4 * 2 + 2)  # 0 and 1 light; four forms at two orders, ZH3 and its estimate
+    # 0 and 1 light; four forms at two orders, ZH3 and its estimate, and the three fitted forms
+    # once each (fitted to the highest order)
+    assert len(variants) == 2 * (4 * 2 + 2 + 3)
     plain = min(v["max_error"] for v in variants if v["order"] == 3 and v["lights"] == 0)
     lit = min(v["max_error"] for v in variants if v["order"] == 3 and v["lights"] == 1)
     assert lit < 0.2 * plain

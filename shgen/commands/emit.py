@@ -18,7 +18,16 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import TARGETS, check_targets, parse_targets
 from shgen.diagnostics import warn
 from shgen.errors import ShgenError
-from shgen.forms import ALL_FORMS, DEFAULT_FORM, FORM_RECORDS, PRECISIONS, UNEXPANDED_FORM, UNIFORM_FORMS
+from shgen.fitting import FITTED_ORDER
+from shgen.forms import (
+    ALL_FORMS,
+    DEFAULT_FORM,
+    FORM_RECORDS,
+    LOBED_FORMS,
+    PRECISIONS,
+    UNEXPANDED_FORM,
+    UNIFORM_FORMS,
+)
 from shgen.frames import FRAME_NAMES, FRAME_WORDS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
 from shgen.languages import LANGUAGE_NAMES, LANGUAGES, Language, reserved_by
@@ -35,6 +44,7 @@ from shgen.model import (
 )
 from shgen.options import (
     DEFAULT_NAMES,
+    LOBES_OPTION,
     ORDER,
     PRUNE,
     QUANTITY,
@@ -84,7 +94,8 @@ class EmitOptions(OptionSet):
         Option(
             "--form",
             "folded literals, folded with run-time constants (folded-uniform), packed run-time vec4 constants,"
-            " recurrences, or ZH3 (order 3; its estimate from order 2)",
+            " recurrences, ZH3 (order 3; its estimate from order 2), or a form fitted to the SH sum's function:"
+            " Valve's ambient cube, L1 with Geomerics' reconstruction, spherical Gaussians (--lobes)",
             ALL_FORMS,
             DEFAULT_FORM,
         )
@@ -92,6 +103,7 @@ class EmitOptions(OptionSet):
     precision: str = option(
         Option("--precision", "medium: mediump / min16float / half inside the function", PRECISIONS, "high")
     )
+    lobes: int = option(LOBES_OPTION)
     quantity: str = option(QUANTITY)
     name: str | None = option(Option("--name", "name of the emitted function", parse=_function_name, metavar="NAME"))
     window: str = option(WINDOW)
@@ -147,6 +159,14 @@ class EmitOptions(OptionSet):
 
     RULES = (
         Rule(
+            ("--lobes", "--form"),
+            lambda o: (
+                None
+                if o.lobes == LOBES_OPTION.default or o.form in LOBED_FORMS or o.max_error is not None
+                else f"--lobes is for --form {' or '.join(LOBED_FORMS)}"
+            ),
+        ),
+        Rule(
             ("--constants", "--form", "--max-error"),
             lambda o: (
                 None
@@ -173,10 +193,15 @@ class EmitOptions(OptionSet):
             ),
         ),
         # --max-error chooses the order, form and precision itself; an order not given is the
-        # coefficient file's, checked when the function is built.
+        # coefficient file's, checked when the function is built (a fitted form's is FITTED_ORDER
+        # for an image, and what it refuses does not depend on the order).
         Rule(
             ("--order", "--form", "--prune"),
-            lambda o: None if o.order is None or o.max_error is not None else variant_problem(o.order, o.variant),
+            lambda o: (
+                None
+                if o.max_error is not None or (o.order is None and not FORM_RECORDS[o.form].fitted)
+                else variant_problem(o.order or FITTED_ORDER, o.variant)
+            ),
         ),
     )
 
@@ -204,7 +229,9 @@ class EmitOptions(OptionSet):
 
     @property
     def variant(self) -> Variant:
-        return Variant(self.quantity, self.form, self.precision, self.prune, self.window, self.normalize, self.frame)
+        return Variant(
+            self.quantity, self.form, self.precision, self.prune, self.window, self.normalize, self.frame, self.lobes
+        )
 
     def resolved(self, order: int, output: str) -> EmitOptions:
         """With the order, the function name and the constants path filled in, as recorded."""
@@ -277,7 +304,10 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
     normal = LANGUAGES[str(options.lang)].printer.parameter
     lines.append(f"for a unit world-space normal {normal} ({FRAME_WORDS[built.variant.frame]}).")
     form = FORM_RECORDS[str(options.form)]
-    lines.append(f"Form: {form.description}, SH order {prepared.order}, {options.precision} precision.")
+    source = f"fitted to the SH order-{prepared.order} sum's function" if form.fitted else f"SH order {prepared.order}"
+    lines.append(f"Form: {form.description}, {source}, {options.precision} precision.")
+    if form.summary is not None:
+        lines.append(f"Fit: {form.summary(prepared.values, built.variant.lobes)}.")
     lines += [f"The arrangement {note}." for note in shaped.function.notes]
     if options.normalize:
         lines.append("The normal is normalized on entry; a zero or NaN normal returns the band-0 value.")
@@ -310,11 +340,18 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
             f" function by at most {prepared.pruning_error:.2e} of its maximum."
         )
     evaluation = "float16" if options.precision == "medium" else "float32"
+    lights = " plus the lights" if prepared.lights else ""
+    if built.fit_error is not None:
+        lines.append(
+            f"The fit is off the float64 SH sum of order {prepared.order}{lights} by at most"
+            f" {built.fit_error:.2e} of its maximum ({len(check_normals())} normals)."
+        )
+        against = f"the float64 fit (its published formula, the fitted numbers){lights}"
+    else:
+        against = f"the float64 SH sum of order {prepared.order}{' as pruned' if prepared.dropped else ''}{lights}"
     lines.append(
-        f"Measured: max |error| {built.max_error:.2e} of the maximum against the float64 SH sum of order"
-        f" {prepared.order}{' as pruned' if prepared.dropped else ''}{' plus the lights' if prepared.lights else ''}"
-        f" ({evaluation} evaluation,"
-        f" {len(check_normals())} normals)."
+        f"Measured: max |error| {built.max_error:.2e} of the maximum against {against}"
+        f" ({evaluation} evaluation, {len(check_normals())} normals)."
     )
     lines += cost_lines(options.gpu or (), built)
     return lines
@@ -399,7 +436,14 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     sets, truth = measure.load_for_measuring(inputs, options.image, options.quantity, max(measure.DEFAULT_ORDERS))
     orders = tuple(order for order in measure.DEFAULT_ORDERS if order <= sets[0].order)
     measured = measure.measure(
-        sets, truth, options.quantity, orders, prune=options.prune, window=options.window, targets=targets[:1]
+        sets,
+        truth,
+        options.quantity,
+        orders,
+        prune=options.prune,
+        window=options.window,
+        targets=targets[:1],
+        lobes=options.lobes,
     )
     deciding = TARGETS[targets[0]]
     best = measure.cheapest_within(measured, options.max_error, deciding.name)
@@ -482,6 +526,8 @@ def emit_files(
     if options.max_error is not None:
         options, chosen_by = choose_variant(sources, options)
         options.consistent()
+    if options.order is None and FORM_RECORDS[options.form].fitted and not is_coefficient_file(sources[0]):
+        options = options.with_values(order=FITTED_ORDER)  # a fitted form's fit to as much of the map as counts
     coefficients = coefficients_at_order(sources, options, coefficients)
     options = settled_light_count(options, coefficients)
     request = EmitRequest(tuple(inputs), output, options.resolved(coefficients.order, output), chosen_by)

@@ -25,7 +25,7 @@ from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, Projector, TexelStrips, is_coefficient_file, load_environment, turned
 from shgen.languages import LANGUAGES
 from shgen.layouts import HCROSS_CELLS, EnvironmentMap, Equirect
-from shgen.options import PRUNE, WINDOW
+from shgen.options import LOBES_OPTION, PRUNE, WINDOW
 from shgen.optionset import OptionSet, nested, option
 from shgen.projection import point_irradiance
 from shgen.rendering import render, template_root
@@ -62,6 +62,7 @@ class PreviewOptions(OptionSet):
     gpu: tuple[str, ...] | None = option(GPU_LIST)
     window: str = option(WINDOW)
     prune: float = option(PRUNE)
+    lobes: int = option(LOBES_OPTION)
     image: ImageOptions = nested(ImageOptions)
 
     RULES = (budget_rule(PREVIEW_ORDERS),)
@@ -333,6 +334,7 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
         options.prune,
         options.window,
         targets,
+        options.lobes,
     )
     if not measured:
         raise ShgenError(

@@ -15,7 +15,7 @@ from shgen.commands.emit import target_list
 from shgen.cost import TARGETS
 from shgen.forms import ALL_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
-from shgen.options import PRUNE, QUANTITY, WINDOW
+from shgen.options import LOBES_OPTION, PRUNE, QUANTITY, WINDOW
 from shgen.optionset import Option, OptionSet, Rule, nested, option
 
 
@@ -81,6 +81,7 @@ class TradeoffOptions(OptionSet):
     quantity: str = option(QUANTITY)
     window: str = option(WINDOW)
     prune: float = option(PRUNE)
+    lobes: int = option(LOBES_OPTION)
     json: str | None = option(Option("--json", "also write the measurements as JSON", metavar="FILE"))
     plot: str | None = option(Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png"))
     image: ImageOptions = nested(ImageOptions)
@@ -125,6 +126,7 @@ def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffRes
         options.prune,
         options.window,
         targets,
+        options.lobes,
     )
     return TradeoffResult(tuple(inputs), options.quantity, truth, targets, tuple(measured))
 

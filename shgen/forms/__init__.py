@@ -14,21 +14,31 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from shgen.ambient_cube import evaluate as cube_values
 from shgen.expr import Function, live_lets
+from shgen.forms import fits
+from shgen.forms.ambient_cube import ambient_cube_function
 from shgen.forms.folded import folded_function
+from shgen.forms.gaussians import gaussians_function
+from shgen.forms.geomerics import geomerics_function
 from shgen.forms.light_terms import with_light_terms
 from shgen.forms.packed import packed_function
 from shgen.forms.prepare import Prepared, prepare
 from shgen.forms.recurrence import recurrence_function
 from shgen.forms.runtime import with_runtime_constants
 from shgen.forms.zh3 import zh3_function
+from shgen.gaussians import DEFAULT_LOBES
 from shgen.zh3 import hallucinated, zonal_projection
+
+# A fitted form's float64 values at (K, 3) normals, of the band-scaled SH values it is fitted
+# to, for a number of lobes: (K, channels), the reference its snippets are checked against.
+Reference = Callable[[np.ndarray, np.ndarray, int], np.ndarray]
 
 
 @dataclass(frozen=True)
 class Form:
     name: str
-    builder: Callable[[Prepared], Function]
+    builder: Callable[..., Function]  # (prepared), and the number of lobes for a fitted form
     description: str  # the banner's "Form:" line
     marker: str  # its matplotlib marker in tradeoff --plot
     order: int | None = None  # the one SH order it is built from, where it takes only one
@@ -37,6 +47,15 @@ class Form:
     runtime_constants: bool = False  # reads vec4 run-time constants, written to a constants file
     lifts_literals: bool = False  # its body's vector literals become run-time constants (forms/runtime.py)
     medium_band_zero: bool = False  # a medium body keeps band 0 (in the packed layout's constants)
+    # A fitted form is not the SH sum: it is fitted to the function the sum stands for (by
+    # shgen.fitting), its builder takes the number of lobes, and this is its float64 value.
+    reference: Reference | None = None
+    summary: Callable[[np.ndarray, int], str] | None = None  # the banner's account of a fit's numbers
+    lobed: bool = False  # takes --lobes
+
+    @property
+    def fitted(self) -> bool:
+        return self.reference is not None
 
 
 FORM_TABLE = (
@@ -80,11 +99,46 @@ FORM_TABLE = (
         order=2,
         coefficients=hallucinated,
     ),
+    Form(
+        "ambient-cube",
+        ambient_cube_function,
+        "ambient-cube (Valve's six colours blended by the normal's squared components, McTaggart 2004; least squares)",
+        "X",
+        expands=False,
+        medium_band_zero=True,
+        reference=lambda values, normals, lobes: cube_values(fits.cube_colours(values), normals),
+        summary=lambda values, lobes: fits.cube_summary(values),
+    ),
+    Form(
+        "l1-geomerics",
+        geomerics_function,
+        "l1-geomerics (SH L1 through Geomerics' non-linear reconstruction, Enlighten 2013; least squares)",
+        "v",
+        expands=False,
+        medium_band_zero=True,
+        reference=lambda values, normals, lobes: fits.reconstruction(values).values(normals),
+        summary=lambda values, lobes: fits.reconstruction_summary(values),
+    ),
+    Form(
+        "sg",
+        gaussians_function,
+        "sg (spherical Gaussians on fixed spiral axes, one sharpness; Pettineo 2016; least squares)",
+        "*",
+        expands=False,
+        medium_band_zero=True,
+        reference=lambda values, normals, lobes: fits.lobes_of(values, lobes).values(normals),
+        summary=lambda values, lobes: fits.lobes_summary(values, lobes),
+        lobed=True,
+    ),
 )
 FORM_RECORDS = {form.name: form for form in FORM_TABLE}
 DEFAULT_FORM = FORM_TABLE[0].name  # emit's, and the variant the preview opens on
 ALL_FORMS = tuple(FORM_RECORDS)
-FORMS = tuple(f.name for f in FORM_TABLE if f.order is None)  # the forms of a whole SH sum, at any order
+FORMS = tuple(
+    f.name for f in FORM_TABLE if f.order is None and not f.fitted
+)  # the forms of a whole SH sum, at any order
+FITTED_FORMS = tuple(f.name for f in FORM_TABLE if f.fitted)
+LOBED_FORMS = tuple(f.name for f in FORM_TABLE if f.lobed)  # the forms --lobes is for
 # The forms whose function reads run-time constants, which emit writes to a constants file.
 UNIFORM_FORMS = tuple(f.name for f in FORM_TABLE if f.runtime_constants)
 # The order a form takes, where it takes only one: ZH3 reads bands 0-2, its estimate 0-1.
@@ -102,10 +156,10 @@ def form_coefficients(coefficients: np.ndarray, form: str) -> np.ndarray:
 PRECISIONS = ("high", "medium")
 
 
-def build_function(prepared: Prepared, form: str) -> Function:
+def build_function(prepared: Prepared, form: str, lobes: int = DEFAULT_LOBES) -> Function:
     """The form's function, keeping only the temporaries its result reads."""
     record = FORM_RECORDS[form]
-    body = record.builder(prepared)
+    body = record.builder(prepared, lobes) if record.fitted else record.builder(prepared)  # type: ignore[call-arg]
     if record.lifts_literals:
         body = with_runtime_constants(body)
     function = with_light_terms(body, prepared.lights, packed=record.runtime_constants)
@@ -115,10 +169,12 @@ def build_function(prepared: Prepared, form: str) -> Function:
 __all__ = [
     "ALL_FORMS",
     "DEFAULT_FORM",
+    "FITTED_FORMS",
     "FORMS",
     "FORM_ORDERS",
     "FORM_RECORDS",
     "FORM_TABLE",
+    "LOBED_FORMS",
     "PRECISIONS",
     "UNEXPANDED_FORM",
     "UNIFORM_FORMS",

@@ -7,11 +7,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from shgen.expr import (
+    Abs,
     Add,
     Const,
     Construct,
     Convert,
     Dot,
+    Exp2,
     Function,
     Greater,
     Input,
@@ -21,6 +23,7 @@ from shgen.expr import (
     Node,
     Normal,
     Parameter,
+    Pow,
     Ref,
     Rsqrt,
     Select,
@@ -83,6 +86,10 @@ class Printer:
     to_body = "{value}"
     to_full = "{value}"
     rsqrt = "inversesqrt({})"
+    # Calls every target spells alike (GLSL, HLSL, Metal and WGSL all name them so).
+    absolute = "abs({})"
+    power_of_two = "exp2({})"
+    power = "pow({}, {})"
     select = "mix({fallback}, {value}, bvec{width}({condition}))"
     function_qualifier = ""
     # Declarations: the function, its parameter and each temporary.
@@ -198,6 +205,15 @@ class Printer:
 
     def _print_Rsqrt(self, node: Rsqrt, context: int) -> str:
         return self.rsqrt.format(self.expression(node.value))
+
+    def _print_Abs(self, node: Abs, context: int) -> str:
+        return self.absolute.format(self.expression(node.value))
+
+    def _print_Exp2(self, node: Exp2, context: int) -> str:
+        return self.power_of_two.format(self.expression(node.value))
+
+    def _print_Pow(self, node: Pow, context: int) -> str:
+        return self.power.format(self.expression(node.base), self.expression(node.exponent))
 
     def _print_Greater(self, node: Greater, context: int) -> str:
         return f"{self.expression(node.left, 2)} > {self.expression(node.right, 2)}"

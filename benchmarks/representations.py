@@ -1,0 +1,110 @@
+"""Irradiance error of each representation shgen emits, in Probulator's unit, for the page
+docs/representations.md:
+
+    .venv/bin/python benchmarks/representations.py samples/forest.exr samples/courtyard.exr samples/studio.exr
+    .venv/bin/python benchmarks/representations.py --maps docs/figures PROBES/ennis.hdr ...
+
+For each map: the mean squared error of E/pi over the map's own latitude-longitude texel centres
+(every texel weighted alike, as Probulator weighs its output pixels), the mean of R, G and B,
+against the irradiance integrated exactly from every texel; beside it the same weighted by solid
+angle (what a least-squares fit over the sphere minimises). Each representation is the function
+shgen emits for it (`--quantity radiance`, high precision), evaluated as it is printed, in
+float32. With --maps FOLDER, also a PNG of each representation's error over the map."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from shgen.expr import interpret  # noqa: E402
+from shgen.inputs import ImageOptions, load_coefficients, load_environment  # noqa: E402
+from shgen.model import Variant, build  # noqa: E402
+from shgen.projection import texel_irradiance  # noqa: E402
+from shgen.sphere import texel_blocks  # noqa: E402
+
+# (column, form, SH order, lobes): Probulator's rows, then shgen's other lobe counts.
+REPRESENTATIONS = (
+    ("ambient cube", "ambient-cube", 9, 12),
+    ("L1 Geomerics", "l1-geomerics", 9, 12),
+    ("SH L1", "folded", 2, 12),
+    ("SH L2", "folded", 3, 12),
+    ("SH L4", "folded", 5, 12),
+    ("SG 12", "sg", 9, 12),
+    ("SG 8", "sg", 9, 8),
+    ("SG 4", "sg", 9, 4),
+)
+
+
+def measured(path: str) -> tuple[dict[str, tuple[float, float]], dict[str, np.ndarray], tuple[int, int]]:
+    """{column: (unweighted MSE, solid-angle-weighted MSE)}, each column's error per texel (H, W),
+    and the map's (H, W)."""
+    options = ImageOptions()
+    environment, _ = load_environment([path], options)
+    blocks = list(texel_blocks(environment))
+    directions = np.concatenate([b[0] for b in blocks])
+    weights = np.concatenate([b[1] for b in blocks])
+    truth = texel_irradiance(environment, directions) / math.pi
+    shape = environment.pixels.shape[:2]  # type: ignore[union-attr]
+    coefficients = load_coefficients([path], 9, options)
+    errors, maps = {}, {}
+    for column, form, order, lobes in REPRESENTATIONS:
+        built = build(coefficients.values[: order * order], Variant(form=form, lobes=lobes))
+        values = interpret(built.function, directions, np.float32)
+        squared = (values - truth) ** 2
+        errors[column] = (float(squared.mean()), float((squared.mean(axis=1) * weights).sum() / weights.sum()))
+        maps[column] = np.sqrt(squared.mean(axis=1)).reshape(shape) / max(float(np.abs(truth).max()), 1e-30)
+    return errors, maps, shape
+
+
+def error_maps(name: str, maps: dict[str, np.ndarray], folder: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    columns = [c for c, *_ in REPRESENTATIONS]
+    figure, panels = plt.subplots(2, 4, figsize=(12, 3.6), dpi=110)
+    for axes, column in zip(panels.flat, columns, strict=True):
+        image = axes.imshow(maps[column], cmap="magma", vmin=0.0, vmax=0.1, interpolation="nearest")
+        axes.set_title(column, fontsize=9)
+        axes.set_xticks([])
+        axes.set_yticks([])
+    figure.colorbar(image, ax=panels, shrink=0.8, label="|error| / max E (RGB rms)")
+    figure.suptitle(f"{name}: error of each representation over the map (latitude-longitude)", fontsize=10)
+    out = folder / f"representations-{name}.png"
+    figure.savefig(out, metadata={"Software": None, "Creation Time": None})
+    plt.close(figure)
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("maps", nargs="+")
+    parser.add_argument("--maps", dest="folder", type=Path, help="also write each map's error maps here")
+    arguments = parser.parse_args()
+    columns = [c for c, *_ in REPRESENTATIONS]
+    print("| map | " + " | ".join(columns) + " |")
+    print("|---|" + "---|" * len(columns))
+    weighted_rows = []
+    for path in arguments.maps:
+        name = Path(path).stem
+        errors, maps, _ = measured(path)
+        print(f"| {name} | " + " | ".join(f"{errors[c][0]:.3g}" for c in columns) + " |")
+        weighted_rows.append(f"| {name} | " + " | ".join(f"{errors[c][1]:.3g}" for c in columns) + " |")
+        if arguments.folder is not None:
+            error_maps(name, maps, arguments.folder)
+    print("\nweighted by solid angle:\n")
+    print("| map | " + " | ".join(columns) + " |")
+    print("|---|" + "---|" * len(columns))
+    print("\n".join(weighted_rows))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,254 @@
+"""The fitted forms against their published formulas, written out here from the papers and not
+from shgen's code, each fitted here as the docs say shgen fits it (least squares over the
+golden-angle spiral of 4096 directions, to the irradiance of the map's order-9 projection):
+
+- Valve's ambient cube (McTaggart 2004): E = x^2 C[x < 0 ? -x : +x] + y^2 C[..] + z^2 C[..], the
+  colours non-negative least squares (Lawson and Hanson's active-set method);
+- L1 with Geomerics' reconstruction (Enlighten 2013): r = |R1|, q = (1 + n.R1/r)/2,
+  p = 1 + 2r/R0, a = (1 - r/R0)/(1 + r/R0), E = R0 (a + (1 - a)(p + 1) q^p), R0 and R1 fitted by
+  Gauss-Newton from Enlighten's start (R0 the mean, R1 half the band-1 gradient);
+- N spherical Gaussians (Pettineo 2016): E = sum_k a_k exp(lambda (n.d_k - 1)), d_k the spiral
+  of N points, the colours fitted for the snippet's own lambda.
+
+Each snippet is executed in every language and compared with that formula."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+import reference
+from conftest import run_cli, world_languages, write_exr
+from test_lights import PLACES, SUN, _equirect
+
+from shgen.languages import LANGUAGES
+
+FOREST = Path(__file__).resolve().parent.parent / "samples" / "forest.exr"
+FIT_DIRECTIONS = 4096
+
+
+@pytest.fixture(scope="module")
+def fit_target() -> tuple[np.ndarray, np.ndarray]:
+    """The directions fits are made over, and the forest's E/pi there, from its order-9 projection."""
+    coefficients = reference.project(reference.read_image(FOREST)[..., :3], 9)
+    directions = reference.fibonacci(FIT_DIRECTIONS)
+    return directions, reference.evaluate(coefficients, directions, "radiance")
+
+
+def _cube_weights(normals: np.ndarray) -> np.ndarray:
+    """Valve's lookup: each axis's squared component goes to the face its sign picks."""
+    weights = np.zeros((len(normals), 6))
+    for axis in range(3):
+        face = 2 * axis + (normals[:, axis] < 0.0)
+        weights[np.arange(len(normals)), face] = normals[:, axis] ** 2
+    return weights
+
+
+def _nnls(design: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Lawson and Hanson (1974): grow the set of free unknowns by the most promising, stepping
+    back to the boundary whenever a free one would go negative."""
+    count = design.shape[1]
+    x, free = np.zeros(count), np.zeros(count, dtype=bool)
+    for _ in range(4 * count):
+        gradient = design.T @ (target - design @ x)
+        if free.all() or gradient[~free].max() <= 1e-12 * np.abs(gradient).max():
+            break
+        free[int(np.argmax(np.where(free, -np.inf, gradient)))] = True
+        while True:
+            trial = np.zeros(count)
+            trial[free] = np.linalg.lstsq(design[:, free], target, rcond=None)[0]
+            if trial[free].min() > 0.0:
+                x = trial
+                break
+            blocked = free & (trial <= 0.0)
+            x = x + np.min(x[blocked] / (x[blocked] - trial[blocked])) * (trial - x)
+            free &= x > 1e-15
+    return x
+
+
+def _cube_colours(target: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    directions, values = target
+    return np.stack([_nnls(_cube_weights(directions), values[:, c]) for c in range(3)], axis=1)
+
+
+def _ambient_cube(target: tuple[np.ndarray, np.ndarray], normals: np.ndarray) -> np.ndarray:
+    return _cube_weights(normals) @ _cube_colours(target)
+
+
+def _geomerics(mean: float, vector: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    length = float(np.linalg.norm(vector))
+    q = 0.5 * (1.0 + normals @ (vector / length))
+    p = 1.0 + 2.0 * length / mean
+    a = (1.0 - length / mean) / (1.0 + length / mean)
+    return mean * (a + (1.0 - a) * (p + 1.0) * q**p)
+
+
+def _geomerics_fit(target: tuple[np.ndarray, np.ndarray], normals: np.ndarray) -> np.ndarray:
+    """Gauss-Newton per channel from Enlighten's start, halving a step that does not help."""
+    directions, values = target
+    result = np.zeros((len(normals), 3))
+    for channel in range(3):
+        wanted = values[:, channel]
+        mean = float(wanted.mean())
+        gradient = 3.0 * (directions * wanted[:, None]).mean(axis=0)  # E ~ mean + gradient . n
+        parameters = np.array([mean, *(0.5 * gradient)])
+
+        def residual(p: np.ndarray, wanted: np.ndarray = wanted) -> np.ndarray:
+            return _geomerics(p[0], p[1:], directions) - wanted
+
+        for _ in range(100):
+            now = residual(parameters)
+            jacobian = np.stack(
+                [
+                    (residual(parameters + h) - residual(parameters - h)) / (2e-7 * mean)
+                    for h in np.eye(4) * 1e-7 * mean
+                ],
+                axis=1,
+            )
+            step, *_ = np.linalg.lstsq(jacobian, -now, rcond=None)
+            while np.sum(residual(parameters + step) ** 2) >= np.sum(now**2) and np.abs(step).max() > 1e-15:
+                step = step / 2.0
+            parameters = parameters + step
+        result[:, channel] = _geomerics(parameters[0], parameters[1:], normals)
+    return result
+
+
+def _gaussians(target: tuple[np.ndarray, np.ndarray], lobes: int, sharpness: float, normals: np.ndarray) -> np.ndarray:
+    directions, values = target
+    axes = reference.fibonacci(lobes)
+
+    def basis(points: np.ndarray) -> np.ndarray:
+        return np.exp(sharpness * (points @ axes.T - 1.0))
+
+    colours, *_ = np.linalg.lstsq(basis(directions), values, rcond=None)
+    return basis(normals) @ colours
+
+
+def _snippet_sharpness(text: str) -> float:
+    """lambda from the snippet itself: each lobe subtracts lambda log2(e) inside its exp2."""
+    rates = {float(r) for r in re.findall(r"\) - ([0-9.e+-]+)(?:h|f)?\)", text)}
+    assert len(rates) == 1, rates
+    return rates.pop() * math.log(2.0)
+
+
+def _emit(tmp_path: Path, lang: str, form: str, *extra: object) -> str:
+    snippet = tmp_path / f"{form}{LANGUAGES[lang].extensions[0]}"
+    result = run_cli("emit", FOREST, "--lang", lang, "--form", form, "--quantity", "radiance", *extra, "-o", snippet)
+    assert result.code == 0, result.stderr
+    assert run_cli("validate", snippet).code == 0
+    return snippet.read_text()
+
+
+@pytest.mark.parametrize("form", ["ambient-cube", "l1-geomerics", "sg"])
+@pytest.mark.parametrize("lang", sorted(world_languages()))
+def test_each_fitted_form_runs_as_its_published_formula(tmp_path, fit_target, lang: str, form: str) -> None:
+    text = _emit(tmp_path, lang, form)
+    normals = reference.check_normals(512)
+    if form == "ambient-cube":
+        expected = _ambient_cube(fit_target, normals)
+        assert "McTaggart 2004" in text and "abs(" in text
+    elif form == "l1-geomerics":
+        expected = _geomerics_fit(fit_target, normals)
+        assert "Enlighten 2013" in text and "pow(" in text
+    else:
+        expected = _gaussians(fit_target, 12, _snippet_sharpness(text), normals)
+        assert "Pettineo 2016" in text and text.count("exp2(") == 12
+    assert "fitted to the SH order-9 sum's function" in text
+    output = LANGUAGES[lang].run(text, "shRadiance", normals, None)
+    assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
+
+
+@pytest.mark.parametrize("form", ["ambient-cube", "l1-geomerics", "sg"])
+def test_a_medium_fitted_form_stays_within_half_precision(tmp_path, fit_target, form: str) -> None:
+    text = _emit(tmp_path, "glsl", form, "--precision", "medium", "--lobes", "8" if form == "sg" else "12")
+    normals = reference.check_normals(512)
+    if form == "ambient-cube":
+        expected = _ambient_cube(fit_target, normals)
+    elif form == "l1-geomerics":
+        expected = _geomerics_fit(fit_target, normals)
+    else:
+        expected = _gaussians(fit_target, 8, _snippet_sharpness(text), normals)
+    assert "mediump" in text
+    # llvmpipe runs mediump at float32: the half-precision rounding is validate's float16 check.
+    output = LANGUAGES["glsl"].run(text, "shRadiance", normals, None)
+    assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
+
+
+def test_the_fits_are_least_squares_over_the_sphere(fit_target) -> None:
+    """A fitted form is closer to the function it is fitted to than any nearby choice of its
+    numbers: moving the ambient cube's colours any way that keeps them non-negative makes the
+    fit worse."""
+    directions, values = fit_target
+    best = np.sum((_geomerics_fit(fit_target, directions) - values) ** 2)
+    cube = np.sum((_ambient_cube(fit_target, directions) - values) ** 2)
+    rng = np.random.default_rng(3)
+    colours = _cube_colours(fit_target)
+    for _ in range(8):  # any move that keeps the colours non-negative makes it worse
+        moved = _cube_weights(directions) @ np.maximum(colours + 1e-3 * rng.normal(size=colours.shape), 0.0)
+        assert np.sum((moved - values) ** 2) > cube
+    assert best < cube * 2.0  # both are fits of the same smooth function; neither is far off
+
+
+def test_tradeoff_lists_the_fitted_forms_with_error_and_cost(tmp_path, fit_target) -> None:
+    report = tmp_path / "t.json"
+    result = run_cli(
+        "tradeoff", FOREST, "--forms", "folded,ambient-cube,l1-geomerics,sg", "--orders", "2,3,9",
+        "--precisions", "high", "--gpu", "spirv", "--json", report,
+    )  # fmt: skip
+    assert result.code == 0, result.stderr
+    variants = json.loads(report.read_text())["variants"]
+    fitted = {v["form"]: v for v in variants if v["form"] != "folded"}
+    assert set(fitted) == {"ambient-cube", "l1-geomerics", "sg"}
+    assert all(v["order"] == 9 for v in fitted.values()) and fitted["sg"]["lobes"] == 12
+    normals = reference.check_normals(1024)
+    truth = reference.brute_force_irradiance(reference.read_image(FOREST)[..., :3], normals) / math.pi
+    expected = {
+        "ambient-cube": _ambient_cube(fit_target, normals),
+        "l1-geomerics": _geomerics_fit(fit_target, normals),
+    }
+    for form, values in expected.items():
+        max_error = np.abs(values - truth).max() / np.abs(truth).max()
+        rms_error = math.sqrt(np.mean((values - truth) ** 2) / np.mean(truth**2))
+        assert fitted[form]["max_error"] == pytest.approx(max_error, rel=1e-3)
+        assert fitted[form]["rms_error"] == pytest.approx(rms_error, rel=1e-3)
+        assert fitted[form]["spirv"]["scalar_ops"] > 0
+    # twelve lobes are more accurate than the ambient cube, and cost more
+    assert fitted["sg"]["rms_error"] < fitted["ambient-cube"]["rms_error"]
+    assert fitted["sg"]["spirv"]["scalar_ops"] > fitted["ambient-cube"]["spirv"]["scalar_ops"]
+
+
+def test_a_fitted_form_takes_the_residual_after_the_lights(tmp_path) -> None:
+    """A sun taken out as a light, the ambient cube fitted to the rest: closer to the texels than
+    the cube fitted to the sun and sky together by more than half (what is left is the cube's own
+    error on the sky)."""
+    sun = write_exr(tmp_path / "sun.exr", _equirect([(PLACES["generic"], SUN)]))
+    report = tmp_path / "t.json"
+    result = run_cli(
+        "tradeoff", sun, "--lights", "1", "--forms", "ambient-cube", "--orders", "9", "--precisions", "high",
+        "--gpu", "spirv", "--json", report,
+    )  # fmt: skip
+    assert result.code == 0, result.stderr
+    errors = {v["lights"]: v["max_error"] for v in json.loads(report.read_text())["variants"]}
+    assert errors[1] < 0.5 * errors[0]
+    snippet = tmp_path / "cube.glsl"
+    assert run_cli("emit", sun, "--lang", "glsl", "--form", "ambient-cube", "--lights", "1", "-o", snippet).code == 0
+    assert "compact light(s)" in snippet.read_text() and run_cli("validate", snippet).code == 0
+
+
+@pytest.mark.parametrize(
+    ("words", "message"),
+    [
+        (["--form", "sg", "--lobes", "3"], "the number of lobes is 4 to 12, got 3"),
+        (["--form", "sg", "--lobes", "13"], "the number of lobes is 4 to 12, got 13"),
+        (["--form", "folded", "--lobes", "8"], "--lobes is for --form sg"),
+        (["--form", "ambient-cube", "--prune", "0.01"], "--prune is not for the ambient-cube form"),
+    ],
+)
+def test_the_fitted_forms_refuse_what_they_are_not(tmp_path, words: list[str], message: str) -> None:
+    result = run_cli("emit", FOREST, "--lang", "glsl", *words, "-o", tmp_path / "x.glsl")
+    assert result.code == 2 and message in result.stderr, result.stderr
+    assert not (tmp_path / "x.glsl").exists()
