@@ -31,6 +31,7 @@ nav:
       - Engine profiles: profiles.md
   - The trade:
       - Speed against accuracy: tradeoff.md
+      - "Beyond SH: fitted forms": representations.md
       - Error maps: errors.md
       - Preview page: preview.md
   - Extremes: extremes.md

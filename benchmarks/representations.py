@@ -4,8 +4,9 @@ docs/representations.md:
     .venv/bin/python benchmarks/representations.py samples/forest.exr samples/courtyard.exr samples/studio.exr
     .venv/bin/python benchmarks/representations.py --maps docs/figures PROBES/ennis.hdr ...
 
-For each map: the mean squared error of E/pi over the map's own latitude-longitude texel centres
-(every texel weighted alike, as Probulator weighs its output pixels), the mean of R, G and B,
+For each map: the mean squared error of E/pi over the centres of a 256 x 128 latitude-longitude
+grid (Probulator's output image, whose pixels are its probes' texels; every pixel weighted
+alike, as Probulator weighs them), the mean of R, G and B,
 against the irradiance integrated exactly from every texel; beside it the same weighted by solid
 angle (what a least-squares fit over the sphere minimises). Each representation is the function
 shgen emits for it (`--quantity radiance`, high precision), evaluated as it is printed, in
@@ -23,12 +24,15 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from shgen import ambient_cube  # noqa: E402
 from shgen.expr import interpret  # noqa: E402
 from shgen.inputs import ImageOptions, load_coefficients, load_environment  # noqa: E402
+from shgen.layouts import Equirect  # noqa: E402
 from shgen.model import Variant, build  # noqa: E402
 from shgen.projection import texel_irradiance  # noqa: E402
 from shgen.sphere import texel_blocks  # noqa: E402
 
+OUTPUT_SHAPE = (128, 256)
 # (column, form, SH order, lobes): Probulator's rows, then shgen's other lobe counts.
 REPRESENTATIONS = (
     ("ambient cube", "ambient-cube", 9, 12),
@@ -47,11 +51,10 @@ def measured(path: str) -> tuple[dict[str, tuple[float, float]], dict[str, np.nd
     and the map's (H, W)."""
     options = ImageOptions()
     environment, _ = load_environment([path], options)
-    blocks = list(texel_blocks(environment))
-    directions = np.concatenate([b[0] for b in blocks])
-    weights = np.concatenate([b[1] for b in blocks])
+    shape = OUTPUT_SHAPE
+    grid = Equirect(np.zeros((*shape, 3), dtype=np.float32))
+    directions, weights, _ = next(texel_blocks(grid))
     truth = texel_irradiance(environment, directions) / math.pi
-    shape = environment.pixels.shape[:2]  # type: ignore[union-attr]
     coefficients = load_coefficients([path], 9, options)
     errors, maps = {}, {}
     for column, form, order, lobes in REPRESENTATIONS:
@@ -60,6 +63,20 @@ def measured(path: str) -> tuple[dict[str, tuple[float, float]], dict[str, np.nd
         squared = (values - truth) ** 2
         errors[column] = (float(squared.mean()), float((squared.mean(axis=1) * weights).sum() / weights.sum()))
         maps[column] = np.sqrt(squared.mean(axis=1)).reshape(shape) / max(float(np.abs(truth).max()), 1e-30)
+        if form == "folded":  # Probulator clamps its SH irradiance at 0; shgen's sum is not clamped
+            clamped = (np.maximum(values, 0.0) - truth) ** 2
+            errors[f"{column} clamped"] = (
+                float(clamped.mean()),
+                float((clamped.mean(axis=1) * weights).sum() / weights.sum()),
+            )
+    # Probulator's own objective for the cube: non-negative least squares over the map's pixels,
+    # every pixel alike (shgen's is over the sphere, by solid angle).
+    colours = ambient_cube.fit(truth, directions)
+    squared = (ambient_cube.evaluate(colours, directions) - truth) ** 2
+    errors["ambient cube, fitted over the pixels"] = (
+        float(squared.mean()),
+        float((squared.mean(axis=1) * weights).sum() / weights.sum()),
+    )
     return errors, maps, shape
 
 
@@ -70,9 +87,9 @@ def error_maps(name: str, maps: dict[str, np.ndarray], folder: Path) -> Path:
     import matplotlib.pyplot as plt
 
     columns = [c for c, *_ in REPRESENTATIONS]
-    figure, panels = plt.subplots(2, 4, figsize=(12, 3.6), dpi=110)
+    figure, panels = plt.subplots(2, 4, figsize=(11, 3.3), dpi=110)
     for axes, column in zip(panels.flat, columns, strict=True):
-        image = axes.imshow(maps[column], cmap="magma", vmin=0.0, vmax=0.1, interpolation="nearest")
+        image = axes.imshow(maps[column], cmap="magma", vmin=0.0, vmax=0.25, interpolation="nearest")
         axes.set_title(column, fontsize=9)
         axes.set_xticks([])
         axes.set_yticks([])
@@ -90,6 +107,7 @@ def main() -> None:
     parser.add_argument("--maps", dest="folder", type=Path, help="also write each map's error maps here")
     arguments = parser.parse_args()
     columns = [c for c, *_ in REPRESENTATIONS]
+    columns += ["SH L1 clamped", "SH L2 clamped", "SH L4 clamped", "ambient cube, fitted over the pixels"]
     print("| map | " + " | ".join(columns) + " |")
     print("|---|" + "---|" * len(columns))
     weighted_rows = []
