@@ -1,0 +1,53 @@
+"""The prefiltered specular cube of a small map, pinned: every mip of `specular_cube` on a
+64 x 32 equirect with a bright spot, against tests/golden/values-specular.txt (refreshed only
+by `pytest --update`), to seven significant digits. tests/test_gltf_light.py holds the filter
+to its error bound against a brute-force sum; this pins the result inside that bound, so that
+a change to the tree's centroids, its radii, which nodes it opens or the order of its sums
+shows, though it stays within the bound."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from shgen.layouts import Equirect
+from shgen.specular import specular_cube
+
+# Every STRIDE-th texel of each mip along both axes of each face.
+STRIDES = (4, 2, 1)
+
+
+def _map() -> Equirect:
+    v = (np.arange(32)[:, None] + 0.5) / 32
+    u = (np.arange(64)[None, :] + 0.5) / 64
+    channels = np.broadcast_arrays(0.2 + np.sin(3.0 * u) * v, 0.1 + u * u + 0.0 * v, 0.3 + 0.0 * u + v * v)
+    pixels = np.stack(channels, axis=-1).astype(np.float32)
+    pixels[8:10, 20:23] = [40.0, 30.0, 20.0]  # a small bright source, for the sharp lobes
+    return Equirect(pixels)
+
+
+def _text(mips: list[np.ndarray]) -> str:
+    lines = []
+    for number, (mip, stride) in enumerate(zip(mips, STRIDES, strict=True)):
+        lines.append(f"mip {number}: {mip.shape[1]} x {mip.shape[2]}, every {stride}")
+        for face in range(6):
+            for row in mip[face, ::stride, ::stride]:
+                lines.append(" ".join(f"{v:.6e}" for v in row.reshape(-1)))
+    return "\n".join(lines) + "\n"
+
+
+def test_the_specular_mips_of_a_small_map(golden) -> None:
+    mips = specular_cube(_map(), 64, np.eye(3))
+    assert [m.shape for m in mips] == [(6, 64, 64, 3), (6, 32, 32, 3), (6, 16, 16, 3)]
+    assert all(m.dtype == np.float32 for m in mips)
+    golden("values-specular.txt", _text(mips))
+
+
+def test_a_turned_frame_moves_the_texels_it_reads() -> None:
+    """With frame = a quarter turn about +Y the mips hold P at the turned directions: mip 0's
+    face +Z of the turned cube is the unturned cube's face +X, texel for texel (the turn maps
+    one face onto the other)."""
+    turn = np.array([[0.0, 0.0, 1.0], [0.0, 1.0, 0.0], [-1.0, 0.0, 0.0]])  # +Z -> +X
+    plain = specular_cube(_map(), 64, np.eye(3))
+    turned = specular_cube(_map(), 64, turn)
+    assert np.array_equal(turned[0][4], plain[0][0])
+    np.testing.assert_allclose(turned[2][4], plain[2][0], rtol=2e-5)
