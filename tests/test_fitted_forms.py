@@ -252,3 +252,23 @@ def test_the_fitted_forms_refuse_what_they_are_not(tmp_path, words: list[str], m
     result = run_cli("emit", FOREST, "--lang", "glsl", *words, "-o", tmp_path / "x.glsl")
     assert result.code == 2 and message in result.stderr, result.stderr
     assert not (tmp_path / "x.glsl").exists()
+
+
+@pytest.mark.parametrize("form", ["ambient-cube", "l1-geomerics", "sg"])
+def test_a_unity_include_fits_in_unitys_world(tmp_path, fit_target, form: str) -> None:
+    """--lang unity-hlsl takes Unity's normals (shgen's with z negated): the cube's faces and the
+    lobes' axes are Unity's, and the fit is the fit of the map as Unity's world shows it."""
+    directions, _ = fit_target
+    coefficients = reference.project(reference.read_image(FOREST)[..., :3], 9)
+    unity = (directions, reference.evaluate(coefficients, directions * [1.0, 1.0, -1.0], "radiance"))
+    text = _emit(tmp_path, "unity-hlsl", form)
+    normals = reference.check_normals(256)  # in Unity's world
+    if form == "ambient-cube":
+        expected = _ambient_cube(unity, normals)
+    elif form == "l1-geomerics":
+        expected = _geomerics_fit(unity, normals)
+    else:
+        expected = _gaussians(unity, 12, _snippet_sharpness(text), normals)
+    assert "float3 shRadiance(float3 normalWS)" in text
+    output = LANGUAGES["unity-hlsl"].run(text, "shRadiance", normals, None)
+    assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
