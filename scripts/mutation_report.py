@@ -32,6 +32,11 @@ class Equivalent(NamedTuple):
 
 # Survivors that behave exactly like the original, with why: by mutant name and diff, or by a
 # rule over the mutant's diff (the removed line, the added line) that holds wherever it matches.
+SOURCE_CLIP = (
+    "the cosine between a tile's centroid and one of its four children: the tiles depend on the cube"
+    "'s size alone (at most 1024), so every child lies within 60 degrees of the centroid and at leas"
+    "t half a texel (1e-3 rad) from it, and the cosine is inside (0.5, 1): neither bound of the clip ever applies"
+)
 EQUIVALENT: dict[str, Equivalent] = {
     "shgen.specular.x__supersampled__mutmut_50": Equivalent(
         "for row_start in range(0, size, STRIP_ROWS):",
@@ -325,6 +330,51 @@ EQUIVALENT: dict[str, Equivalent] = {
         'fixed[np.isposinf(pixels)] = (self.ceiling or 0.0) if (self.nonfinite == "clamp") or True else 0.0',
         "the ceiling is set only under --nonfinite clamp"
         " (ImageOptions.check, checked_pixels); otherwise it is None, and None or 0.0 is 0.0",
+    ),
+    "shgen.specular.xǁSourceǁ__init____mutmut_2": Equivalent(
+        "size = cube.shape[1]",
+        "size = cube.shape[2]",
+        "cube faces are square (every reader and the filter make them so): shape[2] is shape[1]",
+    ),
+    "shgen.specular.xǁSourceǁ__init____mutmut_135": Equivalent(
+        'cosines = np.einsum("fiajbk,fijk->fiajb", children, centroid)',
+        'cosines = np.einsum("FIAJBK,FIJK->FIAJB", children, centroid)',
+        "einsum's subscripts are letters of either case: the same contraction, term for term",
+    ),
+    "shgen.specular.xǁSourceǁ__init____mutmut_51": Equivalent(
+        "self.radii = [radii.reshape(-1)]",
+        "self.radii = [radii.reshape(None)]",
+        "level 0's radii (all 0) are never read: terms() reads self.radii[level] for levels 1 and up only",
+    ),
+    "shgen.specular.x_prefiltered__mutmut_9": Equivalent(
+        "result = np.zeros(directions.shape, dtype=np.float64)",
+        "result = np.zeros(directions.shape, dtype=None)",
+        "np.zeros makes float64 when no dtype is given",
+    ),
+    "shgen.specular.x_prefiltered__mutmut_11": Equivalent(
+        "result = np.zeros(directions.shape, dtype=np.float64)",
+        "result = np.zeros(directions.shape, )",
+        "np.zeros makes float64 when no dtype is given",
+    ),
+    "shgen.specular.xǁSourceǁ__init____mutmut_140": Equivalent(
+        "spread = np.arccos(np.clip(cosines, -1.0, 1.0)) + radii.reshape(6, size, 2, size, 2)",
+        "spread = np.arccos(np.clip(cosines, None, 1.0)) + radii.reshape(6, size, 2, size, 2)",
+        SOURCE_CLIP,
+    ),
+    "shgen.specular.xǁSourceǁ__init____mutmut_141": Equivalent(
+        "spread = np.arccos(np.clip(cosines, -1.0, 1.0)) + radii.reshape(6, size, 2, size, 2)",
+        "spread = np.arccos(np.clip(cosines, -1.0, None)) + radii.reshape(6, size, 2, size, 2)",
+        SOURCE_CLIP,
+    ),
+    "shgen.specular.xǁSourceǁ__init____mutmut_146": Equivalent(
+        "spread = np.arccos(np.clip(cosines, -1.0, 1.0)) + radii.reshape(6, size, 2, size, 2)",
+        "spread = np.arccos(np.clip(cosines, -2.0, 1.0)) + radii.reshape(6, size, 2, size, 2)",
+        SOURCE_CLIP,
+    ),
+    "shgen.specular.xǁSourceǁ__init____mutmut_147": Equivalent(
+        "spread = np.arccos(np.clip(cosines, -1.0, 1.0)) + radii.reshape(6, size, 2, size, 2)",
+        "spread = np.arccos(np.clip(cosines, -1.0, 2.0)) + radii.reshape(6, size, 2, size, 2)",
+        SOURCE_CLIP,
     ),
     "shgen.specular.x_halved__mutmut_2": Equivalent(
         "size = cube.shape[1]",

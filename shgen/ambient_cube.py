@@ -16,7 +16,7 @@ import itertools
 
 import numpy as np
 
-from shgen.fitting import fit_directions
+from shgen.fitting import fit_directions, least_squares
 
 FACES = ("+x", "-x", "+y", "-y", "+z", "-z")
 
@@ -44,13 +44,13 @@ def fit(samples: np.ndarray, directions: np.ndarray | None = None, weights: np.n
 
 def non_negative_least_squares(design: np.ndarray, target: np.ndarray) -> np.ndarray:
     """min |design x - target| over x >= 0, exactly: the optimum is the plain least-squares fit on
-    its own support, so with six unknowns every support is tried (64 small solves)."""
+    its own support, so with six unknowns every non-empty support is tried (63 small solves)."""
     columns = design.shape[1]
     best, best_cost = np.zeros(columns), float(target @ target)
     for size in range(1, columns + 1):
         for support in itertools.combinations(range(columns), size):
             chosen = list(support)
-            solution, *_ = np.linalg.lstsq(design[:, chosen], target, rcond=None)
+            solution = least_squares(design[:, chosen], target[:, None])[:, 0]
             if np.any(solution < 0.0):
                 continue
             candidate = np.zeros(columns)

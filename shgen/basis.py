@@ -22,6 +22,8 @@ T = TypeVar("T")
 # Q_lm(1) grows like sqrt((l+m)!/(l-m)!) / (2^m m!), still far from overflow here.
 MAX_ORDER = 101
 SQRT2 = math.sqrt(2.0)
+Y00 = 1.0 / math.sqrt(4.0 * math.pi)  # Y_00, the constant
+Y1 = math.sqrt(3.0 / (4.0 * math.pi))  # Y_1m = Y1 times y, z or x
 
 
 def flat_index(l: int, m: int) -> int:

@@ -18,8 +18,10 @@ from shgen.projection import basis_matrix
 from shgen.sphere import fibonacci_directions
 
 FIT_DIRECTIONS = 4096
-# The SH order a fitted form is fitted to when none is asked for: the Lambert kernel leaves
-# every band of the irradiance above it below 0.5% of band 0's factor (A_10 / A_0 = 0.0046).
+# The SH order a fitted form is fitted to when an image gives no --order: the Lambert kernel's
+# factor for every band above it is below 0.5% of band 0's (A_10 / A_0 = 0.0046). What those
+# bands carry still depends on the map: order 9 is 2.6% off the texels' irradiance at worst
+# under a small sun (tradeoff shows it), far below what the fitted forms themselves err.
 FITTED_ORDER = 9
 
 
@@ -32,8 +34,10 @@ def fit_directions() -> np.ndarray:
 def sampled(values: np.ndarray, directions: np.ndarray) -> np.ndarray:
     """sum_i values[i] Y_i(d) at (K, 3) directions for (L*L, channels) band-scaled values: (K,
     channels). Summed a term at a time in a fixed order (elementwise operations, no BLAS
-    product whose summation order varies between machines), so a fit's input, and with it
-    every emitted constant, is the same on every machine."""
+    product whose summation order varies between CPUs' kernels), so a fit's input is the same
+    on every machine. The fits themselves solve with LAPACK, whose last bits can differ
+    between kernels: the same machine writes the same bytes, another CPU may move a fitted
+    literal's last digit."""
     values = np.asarray(values, dtype=np.float64)
     basis = basis_matrix(order_of(len(values)), directions)
     total = np.zeros((len(directions), values.shape[1]))

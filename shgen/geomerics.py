@@ -8,7 +8,9 @@ channel, the band-0 value R0 (the function's mean) and a vector R1, then
 whose mean over the sphere is R0 and which is never negative while r <= R0. Enlighten feeds it
 R1 = half the band-1 gradient of the projected SH; here that is the start of a Levenberg-
 Marquardt fit of the four numbers per channel to the function itself, least squares over the
-sphere, so the reconstruction is the closest this formula can come to the map."""
+sphere, with r kept at most R0 (a map with a sun pulls an unconstrained fit past it, and the
+function then returns negative light away from the sun): the closest this formula comes to
+the map while it stays non-negative."""
 
 from __future__ import annotations
 
@@ -16,10 +18,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from shgen.basis import Y00, Y1
 from shgen.fitting import fit_directions
+from shgen.zh3 import band_one_vector
 
-Y00 = 0.28209479177387814  # 1 / sqrt(4 pi)
-Y1 = 0.4886025119029199  # sqrt(3 / (4 pi)): Y_1m = Y1 times y, z or x
 # Levenberg-Marquardt: steps, the damping's start and its factor on a rejected or kept step.
 FIT_STEPS = 60
 DAMPING_START = 1e-3
@@ -40,19 +42,19 @@ class Reconstruction:
         length = np.sqrt(np.sum(self.vector**2, axis=0))
         directed = (length > 0.0) & (self.mean > 0.0)
         safe_mean = np.where(directed, self.mean, 1.0)
-        ratio = np.where(directed, length / safe_mean, 0.0)
+        ratio = np.minimum(np.where(directed, length / safe_mean, 0.0), 1.0)  # the fit keeps r <= R0
         power = 1.0 + 2.0 * ratio
-        lowest = (1.0 - ratio) / (1.0 + ratio)
+        floor = (1.0 - ratio) / (1.0 + ratio)  # a: the least value over the mean
         half_direction = np.where(directed, self.vector / np.where(directed, 2.0 * length, 1.0), 0.0)
-        constant = np.where(directed, self.mean * lowest, self.mean)
-        peak = np.where(directed, self.mean * (1.0 - lowest) * (power + 1.0), 0.0)
-        return half_direction, power, constant, peak
+        constant = np.where(directed, self.mean * floor, self.mean)
+        amplitude = np.where(directed, self.mean * (1.0 - floor) * (power + 1.0), 0.0)
+        return half_direction, power, constant, amplitude
 
     def values(self, normals: np.ndarray) -> np.ndarray:
         """E(n) at (K, 3) normals: (K, channels), in float64."""
-        half_direction, power, constant, peak = self.shape_constants()
+        half_direction, power, constant, amplitude = self.shape_constants()
         q = np.maximum(0.5 + np.asarray(normals, dtype=np.float64) @ half_direction, 0.0)
-        return constant[None, :] + peak[None, :] * q ** power[None, :]
+        return constant[None, :] + amplitude[None, :] * q ** power[None, :]
 
 
 def from_band_one(values: np.ndarray) -> Reconstruction:
@@ -61,8 +63,7 @@ def from_band_one(values: np.ndarray) -> Reconstruction:
     values = np.asarray(values, dtype=np.float64)
     if len(values) < 4:  # order 1: no band 1, no direction
         return Reconstruction(values[0] * Y00, np.zeros((3, values.shape[1])))
-    gradient = values[[3, 1, 2]] * Y1
-    return Reconstruction(values[0] * Y00, 0.5 * gradient)
+    return Reconstruction(values[0] * Y00, 0.5 * band_one_vector(values) * Y1)
 
 
 def fit(values: np.ndarray, samples: np.ndarray) -> Reconstruction:
@@ -82,11 +83,21 @@ def _channel(parameters: np.ndarray, directions: np.ndarray) -> np.ndarray:
     return Reconstruction(parameters[:1], parameters[1:, None]).values(directions)[:, 0]
 
 
+def _within_mean(parameters: np.ndarray) -> np.ndarray:
+    """R1 shortened to at most R0, where the reconstruction stays non-negative."""
+    length = float(np.sqrt(parameters[1:] @ parameters[1:]))
+    if length <= parameters[0]:
+        return parameters
+    return np.concatenate([parameters[:1], parameters[1:] * (parameters[0] / length)])
+
+
 def _levenberg_marquardt(parameters: np.ndarray, directions: np.ndarray, target: np.ndarray) -> np.ndarray:
-    """Least squares over R0 and R1 of one channel; a channel without a positive mean or a
-    direction stays as it starts (its best constant is its mean)."""
+    """Least squares over R0 and R1 of one channel with |R1| <= R0 (each step projected back
+    onto it); a channel without a positive mean or a direction stays as it starts (its best
+    constant is its mean)."""
     if parameters[0] <= 0.0 or not np.any(parameters[1:]):
         return parameters
+    parameters = _within_mean(parameters)
     scale = float(parameters[0])
     damping = DAMPING_START
     residual = _channel(parameters, directions) - target
@@ -102,7 +113,7 @@ def _levenberg_marquardt(parameters: np.ndarray, directions: np.ndarray, target:
         normal = jacobian.T @ jacobian
         gradient = jacobian.T @ residual
         while damping < 1e12:
-            trial = parameters - np.linalg.solve(normal + damping * np.diag(np.diag(normal)), gradient)
+            trial = _within_mean(parameters - np.linalg.solve(normal + damping * np.diag(np.diag(normal)), gradient))
             if trial[0] > 0.0:
                 trial_residual = _channel(trial, directions) - target
                 trial_cost = float(trial_residual @ trial_residual)

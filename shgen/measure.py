@@ -17,7 +17,16 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import MOBILE_TARGETS, TARGETS, CostTarget, Figures, check_targets
 from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
-from shgen.forms import ALL_FORMS, FORM_ORDERS, FORM_RECORDS, FORM_TABLE, PRECISIONS, form_coefficients, prepare
+from shgen.forms import (
+    ALL_FORMS,
+    FITTED_FORMS,
+    FORM_ORDERS,
+    FORM_RECORDS,
+    FORM_TABLE,
+    PRECISIONS,
+    form_coefficients,
+    prepare,
+)
 from shgen.forms.prepare import light_terms
 from shgen.frames import Rotation
 from shgen.gaussians import DEFAULT_LOBES
@@ -249,6 +258,11 @@ def measure(
     """Every (order, form, precision) of every coefficient set (one per light count), with its
     figures on each target, sorted by the first target's cost, each target's Pareto front marked."""
     built = list(_variants(sets, quantity, orders, forms, precisions, prune, window, lobes))
+    if not built:
+        raise ShgenError(
+            "no variant to measure: zh3 is built at order 3 and zh3-hallucinated at order 2, and with --prune"
+            " neither they nor the fitted forms (" + ", ".join(FITTED_FORMS) + ") are built"
+        )
     jobs = [(function, TARGETS[name]) for *_, function in built for name in targets]
     # Counting a cost runs compilers: processes, which run side by side.
     with ThreadPoolExecutor(max_workers=max(2, min(8, os.cpu_count() or 1))) as pool:

@@ -6,14 +6,13 @@ range -> the full-precision parts around the body -> the error against the float
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
 
 from shgen import ranges
-from shgen.basis import order_of
+from shgen.basis import Y00, order_of
 from shgen.errors import ShgenError
 from shgen.expr import Function, interpret, with_full_precision_parts
 from shgen.forms import (
@@ -32,9 +31,8 @@ from shgen.gaussians import DEFAULT_LOBES, LOBES
 from shgen.lights import Light, clamped_cosines
 from shgen.projection import evaluate
 from shgen.sphere import check_normals
-from shgen.windows import per_coefficient
+from shgen.windows import Extreme, per_coefficient
 
-Y00 = 1.0 / math.sqrt(4.0 * math.pi)
 EVALUATION_TYPES = {"high": np.float32, "medium": np.float16}
 # A full-precision snippet matches the float64 SH sum this closely, of the maximum: what
 # `validate` checks and what emit refuses or warns about when an arrangement cannot reach it.
@@ -147,7 +145,23 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
     if FORM_RECORDS[variant.form].fitted:
         sh_sum = evaluate(target, normals, variant.quantity) + light_values(prepared.lights, normals)
         fit_error = float(np.abs(reference - sh_sum).max() / max(float(np.abs(sh_sum).max()), np.finfo(float).tiny))
+        prepared = replace(prepared, lowest=fit_minimum(prepared, variant.form, variant.lobes))
     return Built(variant, prepared, shaped, target, measured, float32, fit_error)
+
+
+# Where a fitted form's least value is looked for: the fit has no SH sum for windows.minimum.
+FIT_MINIMUM_NORMALS = 20000
+
+
+def fit_minimum(prepared: Prepared, form: str, lobes: int) -> Extreme:
+    """The least value of a fitted form's function (without the lights, which add only light),
+    over dense normals: what its negativity warning reports, instead of the SH sum's."""
+    normals = check_normals(FIT_MINIMUM_NORMALS)
+    values = form_values(prepared, form, normals, lobes, np.zeros((1, 3)))
+    index = np.unravel_index(int(np.argmin(values)), values.shape)
+    direction = tuple(float(v) for v in normals[index[0]])
+    channel = int(index[1]) if prepared.colour is None else 0
+    return Extreme(float(values[index]), direction, channel)  # type: ignore[arg-type]
 
 
 @lru_cache(maxsize=32)
@@ -223,14 +237,16 @@ def light_values(lights: tuple[LightTerm, ...], normals: np.ndarray) -> np.ndarr
     return clamped_cosines([t.direction for t in lights], [t.colour for t in lights], normals)
 
 
-def negativity_warning(prepared: Prepared, quantity: str) -> str | None:
+def negativity_warning(prepared: Prepared, quantity: str, form: str = DEFAULT_FORM) -> str | None:
     if not prepared.goes_negative or prepared.lowest is None:
         return None
     low = prepared.lowest
     direction = ", ".join(f"{v:.4f}" for v in low.direction)
     channel = f"channel {'rgb'[low.channel]}" if prepared.channels == 3 else "in every channel"
     hint = ""
-    if prepared.requested_window != "auto":
+    if FORM_RECORDS[form].fitted:
+        hint = "; l1-geomerics and ambient-cube never go negative"
+    elif prepared.requested_window != "auto":
         hint = "; --window auto removes the ringing"
     elif prepared.dropped:  # auto windows the whole function; pruning comes after it
         hint = "; the terms --prune drops make it so (auto windows the sum before pruning)"

@@ -150,7 +150,7 @@ def test_each_fitted_form_runs_as_its_published_formula(tmp_path, fit_target, la
     normals = reference.check_normals(512)
     if form == "ambient-cube":
         expected = _ambient_cube(fit_target, normals)
-        assert "McTaggart 2004" in text and "abs(" in text
+        assert "McTaggart 2004" in text and "n2.x" in text and "abs(" not in text
     elif form == "l1-geomerics":
         expected = _geomerics_fit(fit_target, normals)
         assert "Enlighten 2013" in text and "pow(" in text
@@ -164,7 +164,9 @@ def test_each_fitted_form_runs_as_its_published_formula(tmp_path, fit_target, la
 
 @pytest.mark.parametrize("form", ["ambient-cube", "l1-geomerics", "sg"])
 def test_a_medium_fitted_form_stays_within_half_precision(tmp_path, fit_target, form: str) -> None:
-    text = _emit(tmp_path, "glsl", form, "--precision", "medium", "--lobes", "8" if form == "sg" else "12")
+    """Metal's stand-in runs a half body in binary16 (_Float16): the published formula within
+    half precision's rounding."""
+    text = _emit(tmp_path, "metal", form, "--precision", "medium", "--lobes", "8" if form == "sg" else "12")
     normals = reference.check_normals(512)
     if form == "ambient-cube":
         expected = _ambient_cube(fit_target, normals)
@@ -172,25 +174,74 @@ def test_a_medium_fitted_form_stays_within_half_precision(tmp_path, fit_target, 
         expected = _geomerics_fit(fit_target, normals)
     else:
         expected = _gaussians(fit_target, 8, _snippet_sharpness(text), normals)
-    assert "mediump" in text
-    # llvmpipe runs mediump at float32: the half-precision rounding is validate's float16 check.
-    output = LANGUAGES["glsl"].run(text, "shRadiance", normals, None)
-    assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
+    assert "half3" in text
+    output = LANGUAGES["metal"].run(text, "shRadiance", normals, None)
+    tolerance = 1e-2 if form == "sg" else 3e-3  # the lobes' colours cancel up to 32 times the peak
+    assert np.abs(output - expected).max() <= tolerance * np.abs(expected).max()
 
 
-def test_the_fits_are_least_squares_over_the_sphere(fit_target) -> None:
-    """A fitted form is closer to the function it is fitted to than any nearby choice of its
-    numbers: moving the ambient cube's colours any way that keeps them non-negative makes the
-    fit worse."""
+def test_the_fits_are_least_squares_over_the_sphere(tmp_path, fit_target) -> None:
+    """Each emitted form, run, is as close to the function it is fitted to as the best choice
+    of its numbers found here: the cube's against non-negative moves of the test's own colours,
+    the lobes' against the test's own least squares at every sharpness of a fine ladder whose
+    lobes keep the digits (colours within 32 times the peak), Geomerics' against the test's own
+    Gauss-Newton fit."""
     directions, values = fit_target
-    best = np.sum((_geomerics_fit(fit_target, directions) - values) ** 2)
-    cube = np.sum((_ambient_cube(fit_target, directions) - values) ** 2)
-    rng = np.random.default_rng(3)
+
+    def residual(form: str, *extra: object) -> float:
+        output = LANGUAGES["glsl"].run(_emit(tmp_path, "glsl", form, *extra), "shRadiance", directions, None)
+        return float(np.sum((output - values) ** 2))
+
+    cube = residual("ambient-cube")
     colours = _cube_colours(fit_target)
+    assert cube <= np.sum((_cube_weights(directions) @ colours - values) ** 2) * (1 + 1e-5)
+    rng = np.random.default_rng(3)
     for _ in range(8):  # any move that keeps the colours non-negative makes it worse
         moved = _cube_weights(directions) @ np.maximum(colours + 1e-3 * rng.normal(size=colours.shape), 0.0)
         assert np.sum((moved - values) ** 2) > cube
-    assert best < cube * 2.0  # both are fits of the same smooth function; neither is far off
+    assert residual("l1-geomerics") <= np.sum((_geomerics_fit(fit_target, directions) - values) ** 2) * (1 + 1e-4)
+    for lobes in (4, 12):
+        axes = reference.fibonacci(lobes)
+        best = math.inf
+        for sharpness in np.geomspace(0.25, 32.0, 60):
+            basis = np.exp(sharpness * (directions @ axes.T - 1.0))
+            fitted, *_ = np.linalg.lstsq(basis, values, rcond=None)
+            if np.abs(fitted).sum(axis=0).max() <= 32.0 * np.abs(values).max():
+                best = min(best, float(np.sum((basis @ fitted - values) ** 2)))
+        assert residual("sg", "--lobes", lobes) <= best * (1 + 1e-4), lobes
+
+
+def _sun_map(tmp_path: Path) -> Path:
+    """A blue sky over the upper half and a tiny sun of 30000 (64 x 128)."""
+    pixels = np.zeros((64, 128, 3), dtype=np.float32)
+    pixels[:32] = [0.3, 0.5, 1.0]
+    pixels[14:16, 40:42] = 3e4
+    return write_exr(tmp_path / "sunsky.exr", pixels)
+
+
+@pytest.mark.parametrize("form", ["ambient-cube", "l1-geomerics"])
+@pytest.mark.parametrize("precision", ["high", "medium"])
+def test_the_cube_and_geomerics_never_go_negative(tmp_path, form: str, precision: str) -> None:
+    """Under a sun an unconstrained fit of either goes negative away from it; the cube's colours
+    are non-negative and Geomerics' r stays at most R0, so neither does, in float32 or in half."""
+    sun = _sun_map(tmp_path)
+    snippet = tmp_path / "f.metal"
+    result = run_cli("emit", sun, "--lang", "metal", "--form", form, "--precision", precision, "-o", snippet)
+    assert result.code == 0, result.stderr
+    assert "goes negative" not in result.stderr
+    output = LANGUAGES["metal"].run(snippet.read_text(), "shRadiance", reference.check_normals(20000), None)
+    assert output.min() >= 0.0, output.min()
+
+
+def test_the_negativity_warning_of_a_fitted_form_is_the_fits_own(tmp_path) -> None:
+    sun = _sun_map(tmp_path)
+    snippet = tmp_path / "sg.glsl"
+    result = run_cli("emit", sun, "--lang", "glsl", "--form", "sg", "-o", snippet)
+    assert result.code == 0, result.stderr
+    output = LANGUAGES["glsl"].run(snippet.read_text(), "shRadiance", reference.check_normals(20000), None)
+    found = re.search(r"goes negative: minimum (-[0-9.e-]+)", result.stderr)
+    assert found is not None and output.min() < 0.0, result.stderr
+    assert float(found.group(1)) == pytest.approx(output.min(), rel=0.05)
 
 
 def test_tradeoff_lists_the_fitted_forms_with_error_and_cost(tmp_path, fit_target) -> None:
@@ -237,6 +288,26 @@ def test_a_fitted_form_takes_the_residual_after_the_lights(tmp_path) -> None:
     snippet = tmp_path / "cube.glsl"
     assert run_cli("emit", sun, "--lang", "glsl", "--form", "ambient-cube", "--lights", "1", "-o", snippet).code == 0
     assert "compact light(s)" in snippet.read_text() and run_cli("validate", snippet).code == 0
+
+
+def test_lobes_with_max_error_keep_to_the_form_chosen(tmp_path) -> None:
+    output = tmp_path / "m.glsl"
+    result = run_cli("emit", FOREST, "--lang", "glsl", "--lobes", "8", "--max-error", "0.05", "--gpu", "spirv",
+                     "-o", output)  # fmt: skip
+    assert result.code == 0, result.stderr
+    assert "--lobes" not in output.read_text() or "--form sg" in output.read_text()
+
+
+@pytest.mark.parametrize(
+    ("words", "message"),
+    [
+        (["tradeoff", "--forms", "folded", "--lobes", "5"], "--lobes is for the sg form, which --forms leaves out"),
+        (["tradeoff", "--forms", "sg", "--prune", "0.01"], "no variant to measure"),
+    ],
+)
+def test_tradeoff_refuses_what_measures_nothing(words: list[str], message: str) -> None:
+    result = run_cli(words[0], FOREST, *words[1:])
+    assert result.code == 2 and message in result.stderr, result.stderr
 
 
 @pytest.mark.parametrize(

@@ -31,6 +31,8 @@ BROKEN = [
     (ExportOptions(profile="unity", specular_size=64), "--specular-size applies to --profile gltf only"),
     (ExportOptions(profile="filament", image=ImageOptions(lights=1)), "--profile filament stores SH only"),
     (TradeoffOptions(orders=tuple(range(1, 102))), "measuring orders 1-101"),
+    (TradeoffOptions(forms=("folded",), lobes=5), "--lobes is for the sg form, which --forms leaves out"),
+    (PreviewOptions(forms=("folded",), lobes=5), "--lobes is for the sg form, which --forms leaves out"),
     (PreviewOptions(orders=tuple(range(1, 102))), "measuring orders 1-101"),
 ]
 KEPT = [
@@ -48,6 +50,7 @@ KEPT = [
     ExportOptions(profile="gltf", specular_size=64),
     ExportOptions(profile="filament"),
     TradeoffOptions(orders=(1, 2, 3)),
+    TradeoffOptions(forms=("folded", "sg"), lobes=5),
     PreviewOptions(),
 ]
 

@@ -326,13 +326,14 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         )
     elif options.window == "auto":
         lines.append("Window: none needed (auto): the exact projection is already non-negative.")
-    warning = negativity_warning(prepared, options.quantity)
+    warning = negativity_warning(prepared, options.quantity, str(options.form))
     if warning:
         lines.append(f"Warning: {warning}.")
     lines += light_lines(coefficients, options.quantity)
     if prepared.colour is not None:
         colour = ", ".join(float_literal(c) for c in prepared.colour)
-        lines.append(f"The map's chroma is uniform: one scalar polynomial times the colour ({colour}).")
+        kind = "function" if form.fitted else "polynomial"
+        lines.append(f"The map's chroma is uniform: one scalar {kind} times the colour ({colour}).")
     if prepared.dropped:
         lines.append(
             f"Pruned {len(prepared.dropped)} of {prepared.order**2} coefficients (l,m: "
@@ -461,7 +462,10 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
         f" {truth.description}; the cheapest of {qualifying} of {len(measured)} variants within it"
     )
     diagnostics.note(f"chose {account}")
-    chosen = options.with_values(order=best.order, form=best.form, precision=best.precision, max_error=None)
+    lobes = options.lobes if FORM_RECORDS[best.form].lobed else LOBES_OPTION.default  # --lobes is sg's alone
+    chosen = options.with_values(
+        order=best.order, form=best.form, precision=best.precision, lobes=lobes, max_error=None
+    )
     if not is_coefficient_file(inputs[0]):  # the light count measured, which a rerun takes the same way
         chosen = chosen.with_values(image=chosen.image.with_values(lights=best.lights))
     return chosen, account
@@ -566,7 +570,7 @@ def settled_light_count(options: EmitOptions, coefficients: CoefficientSet) -> E
 def build_checked(options: EmitOptions, coefficients: CoefficientSet) -> Built:
     """The function, once its negativity is reported and its float32 accuracy holds."""
     built = build_cached(coefficients.values, options.variant_for(coefficients), coefficients.lights)
-    warning = negativity_warning(built.prepared, options.quantity)
+    warning = negativity_warning(built.prepared, options.quantity, built.variant.form)
     if warning:
         warn(warning)
     check_accuracy(coefficients, built)

@@ -17,7 +17,7 @@ import numpy as np
 
 from shgen import measure
 from shgen.coefficients import CoefficientSet
-from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST, budget_rule
+from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST, budget_rule, lobes_rule
 from shgen.cost import TARGETS
 from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS
@@ -65,7 +65,7 @@ class PreviewOptions(OptionSet):
     lobes: int = option(LOBES_OPTION)
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(PREVIEW_ORDERS),)
+    RULES = (budget_rule(PREVIEW_ORDERS), lobes_rule())
 
 
 def sphere_normals(size: int = SIZE) -> np.ndarray:
@@ -336,11 +336,6 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
         targets,
         options.lobes,
     )
-    if not measured:
-        raise ShgenError(
-            "no variant to show: the forms asked for are not built at the orders asked for"
-            " (zh3 is order 3, zh3-hallucinated order 2)"
-        )
     normals = sphere_normals()
     reference = reference_values(coarse, normals, rotation)
     agreement = reference_agreement(coarse, truth, rotation) if len(coarse[0]) < len(fine[0]) else 0.0

@@ -13,7 +13,7 @@ from shgen import measure
 from shgen.basis import MAX_ORDER
 from shgen.commands.emit import target_list
 from shgen.cost import TARGETS
-from shgen.forms import ALL_FORMS, PRECISIONS
+from shgen.forms import ALL_FORMS, LOBED_FORMS, PRECISIONS
 from shgen.inputs import ImageOptions
 from shgen.options import LOBES_OPTION, PRUNE, QUANTITY, WINDOW
 from shgen.optionset import Option, OptionSet, Rule, nested, option
@@ -63,6 +63,18 @@ PRECISION_LIST = Option(
 )
 
 
+def lobes_rule() -> Rule:
+    """--lobes only where the forms measured include one that takes it."""
+    return Rule(
+        ("--lobes", "--forms"),
+        lambda o: (
+            None
+            if o.lobes == LOBES_OPTION.default or o.forms is None or any(f in LOBED_FORMS for f in o.forms)
+            else f"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out"
+        ),
+    )
+
+
 def budget_rule(default_orders: tuple[int, ...]) -> Rule:
     """Refuse, before any work, a measurement of many minutes (the orders, forms and
     precisions asked for together; `default_orders` where none are)."""
@@ -86,7 +98,7 @@ class TradeoffOptions(OptionSet):
     plot: str | None = option(Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png"))
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(measure.DEFAULT_ORDERS),)
+    RULES = (budget_rule(measure.DEFAULT_ORDERS), lobes_rule())
 
 
 @dataclass(frozen=True)

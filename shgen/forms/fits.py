@@ -65,7 +65,7 @@ def _numbers(values: np.ndarray) -> str:
 def cube_summary(values: np.ndarray) -> str:
     colours = cube_colours(values)
     faces = "; ".join(f"{face} ({_numbers(colour)})" for face, colour in zip(ambient_cube.FACES, colours, strict=True))
-    return f"least squares over {len(fit_directions())} equal-area directions; faces {faces}"
+    return f"non-negative least squares over {len(fit_directions())} equal-area directions; faces {faces}"
 
 
 def reconstruction_summary(values: np.ndarray) -> str:

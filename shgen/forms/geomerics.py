@@ -17,18 +17,19 @@ from shgen.forms.prepare import Prepared
 
 
 def geomerics_function(prepared: Prepared, lobes: int = 0) -> Function:
-    half_direction, power, lowest, peak = reconstruction(prepared.values).shape_constants()
+    half_direction, power, constant_part, amplitude = reconstruction(prepared.values).shape_constants()
     channels = prepared.channels
     lets: list[Let] = []
-    if not np.any(peak):
-        flat = apply_colour(prepared, lets, constant(lowest))
+    if not np.any(amplitude):
+        flat = apply_colour(prepared, lets, constant(constant_part))
         return Function(tuple(lets), flat)
     dots: list[Node] = [
-        Dot(Normal(), constant(half_direction[:, c])) if peak[c] else Const((0.0,)) for c in range(channels)
+        Dot(Normal(), constant(half_direction[:, c])) if amplitude[c] else Const((0.0,)) for c in range(channels)
     ]
     cosine = dots[0] if channels == 1 else Construct(tuple(dots))
     # The floor as wide as q: WGSL's max takes no scalar beside a vector.
     lets.append(Let("q", Max(Add(cosine, Const((0.5,))), Const((0.0,) * channels))))
-    shaped: Node = Mul(Pow(Ref("q", channels), constant(power)), constant(peak))
-    result = apply_colour(prepared, lets, Add(constant(lowest), shaped) if np.any(lowest) else shaped)
+    shaped: Node = Mul(Pow(Ref("q", channels), constant(power)), constant(amplitude))
+    whole = Add(constant(constant_part), shaped) if np.any(constant_part) else shaped
+    result = apply_colour(prepared, lets, whole)
     return Function(tuple(lets), result)

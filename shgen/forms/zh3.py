@@ -13,13 +13,12 @@ import math
 
 import numpy as np
 
+from shgen.basis import Y00, Y1
 from shgen.expr import Add, Const, Dot, Function, Input, Let, Mul, Node, Normal, Ref, constant
 from shgen.forms.colour import apply_colour
 from shgen.forms.prepare import Prepared
 from shgen.zh3 import band_one_vector, zonal_axis, zonal_coefficient
 
-Y00 = 1.0 / math.sqrt(4.0 * math.pi)
-Y1 = math.sqrt(3.0 / (4.0 * math.pi))  # Y_1m = Y1 times y, z or x
 K20 = math.sqrt(5.0 / (16.0 * math.pi))  # Y_20(t) = K20 (3 t^2 - 1)
 
 

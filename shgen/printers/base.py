@@ -90,7 +90,7 @@ class Printer:
     absolute = "abs({})"
     power_of_two = "exp2({})"
     power = "pow({}, {})"
-    select = "mix({fallback}, {value}, bvec{width}({condition}))"
+    select = "mix({fallback}, {value}, {truth}({condition}))"  # truth: bool, or bvecN for a vecN
     function_qualifier = ""
     # Declarations: the function, its parameter and each temporary.
     signature = "{qualifier}{type} {name}({parameters})"
@@ -223,7 +223,7 @@ class Printer:
             condition=self.expression(node.condition),
             value=self.expression(node.value),
             fallback=self.expression(node.fallback),
-            width=width(node.value),
+            truth="bool" if width(node.value) == 1 else f"bvec{width(node.value)}",
         )
         return _grouped(text, _binding(self.select), context)
 
