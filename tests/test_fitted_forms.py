@@ -135,6 +135,17 @@ def _snippet_sharpness(text: str) -> float:
     return rates.pop() * math.log(2.0)
 
 
+def _published(
+    form: str, target: tuple[np.ndarray, np.ndarray], normals: np.ndarray, text: str, lobes: int = 12
+) -> np.ndarray:
+    """The form's published formula at the normals, with its numbers fitted here to `target`."""
+    if form == "ambient-cube":
+        return _ambient_cube(target, normals)
+    if form == "l1-geomerics":
+        return _geomerics_fit(target, normals)
+    return _gaussians(target, lobes, _snippet_sharpness(text), normals)
+
+
 def _emit(tmp_path: Path, lang: str, form: str, *extra: object) -> str:
     snippet = tmp_path / f"{form}{LANGUAGES[lang].extensions[0]}"
     result = run_cli("emit", FOREST, "--lang", lang, "--form", form, "--quantity", "radiance", *extra, "-o", snippet)
@@ -148,15 +159,12 @@ def _emit(tmp_path: Path, lang: str, form: str, *extra: object) -> str:
 def test_each_fitted_form_runs_as_its_published_formula(tmp_path, fit_target, lang: str, form: str) -> None:
     text = _emit(tmp_path, lang, form)
     normals = reference.check_normals(512)
-    if form == "ambient-cube":
-        expected = _ambient_cube(fit_target, normals)
-        assert "McTaggart 2004" in text and "n2.x" in text and "abs(" not in text
-    elif form == "l1-geomerics":
-        expected = _geomerics_fit(fit_target, normals)
-        assert "Enlighten 2013" in text and "pow(" in text
-    else:
-        expected = _gaussians(fit_target, 12, _snippet_sharpness(text), normals)
-        assert "Pettineo 2016" in text and text.count("exp2(") == 12
+    expected = _published(form, fit_target, normals, text)
+    source, call = {"ambient-cube": ("McTaggart 2004", "n2.x"), "l1-geomerics": ("Enlighten 2013", "pow(")}.get(
+        form, ("Pettineo 2016", "exp2(")
+    )
+    assert source in text and call in text and "abs(" not in text
+    assert form != "sg" or text.count("exp2(") == 12
     assert "fitted to the SH order-9 sum's function" in text
     output = LANGUAGES[lang].run(text, "shRadiance", normals, None)
     assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
@@ -168,12 +176,7 @@ def test_a_medium_fitted_form_stays_within_half_precision(tmp_path, fit_target, 
     half precision's rounding."""
     text = _emit(tmp_path, "metal", form, "--precision", "medium", "--lobes", "8" if form == "sg" else "12")
     normals = reference.check_normals(512)
-    if form == "ambient-cube":
-        expected = _ambient_cube(fit_target, normals)
-    elif form == "l1-geomerics":
-        expected = _geomerics_fit(fit_target, normals)
-    else:
-        expected = _gaussians(fit_target, 8, _snippet_sharpness(text), normals)
+    expected = _published(form, fit_target, normals, text, lobes=8)
     assert "half3" in text
     output = LANGUAGES["metal"].run(text, "shRadiance", normals, None)
     tolerance = 1e-2 if form == "sg" else 3e-3  # the lobes' colours cancel up to 32 times the peak
@@ -334,12 +337,7 @@ def test_a_unity_include_fits_in_unitys_world(tmp_path, fit_target, form: str) -
     unity = (directions, reference.evaluate(coefficients, directions * [1.0, 1.0, -1.0], "radiance"))
     text = _emit(tmp_path, "unity-hlsl", form)
     normals = reference.check_normals(256)  # in Unity's world
-    if form == "ambient-cube":
-        expected = _ambient_cube(unity, normals)
-    elif form == "l1-geomerics":
-        expected = _geomerics_fit(unity, normals)
-    else:
-        expected = _gaussians(unity, 12, _snippet_sharpness(text), normals)
+    expected = _published(form, unity, normals, text)
     assert "float3 shRadiance(float3 normalWS)" in text
     output = LANGUAGES["unity-hlsl"].run(text, "shRadiance", normals, None)
     assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
