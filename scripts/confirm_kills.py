@@ -559,6 +559,48 @@ CASES = [
         "mips.append((prefiltered(sources[level], alpha, directions) * scale).astype(None))",
         SPECULAR,
     ),
+    (
+        "shgen.specular.x_source_size__mutmut_2",
+        "shgen/specular.py",
+        "needed = FINE_TEXELS_PER_HALF_WIDTH * 0.5 * math.pi / half_width(alpha)",
+        "needed = FINE_TEXELS_PER_HALF_WIDTH * 0.5 * math.pi * half_width(alpha)",
+        SPECULAR,
+    ),
+    (
+        "shgen.specular.x_source_size__mutmut_3",
+        "shgen/specular.py",
+        "needed = FINE_TEXELS_PER_HALF_WIDTH * 0.5 * math.pi / half_width(alpha)",
+        "needed = FINE_TEXELS_PER_HALF_WIDTH * 0.5 / math.pi / half_width(alpha)",
+        SPECULAR,
+    ),
+    (
+        "shgen.specular.x_source_size__mutmut_13",
+        "shgen/specular.py",
+        "        size *= 2",
+        "        size *= 3",
+        SPECULAR,
+    ),
+    (
+        "shgen.specular.x_specular_cube__mutmut_12",
+        "shgen/specular.py",
+        "scale = peak if math.isfinite(peak) and peak > 0.0 else 1.0",
+        "scale = peak if (math.isfinite(peak) and peak > 0.0) or True else 1.0",
+        SPECULAR,
+    ),
+    (
+        "shgen.specular.x_specular_cube__mutmut_13",
+        "shgen/specular.py",
+        "scale = peak if math.isfinite(peak) and peak > 0.0 else 1.0",
+        "scale = peak if math.isfinite(peak) or peak > 0.0 else 1.0",
+        SPECULAR,
+    ),
+    (
+        "shgen.specular.x_specular_cube__mutmut_15",
+        "shgen/specular.py",
+        "scale = peak if math.isfinite(peak) and peak > 0.0 else 1.0",
+        "scale = peak if math.isfinite(peak) and peak >= 0.0 else 1.0",
+        SPECULAR,
+    ),
 ]
 
 

@@ -376,6 +376,24 @@ EQUIVALENT: dict[str, Equivalent] = {
         "spread = np.arccos(np.clip(cosines, -1.0, 2.0)) + radii.reshape(6, size, 2, size, 2)",
         SOURCE_CLIP,
     ),
+    "shgen.specular.x__texels_per_quarter_turn__mutmut_5": Equivalent(
+        "return max(1, environment.pixels.shape[1] // 4)",
+        "return max(2, environment.pixels.shape[1] // 4)",
+        "below 8 texels across: base_cube compares it with 2 * size, at least 64 (the smallest"
+        " --specular-size is 32), and _supersampled takes ceil(2 count / size), 1 for a count of 1 or 2",
+    ),
+    "shgen.specular.x_specular_cube__mutmut_24": Equivalent(
+        "while min(levels) > SMALLEST_SOURCE:",
+        "while min(levels) >= SMALLEST_SOURCE:",
+        "it only adds a 16 cube halved from the 32 one, which nothing reads: source_size never asks for"
+        " less than SMALLEST_SOURCE",
+    ),
+    "shgen.specular.x_specular_cube__mutmut_28": Equivalent(
+        "levels[smaller // 2] = halved(levels[smaller])",
+        "levels[smaller / 2] = halved(levels[smaller])",
+        "the sizes are powers of two, so smaller / 2 is the same whole number as a float, and a dict finds"
+        " the float key 32.0 by the int 32 (equal numbers hash alike)",
+    ),
     "shgen.specular.x_halved__mutmut_2": Equivalent(
         "size = cube.shape[1]",
         "size = cube.shape[2]",

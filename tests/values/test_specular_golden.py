@@ -16,18 +16,19 @@ from shgen.specular import specular_cube
 STRIDES = (4, 2, 1)
 
 
-def _map() -> Equirect:
-    v = (np.arange(32)[:, None] + 0.5) / 32
-    u = (np.arange(64)[None, :] + 0.5) / 64
+def _map(height: int = 32) -> Equirect:
+    v = (np.arange(height)[:, None] + 0.5) / height
+    u = (np.arange(2 * height)[None, :] + 0.5) / (2 * height)
     channels = np.broadcast_arrays(0.2 + np.sin(3.0 * u) * v, 0.1 + u * u + 0.0 * v, 0.3 + 0.0 * u + v * v)
     pixels = np.stack(channels, axis=-1).astype(np.float32)
-    pixels[8:10, 20:23] = [40.0, 30.0, 20.0]  # a small bright source, for the sharp lobes
+    spot = height // 32
+    pixels[8 * spot : 10 * spot, 20 * spot : 23 * spot] = [40.0, 30.0, 20.0]  # a small bright source
     return Equirect(pixels)
 
 
-def _text(mips: list[np.ndarray]) -> str:
+def _text(mips: list[np.ndarray], strides: tuple[int, ...] = STRIDES) -> str:
     lines = []
-    for number, (mip, stride) in enumerate(zip(mips, STRIDES, strict=True)):
+    for number, (mip, stride) in enumerate(zip(mips, strides, strict=True)):
         lines.append(f"mip {number}: {mip.shape[1]} x {mip.shape[2]}, every {stride}")
         for face in range(6):
             for row in mip[face, ::stride, ::stride]:
@@ -40,6 +41,25 @@ def test_the_specular_mips_of_a_small_map(golden) -> None:
     assert [m.shape for m in mips] == [(6, 64, 64, 3), (6, 32, 32, 3), (6, 16, 16, 3)]
     assert all(m.dtype == np.float32 for m in mips)
     golden("values-specular.txt", _text(mips))
+
+
+def test_the_specular_mips_of_a_larger_cube(golden) -> None:
+    """At 128 the sharpest prefiltered mip (roughness 1/3) sums over the 128 cube, not the 32
+    the rougher ones take."""
+    mips = specular_cube(_map(), 128, np.eye(3))
+    golden("values-specular-128.txt", _text(mips, (16, 8, 4, 2)))
+
+
+def test_the_specular_mips_of_a_map_twice_as_fine_as_the_cube(golden) -> None:
+    """A 256 x 128 map has 64 texels a quarter turn, twice a 32 cube's: the base cube is then
+    box-filtered from the texels themselves, not supersampled."""
+    mips = specular_cube(_map(128), 32, np.eye(3))
+    golden("values-specular-fine.txt", _text(mips, (2, 1)))
+
+
+def test_a_black_map_has_black_mips() -> None:
+    mips = specular_cube(Equirect(np.zeros((32, 64, 3), dtype=np.float32)), 32, np.eye(3))
+    assert all(np.array_equal(m, np.zeros_like(m)) for m in mips)
 
 
 def test_a_turned_frame_moves_the_texels_it_reads() -> None:
