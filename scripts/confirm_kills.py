@@ -15,6 +15,7 @@ BRACKETS = "tests/values/test_window_brackets.py"
 LIMITS = "tests/values/test_window_limits.py"
 SMALL = "tests/values/test_small_orders.py"
 SPECULAR = "tests/values/test_specular_golden.py"
+WORKER = "tests/values/test_webgpu_worker.py"
 
 CASES = [
     (
@@ -600,6 +601,55 @@ CASES = [
         "scale = peak if math.isfinite(peak) and peak > 0.0 else 1.0",
         "scale = peak if math.isfinite(peak) and peak >= 0.0 else 1.0",
         SPECULAR,
+    ),
+    (
+        "shgen.toolchain.webgpu_worker.x_main__mutmut_27",
+        "shgen/toolchain/webgpu_worker.py",
+        'webgpu.send(replies, ("error", str(error)))',
+        'webgpu.send(None, ("error", str(error)))',
+        WORKER,
+    ),
+    (
+        "shgen.toolchain.webgpu_worker.x_main__mutmut_28",
+        "shgen/toolchain/webgpu_worker.py",
+        'webgpu.send(replies, ("error", str(error)))',
+        "webgpu.send(replies, None)",
+        WORKER,
+    ),
+    (
+        "shgen.toolchain.webgpu_worker.x_main__mutmut_29",
+        "shgen/toolchain/webgpu_worker.py",
+        'webgpu.send(replies, ("error", str(error)))',
+        'webgpu.send(("error", str(error)))',
+        WORKER,
+    ),
+    (
+        "shgen.toolchain.webgpu_worker.x_main__mutmut_30",
+        "shgen/toolchain/webgpu_worker.py",
+        'webgpu.send(replies, ("error", str(error)))',
+        "webgpu.send(replies, )",
+        WORKER,
+    ),
+    (
+        "shgen.toolchain.webgpu_worker.x_main__mutmut_31",
+        "shgen/toolchain/webgpu_worker.py",
+        'webgpu.send(replies, ("error", str(error)))',
+        'webgpu.send(replies, ("XXerrorXX", str(error)))',
+        WORKER,
+    ),
+    (
+        "shgen.toolchain.webgpu_worker.x_main__mutmut_32",
+        "shgen/toolchain/webgpu_worker.py",
+        'webgpu.send(replies, ("error", str(error)))',
+        'webgpu.send(replies, ("ERROR", str(error)))',
+        WORKER,
+    ),
+    (
+        "shgen.toolchain.webgpu_worker.x_main__mutmut_33",
+        "shgen/toolchain/webgpu_worker.py",
+        'webgpu.send(replies, ("error", str(error)))',
+        'webgpu.send(replies, ("error", str(None)))',
+        WORKER,
     ),
 ]
 

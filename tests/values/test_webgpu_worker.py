@@ -194,3 +194,16 @@ VALIDATION = (
 )
 def test_first_lines_keeps_nagas_error_and_its_place(message: str, expected: str) -> None:
     assert webgpu._first_lines(message) == expected
+
+
+def test_a_worker_with_no_vulkan_adapter_answers_the_reason_as_an_error() -> None:
+    """No Vulkan driver to load (VK_ICD_FILENAMES names none): the worker answers ("error", the
+    one line shgen prints) to every request and goes on reading requests."""
+    environment = _environment(without_half=False)
+    environment["VK_ICD_FILENAMES"] = "/nonexistent/icd.json"
+    environment["VK_DRIVER_FILES"] = "/nonexistent/icd.json"
+    with module_process(WORKER, environment) as worker:
+        for _ in range(2):
+            status, message = _ask(worker, ("describe",))
+            assert status == "error"
+            assert message.startswith("no Vulkan adapter for WebGPU") and webgpu.INSTALL in message
