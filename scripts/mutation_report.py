@@ -37,6 +37,10 @@ SOURCE_CLIP = (
     "'s size alone (at most 1024), so every child lies within 60 degrees of the centroid and at leas"
     "t half a texel (1e-3 rad) from it, and the cosine is inside (0.5, 1): neither bound of the clip ever applies"
 )
+CACHE_KEY_FLOATS = (
+    "no image option reaches the key as a float: they are strings, whole numbers, None or a rot"
+    "ation spelled by its repr, so allow_nan has nothing to allow or refuse"
+)
 EQUIVALENT: dict[str, Equivalent] = {
     "shgen.specular.x__supersampled__mutmut_50": Equivalent(
         "for row_start in range(0, size, STRIP_ROWS):",
@@ -393,6 +397,26 @@ EQUIVALENT: dict[str, Equivalent] = {
         "levels[smaller / 2] = halved(levels[smaller])",
         "the sizes are powers of two, so smaller / 2 is the same whole number as a float, and a dict finds"
         " the float key 32.0 by the int 32 (equal numbers hash alike)",
+    ),
+    "shgen.cache.x_cache_key__mutmut_17": Equivalent(
+        'return json.dumps(key, sort_keys=True, separators=(",", ":"), allow_nan=False)',
+        'return json.dumps(key, sort_keys=True, separators=(",", ":"), allow_nan=None)',
+        CACHE_KEY_FLOATS,
+    ),
+    "shgen.cache.x_cache_key__mutmut_21": Equivalent(
+        'return json.dumps(key, sort_keys=True, separators=(",", ":"), allow_nan=False)',
+        'return json.dumps(key, sort_keys=True, separators=(",", ":"), )',
+        CACHE_KEY_FLOATS,
+    ),
+    "shgen.cache.x_cache_key__mutmut_25": Equivalent(
+        'return json.dumps(key, sort_keys=True, separators=(",", ":"), allow_nan=False)',
+        'return json.dumps(key, sort_keys=True, separators=(",", ":"), allow_nan=True)',
+        CACHE_KEY_FLOATS,
+    ),
+    "shgen.cache.x__entry_path__mutmut_5": Equivalent(
+        "return cache / f\"{hashlib.sha256(key.encode('utf-8')).hexdigest()[:40]}.json\"",
+        "return cache / f\"{hashlib.sha256(key.encode('UTF-8')).hexdigest()[:40]}.json\"",
+        "Python's codec names are case-insensitive: 'UTF-8' is 'utf-8'",
     ),
     "shgen.specular.x_halved__mutmut_2": Equivalent(
         "size = cube.shape[1]",
