@@ -17,6 +17,7 @@ SMALL = "tests/values/test_small_orders.py"
 SPECULAR = "tests/values/test_specular_golden.py"
 WORKER = "tests/values/test_webgpu_worker.py"
 CACHE_KEY = "tests/values/test_cache_key_spelling.py"
+IMPORT_REFUSALS = "tests/values/test_import_refusals.py"
 
 CASES = [
     (
@@ -812,6 +813,97 @@ CASES = [
         "return cache / f\"{hashlib.sha256(key.encode('utf-8')).hexdigest()[:40]}.json\"",
         "return cache / f\"{hashlib.sha256(key.encode('utf-8')).hexdigest()[:41]}.json\"",
         CACHE_KEY,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_5",
+        "shgen/api.py",
+        'chosen = _options(ImportOptions, options, settings, "shgen.import_coefficients")',
+        "chosen = _options(ImportOptions, options, settings, None)",
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_10",
+        "shgen/api.py",
+        'chosen = _options(ImportOptions, options, settings, "shgen.import_coefficients")',
+        'chosen = _options(ImportOptions, options, settings, "XXshgen.import_coefficientsXX")',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_11",
+        "shgen/api.py",
+        'chosen = _options(ImportOptions, options, settings, "shgen.import_coefficients")',
+        'chosen = _options(ImportOptions, options, settings, "SHGEN.IMPORT_COEFFICIENTS")',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_14",
+        "shgen/api.py",
+        'source, target = _path(path, "path"), _output(output)',
+        "source, target = _path(path, None), _output(output)",
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_17",
+        "shgen/api.py",
+        'source, target = _path(path, "path"), _output(output)',
+        'source, target = _path(path, "XXpathXX"), _output(output)',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_18",
+        "shgen/api.py",
+        'source, target = _path(path, "path"), _output(output)',
+        'source, target = _path(path, "PATH"), _output(output)',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_24",
+        "shgen/api.py",
+        'check_outputs([Output(target, "-o", (".json",))], [source])',
+        'check_outputs([Output(target, "-o", (".json",))], )',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_26",
+        "shgen/api.py",
+        'check_outputs([Output(target, "-o", (".json",))], [source])',
+        'check_outputs([Output(target, None, (".json",))], [source])',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_27",
+        "shgen/api.py",
+        'check_outputs([Output(target, "-o", (".json",))], [source])',
+        'check_outputs([Output(target, "-o", None)], [source])',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_29",
+        "shgen/api.py",
+        'check_outputs([Output(target, "-o", (".json",))], [source])',
+        'check_outputs([Output(target, (".json",))], [source])',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_30",
+        "shgen/api.py",
+        'check_outputs([Output(target, "-o", (".json",))], [source])',
+        'check_outputs([Output(target, "-o", )], [source])',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_31",
+        "shgen/api.py",
+        'check_outputs([Output(target, "-o", (".json",))], [source])',
+        'check_outputs([Output(target, "XX-oXX", (".json",))], [source])',
+        IMPORT_REFUSALS,
+    ),
+    (
+        "shgen.api.x_import_coefficients__mutmut_32",
+        "shgen/api.py",
+        'check_outputs([Output(target, "-o", (".json",))], [source])',
+        'check_outputs([Output(target, "-O", (".json",))], [source])',
+        IMPORT_REFUSALS,
     ),
 ]
 
