@@ -1,0 +1,49 @@
+"""tradeoff --plot's picture of a fixed set of variants, pinned: its size (two columns of
+7 x 4.5 inch panels at 110 dpi, one panel per cost target, the spare one hidden), and its
+bytes, against tests/golden/values-plot.png (refreshed only by `pytest --update`): the same
+variants give the same picture, with no time stamp in it."""
+
+from __future__ import annotations
+
+import struct
+from pathlib import Path
+
+import pytest
+
+from shgen.cost import TARGETS
+from shgen.measure import Measured, mark_pareto, plot
+
+GOLDEN = Path(__file__).resolve().parents[1] / "golden" / "values-plot.png"
+NAMES = ("mali-g57", "adreno-630", "spirv")
+
+
+def _variant(order: int, form: str, precision: str, scale: float, error: float, lights: int = 0) -> Measured:
+    costs = {name: {metric: scale * (k + 1) for k, metric in enumerate(TARGETS[name].metrics)} for name in NAMES}
+    return Measured(order, form, precision, costs, error, error / 2, error / 10, None, lights=lights)
+
+
+def _variants() -> list[Measured]:
+    return mark_pareto(
+        [
+            _variant(1, "folded", "high", 0.5, 0.4),
+            _variant(2, "folded", "medium", 1.0, 0.2),
+            _variant(3, "folded", "high", 2.0, 0.05),
+            _variant(3, "recurrence", "high", 3.0, 0.06),
+            _variant(3, "zh3", "medium", 1.5, 0.08),
+            _variant(9, "ambient-cube", "high", 1.2, 0.3),
+            _variant(9, "sg", "high", 4.0, 0.04),
+            _variant(3, "folded", "high", 2.5, 0.01, lights=1),
+        ],
+        NAMES,
+    )
+
+
+def test_the_plot_has_one_panel_per_target_in_two_columns(request: pytest.FixtureRequest) -> None:
+    picture = plot(_variants(), "a fixed set of variants")
+    assert picture[:8] == b"\x89PNG\r\n\x1a\n"
+    width, height = struct.unpack(">II", picture[16:24])
+    assert (width, height) == (2 * 7 * 110, 2 * round(4.5 * 110))
+    if request.config.getoption("--update"):
+        GOLDEN.write_bytes(picture)
+    assert picture == GOLDEN.read_bytes(), "the plot drifted from tests/golden/values-plot.png (pytest --update)"
+    assert plot(_variants(), "a fixed set of variants") == picture
