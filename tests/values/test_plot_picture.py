@@ -47,3 +47,11 @@ def test_the_plot_has_one_panel_per_target_in_two_columns(request: pytest.Fixtur
         GOLDEN.write_bytes(picture)
     assert picture == GOLDEN.read_bytes(), "the plot drifted from tests/golden/values-plot.png (pytest --update)"
     assert plot(_variants(), "a fixed set of variants") == picture
+
+
+def test_one_variant_and_none_draw_their_panels() -> None:
+    """One variant: a panel for each of its targets; none: the SPIR-V panel alone, empty."""
+    one = plot(_variants()[:1], "one")
+    assert struct.unpack(">II", one[16:24]) == (2 * 7 * 110, 2 * round(4.5 * 110))
+    none = plot([], "none")
+    assert struct.unpack(">II", none[16:24]) == (7 * 110, round(4.5 * 110))
