@@ -418,6 +418,54 @@ EQUIVALENT: dict[str, Equivalent] = {
         "return cache / f\"{hashlib.sha256(key.encode('UTF-8')).hexdigest()[:40]}.json\"",
         "Python's codec names are case-insensitive: 'UTF-8' is 'utf-8'",
     ),
+    "shgen.measure.x_plot__mutmut_3": Equivalent(
+        'matplotlib.use("Agg")',
+        'matplotlib.use("agg")',
+        "matplotlib's backend names are case-insensitive: 'agg' is 'Agg'",
+    ),
+    "shgen.measure.x_plot__mutmut_4": Equivalent(
+        'matplotlib.use("Agg")',
+        'matplotlib.use("AGG")',
+        "matplotlib's backend names are case-insensitive: 'AGG' is 'Agg'",
+    ),
+    "shgen.measure.x_plot__mutmut_25": Equivalent(
+        "figure, panels = plt.subplots(rows, columns, figsize=(7 * columns, 4.5 * rows), dpi=110, squeeze=False)",
+        "figure, panels = plt.subplots(rows, columns, figsize=(7 * columns, 4.5 * rows), dpi=110, squeeze=None)",
+        "subplots tests squeeze for truth: None is as false as False",
+    ),
+    "shgen.measure.x_plot__mutmut_49": Equivalent(
+        "axes.set_visible(False)",
+        "axes.set_visible(None)",
+        "set_visible stores what it is given and draws only when it is true: None hides the panel as False does",
+    ),
+    "shgen.measure.x_plot__mutmut_60": Equivalent(
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
+        'figure.savefig(buffer, format="PNG", metadata={"Software": None, "Creation Time": None})',
+        "matplotlib's format names are case-insensitive: 'PNG' is 'png'",
+    ),
+    "shgen.measure.x_plot__mutmut_64": Equivalent(
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "XXCreation TimeXX": None})',
+        "a metadata key given None is dropped, and the Agg PNG writer adds no Creation Time of its "
+        "own: with or without the mistyped key, no time stamp",
+    ),
+    "shgen.measure.x_plot__mutmut_65": Equivalent(
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "creation time": None})',
+        "a metadata key given None is dropped, and the Agg PNG writer adds no Creation Time of its "
+        "own: with or without the mistyped key, no time stamp",
+    ),
+    "shgen.measure.x_plot__mutmut_66": Equivalent(
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "CREATION TIME": None})',
+        "a metadata key given None is dropped, and the Agg PNG writer adds no Creation Time of its "
+        "own: with or without the mistyped key, no time stamp",
+    ),
+    "shgen.measure.x_plot__mutmut_67": Equivalent(
+        "plt.close(figure)",
+        "plt.close(None)",
+        "plt.close(None) closes the current figure, which is this one (made by plt.subplots just before)",
+    ),
     "shgen.specular.x_halved__mutmut_2": Equivalent(
         "size = cube.shape[1]",
         "size = cube.shape[2]",

@@ -1,16 +1,23 @@
 """The prefiltered specular cube of a small map, pinned: every mip of `specular_cube` on a
 64 x 32 equirect with a bright spot, against tests/golden/values-specular.txt (refreshed only
-by `pytest --update`), to seven significant digits. tests/test_gltf_light.py holds the filter
+by `pytest --update`), to 2e-6 of each mip's largest value (the float32 sums' last bits
+depend on how many threads OpenBLAS splits a product over: 1e-7 of it). tests/test_gltf_light.py holds the filter
 to its error bound against a brute-force sum; this pins the result inside that bound, so that
 a change to the tree's centroids, its radii, which nodes it opens or the order of its sums
 shows, though it stays within the bound."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+import pytest
 
 from shgen.layouts import Equirect
 from shgen.specular import specular_cube
+
+GOLDEN = Path(__file__).resolve().parents[1] / "golden"
+CLOSE = 2e-6  # of each mip's largest value
 
 # Every STRIDE-th texel of each mip along both axes of each face.
 STRIDES = (4, 2, 1)
@@ -36,25 +43,41 @@ def _text(mips: list[np.ndarray], strides: tuple[int, ...] = STRIDES) -> str:
     return "\n".join(lines) + "\n"
 
 
-def test_the_specular_mips_of_a_small_map(golden) -> None:
+def _check(request: pytest.FixtureRequest, name: str, mips: list[np.ndarray], strides: tuple[int, ...]) -> None:
+    """The mips against the golden file's numbers, mip by mip (--update rewrites the file)."""
+    path = GOLDEN / name
+    if request.config.getoption("--update"):
+        path.write_text(_text(mips, strides), encoding="utf-8")
+    blocks = path.read_text(encoding="utf-8").split("mip ")[1:]
+    assert len(blocks) == len(mips), name
+    for number, (block, mip, stride) in enumerate(zip(blocks, mips, strides, strict=True)):
+        header, *rows = block.strip().splitlines()
+        assert header == f"{number}: {mip.shape[1]} x {mip.shape[2]}, every {stride}", (name, header)
+        expected = np.array([[float(v) for v in row.split()] for row in rows])
+        got = mip[:, ::stride, ::stride].reshape(expected.shape)
+        scale = float(np.abs(expected).max())
+        assert np.abs(got - expected).max() <= CLOSE * scale, (name, number, float(np.abs(got - expected).max()))
+
+
+def test_the_specular_mips_of_a_small_map(request: pytest.FixtureRequest) -> None:
     mips = specular_cube(_map(), 64, np.eye(3))
     assert [m.shape for m in mips] == [(6, 64, 64, 3), (6, 32, 32, 3), (6, 16, 16, 3)]
     assert all(m.dtype == np.float32 for m in mips)
-    golden("values-specular.txt", _text(mips))
+    _check(request, "values-specular.txt", mips, STRIDES)
 
 
-def test_the_specular_mips_of_a_larger_cube(golden) -> None:
+def test_the_specular_mips_of_a_larger_cube(request: pytest.FixtureRequest) -> None:
     """At 128 the sharpest prefiltered mip (roughness 1/3) sums over the 128 cube, not the 32
     the rougher ones take."""
     mips = specular_cube(_map(), 128, np.eye(3))
-    golden("values-specular-128.txt", _text(mips, (16, 8, 4, 2)))
+    _check(request, "values-specular-128.txt", mips, (16, 8, 4, 2))
 
 
-def test_the_specular_mips_of_a_map_twice_as_fine_as_the_cube(golden) -> None:
+def test_the_specular_mips_of_a_map_twice_as_fine_as_the_cube(request: pytest.FixtureRequest) -> None:
     """A 256 x 128 map has 64 texels a quarter turn, twice a 32 cube's: the base cube is then
     box-filtered from the texels themselves, not supersampled."""
     mips = specular_cube(_map(128), 32, np.eye(3))
-    golden("values-specular-fine.txt", _text(mips, (2, 1)))
+    _check(request, "values-specular-fine.txt", mips, (2, 1))
 
 
 def test_a_black_map_has_black_mips() -> None:
