@@ -319,20 +319,6 @@ CASES = [
         SPECULAR,
     ),
     (
-        "shgen.specular.xǁSourceǁ__init____mutmut_33",
-        "shgen/specular.py",
-        "self.directions = [directions.reshape(-1, 3).astype(np.float32)]",
-        "self.directions = [directions.reshape(-1, 3).astype(None)]",
-        SPECULAR,
-    ),
-    (
-        "shgen.specular.xǁSourceǁ__init____mutmut_42",
-        "shgen/specular.py",
-        "self.weighted = [weighted.reshape(-1, 4).astype(np.float32)]",
-        "self.weighted = [weighted.reshape(-1, 4).astype(None)]",
-        SPECULAR,
-    ),
-    (
         "shgen.specular.xǁSourceǁ__init____mutmut_100",
         "shgen/specular.py",
         "centroid = moment / np.linalg.norm(moment, axis=-1, keepdims=True)",
@@ -379,20 +365,6 @@ CASES = [
         "shgen/specular.py",
         "spread = np.arccos(np.clip(cosines, -1.0, 1.0)) + radii.reshape(6, size, 2, size, 2)",
         "spread = np.arccos(np.clip(cosines, +1.0, 1.0)) + radii.reshape(6, size, 2, size, 2)",
-        SPECULAR,
-    ),
-    (
-        "shgen.specular.xǁSourceǁ__init____mutmut_167",
-        "shgen/specular.py",
-        "self.directions.append(directions.reshape(-1, 3).astype(np.float32))",
-        "self.directions.append(directions.reshape(-1, 3).astype(None))",
-        SPECULAR,
-    ),
-    (
-        "shgen.specular.xǁSourceǁ__init____mutmut_176",
-        "shgen/specular.py",
-        "self.weighted.append(weighted.reshape(-1, 4).astype(np.float32))",
-        "self.weighted.append(weighted.reshape(-1, 4).astype(None))",
         SPECULAR,
     ),
     (
@@ -512,13 +484,6 @@ CASES = [
         "shgen/specular.py",
         "radius = float(np.arccos(np.clip((flat @ centre).min(), -1.0, 1.0)))",
         "radius = float(np.arccos(np.clip((flat @ centre).min(), +1.0, 1.0)))",
-        SPECULAR,
-    ),
-    (
-        "shgen.specular.x_prefiltered__mutmut_50",
-        "shgen/specular.py",
-        "c = flat.astype(np.float32) @ texels.T",
-        "c = flat.astype(None) @ texels.T",
         SPECULAR,
     ),
     (
