@@ -341,3 +341,25 @@ def test_a_unity_include_fits_in_unitys_world(tmp_path, fit_target, form: str) -
     assert "float3 shRadiance(float3 normalWS)" in text
     output = LANGUAGES["unity-hlsl"].run(text, "shRadiance", normals, None)
     assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
+
+
+@pytest.mark.parametrize("form", ["ambient-cube", "l1-geomerics", "sg"])
+def test_a_coefficient_file_is_fitted_at_its_own_order_for_the_quantity_asked(tmp_path, form: str) -> None:
+    """From a coefficient file the fit is to that file's own SH sum (order 4 here, not 9), of
+    the irradiance when --quantity irradiance asks for it."""
+    from conftest import baked
+
+    coefficients = baked(tmp_path / "forest.json", FOREST, "--order", "4")
+    snippet = tmp_path / "f.glsl"
+    result = run_cli(
+        "emit", tmp_path / "forest.json", "--lang", "glsl", "--form", form, "--quantity", "irradiance", "-o", snippet
+    )
+    assert result.code == 0, result.stderr
+    text = snippet.read_text()
+    assert "fitted to the SH order-4 sum's function" in text and run_cli("validate", snippet).code == 0
+    directions = reference.fibonacci(FIT_DIRECTIONS)
+    target = (directions, reference.evaluate(coefficients, directions, "irradiance"))
+    normals = reference.check_normals(512)
+    expected = _published(form, target, normals, text)
+    output = LANGUAGES["glsl"].run(text, "shIrradiance", normals, None)
+    assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
