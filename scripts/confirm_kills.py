@@ -19,6 +19,7 @@ WORKER = "tests/values/test_webgpu_worker.py"
 CACHE_KEY = "tests/values/test_cache_key_spelling.py"
 IMPORT_REFUSALS = "tests/values/test_import_refusals.py"
 PLOT = "tests/values/test_plot_picture.py"
+IMPORTED = "tests/values/test_imported_file_fields.py"
 
 CASES = [
     (
@@ -1115,6 +1116,55 @@ CASES = [
         "figure, panels = plt.subplots(rows, columns, figsize=(7 * columns, 4.5 * rows), dpi=110, squeeze=False)",
         "figure, panels = plt.subplots(rows, columns, figsize=(7 * columns, 4.5 * rows), dpi=110, )",
         PLOT,
+    ),
+    (
+        "shgen.profiles.xǁEngineProfileǁimported__mutmut_34",
+        "shgen/profiles.py",
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})',
+        'return CoefficientSet(3, values, (SourceFile(where, None),), {"layout": "coefficients", "texture": kind})',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.xǁEngineProfileǁimported__mutmut_37",
+        "shgen/profiles.py",
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})',
+        'return CoefficientSet(3, values, (SourceFile(where, "XXXX"),), {"layout": "coefficients", "texture": kind})',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.xǁEngineProfileǁimported__mutmut_38",
+        "shgen/profiles.py",
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})',
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"XXlayoutXX": "coefficients", "texture": kind})',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.xǁEngineProfileǁimported__mutmut_39",
+        "shgen/profiles.py",
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})',
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"LAYOUT": "coefficients", "texture": kind})',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.xǁEngineProfileǁimported__mutmut_40",
+        "shgen/profiles.py",
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})',
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "XXcoefficientsXX", "texture": kind})',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.xǁEngineProfileǁimported__mutmut_41",
+        "shgen/profiles.py",
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "coefficients", "texture": kind})',
+        'return CoefficientSet(3, values, (SourceFile(where, ""),), {"layout": "COEFFICIENTS", "texture": kind})',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.xǁJsonFileǁparse__mutmut_2",
+        "shgen/profiles.py",
+        'raise ShgenError(f"{where}: not valid JSON: {error.msg} at line {error.lineno}") from None',
+        "raise ShgenError(None) from None",
+        IMPORTED,
     ),
 ]
 
