@@ -29,3 +29,17 @@ def test_an_engine_file_that_is_not_json(tmp_path, monkeypatch) -> None:
     result = run_cli("import", "bad.json", "--profile", "three", "-o", "x.json")
     assert (result.code, result.stderr) == (2, "shgen: error: bad.json: not valid JSON: Expecting value at line 1\n")
     assert not Path("x.json").exists()
+
+
+def test_a_bare_coefficient_file_cannot_say_which_texture_the_engine_gets(tmp_path, monkeypatch) -> None:
+    """Only the order and the numbers: no layout, so no texture kind, and the frames of an
+    engine's texture differ by kind."""
+    monkeypatch.chdir(tmp_path)
+    rows = [[0.5, 0.4, 0.3]] + [[0.0, 0.0, 0.0]] * 8
+    Path("bare.json").write_text(json.dumps({"order": 3, "coefficients": rows}))
+    result = run_cli("export", "bare.json", "--profile", "three", "-o", "three.json")
+    assert (result.code, result.stderr) == (
+        2,
+        "shgen: error: the coefficients do not say whether the engine gets an equirect or a cube texture;"
+        " export from the image itself\n",
+    )
