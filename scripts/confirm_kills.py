@@ -1166,6 +1166,27 @@ CASES = [
         "raise ShgenError(None) from None",
         IMPORTED,
     ),
+    (
+        "shgen.profiles.x_texture_kind__mutmut_5",
+        "shgen/profiles.py",
+        '"the coefficients do not say whether the engine gets an equirect or a cube texture;"',
+        '"XXthe coefficients do not say whether the engine gets an equirect or a cube texture;XX"',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.x_texture_kind__mutmut_6",
+        "shgen/profiles.py",
+        '"the coefficients do not say whether the engine gets an equirect or a cube texture;"',
+        '"THE COEFFICIENTS DO NOT SAY WHETHER THE ENGINE GETS AN EQUIRECT OR A CUBE TEXTURE;"',
+        IMPORTED,
+    ),
+    (
+        "shgen.profiles.x_texture_kind__mutmut_7",
+        "shgen/profiles.py",
+        '" export from the image itself"',
+        '"XX export from the image itselfXX"',
+        IMPORTED,
+    ),
 ]
 
 
