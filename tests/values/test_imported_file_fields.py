@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import pytest
 from conftest import run_cli
 
 FOREST = Path(__file__).resolve().parents[2] / "samples" / "forest.exr"
@@ -43,3 +44,24 @@ def test_a_bare_coefficient_file_cannot_say_which_texture_the_engine_gets(tmp_pa
         "shgen: error: the coefficients do not say whether the engine gets an equirect or a cube texture;"
         " export from the image itself\n",
     )
+
+
+def test_the_specular_size_is_refused_with_what_it_takes(tmp_path) -> None:
+    for given, reason in (
+        ("abc", "the specular size must be an integer, got 'abc'"),
+        ("48", "the specular size must be a power of two from 32 to 1024, got 48"),
+    ):
+        result = run_cli("export", FOREST, "--profile", "gltf", "--specular-size", given, "-o", tmp_path / "g.gltf")
+        assert (result.code, result.stderr) == (2, f"shgen: error: shgen export: argument --specular-size: {reason}\n")
+
+
+def test_an_order_5_file_exports_its_first_three_bands(tmp_path, monkeypatch) -> None:
+    """three.js stores order 3: a file of order 5 gives its bands 0-2, the numbers an order-3
+    file of the same map gives (to the last bits, which the longer projection sums otherwise)."""
+    monkeypatch.chdir(tmp_path)
+    for order in ("5", "3"):
+        assert run_cli("bake", FOREST, "--order", order, "-o", f"forest{order}.json").code == 0
+        result = run_cli("export", f"forest{order}.json", "--profile", "three", "-o", f"three{order}.json")
+        assert result.code == 0, result.stderr
+    probes = [json.loads(Path(f"three{order}.json").read_text())["object"]["sh"] for order in ("5", "3")]
+    assert len(probes[0]) == 27 and probes[0] == pytest.approx(probes[1], rel=1e-12, abs=1e-15)
