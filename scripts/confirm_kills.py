@@ -1187,6 +1187,41 @@ CASES = [
         '"XX export from the image itselfXX"',
         IMPORTED,
     ),
+    (
+        "shgen.commands.profiles.x_specular_size__mutmut_3",
+        "shgen/commands/profiles.py",
+        'raise argparse.ArgumentTypeError(f"the specular size must be an integer, got {text!r}") from None',
+        "raise argparse.ArgumentTypeError(None) from None",
+        IMPORTED,
+    ),
+    (
+        "shgen.commands.profiles.x_specular_size__mutmut_5",
+        "shgen/commands/profiles.py",
+        'f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}, got {value}"',
+        "None",
+        IMPORTED,
+    ),
+    (
+        "shgen.commands.profiles.x_specular_size__mutmut_6",
+        "shgen/commands/profiles.py",
+        'f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}, got {value}"',
+        'f"the specular size must be a power of two from {SPECULAR_SIZES[1]} to {SPECULAR_SIZES[-1]}, got {value}"',
+        IMPORTED,
+    ),
+    (
+        "shgen.commands.profiles.x_specular_size__mutmut_7",
+        "shgen/commands/profiles.py",
+        'f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}, got {value}"',
+        'f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[+1]}, got {value}"',
+        IMPORTED,
+    ),
+    (
+        "shgen.commands.profiles.x_specular_size__mutmut_8",
+        "shgen/commands/profiles.py",
+        'f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}, got {value}"',
+        'f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-2]}, got {value}"',
+        IMPORTED,
+    ),
 ]
 
 
