@@ -65,3 +65,17 @@ def test_an_order_5_file_exports_its_first_three_bands(tmp_path, monkeypatch) ->
         assert result.code == 0, result.stderr
     probes = [json.loads(Path(f"three{order}.json").read_text())["object"]["sh"] for order in ("5", "3")]
     assert len(probes[0]) == 27 and probes[0] == pytest.approx(probes[1], rel=1e-12, abs=1e-15)
+
+
+def test_a_value_of_exactly_the_largest_magnitude_is_kept(tmp_path, monkeypatch) -> None:
+    """Engine files and coefficient files hold numbers of magnitude up to 1e300 (VALUE_MOST),
+    1e300 itself included, before and after the engine's frame is undone."""
+    monkeypatch.chdir(tmp_path)
+    assert run_cli("export", FOREST, "--profile", "three", "-o", "three.json").code == 0
+    document = json.loads(Path("three.json").read_text())
+    document["object"]["sh"][3] = 1e300
+    Path("edge.json").write_text(json.dumps(document))
+    result = run_cli("import", "edge.json", "--profile", "three", "-o", "imported.json")
+    assert result.code == 0, result.stderr
+    rows = json.loads(Path("imported.json").read_text())["coefficients"]
+    assert max(abs(v) for row in rows for v in row) == 1e300
