@@ -1222,6 +1222,13 @@ CASES = [
         'f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-2]}, got {value}"',
         IMPORTED,
     ),
+    (
+        "shgen.coefficients.x_finite_set__mutmut_9",
+        "shgen/coefficients.py",
+        "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) > VALUE_MOST:",
+        "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) >= VALUE_MOST:",
+        IMPORTED,
+    ),
 ]
 
 

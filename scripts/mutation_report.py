@@ -41,6 +41,11 @@ CACHE_KEY_FLOATS = (
     "no image option reaches the key as a float: they are strings, whole numbers, None or a rot"
     "ation spelled by its repr, so allow_nan has nothing to allow or refuse"
 )
+ADAPTER_INFO = (
+    "wgpu (pinned in constraints.txt) always fills 'device' and 'description' in adapter.info (its w"
+    "gpu_native backend builds the dict from GPUAdapterInfo's fields, empty strings when unknown): ."
+    "get's default is never used"
+)
 EQUIVALENT: dict[str, Equivalent] = {
     "shgen.specular.x__supersampled__mutmut_50": Equivalent(
         "for row_start in range(0, size, STRIP_ROWS):",
@@ -465,6 +470,46 @@ EQUIVALENT: dict[str, Equivalent] = {
         "plt.close(figure)",
         "plt.close(None)",
         "plt.close(None) closes the current figure, which is this one (made by plt.subplots just before)",
+    ),
+    "shgen.toolchain.webgpu.x_describe_adapter__mutmut_5": Equivalent(
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})\"",
+        "name = f\"{info.get('device', None)}, Vulkan ({info.get('description', '')})\"",
+        ADAPTER_INFO,
+    ),
+    "shgen.toolchain.webgpu.x_describe_adapter__mutmut_7": Equivalent(
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})\"",
+        "name = f\"{info.get('device', )}, Vulkan ({info.get('description', '')})\"",
+        ADAPTER_INFO,
+    ),
+    "shgen.toolchain.webgpu.x_describe_adapter__mutmut_10": Equivalent(
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})\"",
+        "name = f\"{info.get('device', 'XXunknownXX')}, Vulkan ({info.get('description', '')})\"",
+        ADAPTER_INFO,
+    ),
+    "shgen.toolchain.webgpu.x_describe_adapter__mutmut_11": Equivalent(
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})\"",
+        "name = f\"{info.get('device', 'UNKNOWN')}, Vulkan ({info.get('description', '')})\"",
+        ADAPTER_INFO,
+    ),
+    "shgen.toolchain.webgpu.x_describe_adapter__mutmut_13": Equivalent(
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})\"",
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', None)})\"",
+        ADAPTER_INFO,
+    ),
+    "shgen.toolchain.webgpu.x_describe_adapter__mutmut_15": Equivalent(
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})\"",
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', )})\"",
+        ADAPTER_INFO,
+    ),
+    "shgen.toolchain.webgpu.x_describe_adapter__mutmut_18": Equivalent(
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', '')})\"",
+        "name = f\"{info.get('device', 'unknown')}, Vulkan ({info.get('description', 'XXXX')})\"",
+        ADAPTER_INFO,
+    ),
+    "shgen.coefficients.x_finite_set__mutmut_8": Equivalent(
+        "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) > VALUE_MOST:",
+        "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=1.0)) > VALUE_MOST:",
+        "max(|v|, 1) > 1e300 exactly when max |v| > 1e300, and an empty set gives 1 or 0, both below it",
     ),
     "shgen.specular.x_halved__mutmut_2": Equivalent(
         "size = cube.shape[1]",
