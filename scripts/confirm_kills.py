@@ -1229,6 +1229,20 @@ CASES = [
         "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) >= VALUE_MOST:",
         IMPORTED,
     ),
+    (
+        "shgen.rgbd.x_encoded__mutmut_7",
+        "shgen/rgbd.py",
+        "colour = np.maximum(np.asarray(radiance, dtype=np.float64), 0.0)",
+        "colour = np.maximum(np.asarray(radiance, dtype=None), 0.0)",
+        "tests/values/test_rgbd_float32.py",
+    ),
+    (
+        "shgen.rgbd.x_encoded__mutmut_9",
+        "shgen/rgbd.py",
+        "colour = np.maximum(np.asarray(radiance, dtype=np.float64), 0.0)",
+        "colour = np.maximum(np.asarray(radiance, ), 0.0)",
+        "tests/values/test_rgbd_float32.py",
+    ),
 ]
 
 

@@ -511,6 +511,11 @@ EQUIVALENT: dict[str, Equivalent] = {
         "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=1.0)) > VALUE_MOST:",
         "max(|v|, 1) > 1e300 exactly when max |v| > 1e300, and an empty set gives 1 or 0, both below it",
     ),
+    "shgen.rgbd.x_png__mutmut_19": Equivalent(
+        "rows = np.concatenate([np.zeros((height, 1), np.uint8), np.ascontiguousarray(rgba).reshape(height, -1)], axis=1)",
+        "rows = np.concatenate([np.zeros((height, 1), np.uint8), np.ascontiguousarray(rgba).reshape(height, -2)], axis=1)",
+        "numpy infers any negative dimension of a reshape, -2 as well as -1",
+    ),
     "shgen.specular.x_halved__mutmut_2": Equivalent(
         "size = cube.shape[1]",
         "size = cube.shape[2]",
