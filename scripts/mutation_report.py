@@ -512,8 +512,10 @@ EQUIVALENT: dict[str, Equivalent] = {
         "max(|v|, 1) > 1e300 exactly when max |v| > 1e300, and an empty set gives 1 or 0, both below it",
     ),
     "shgen.rgbd.x_png__mutmut_19": Equivalent(
-        "rows = np.concatenate([np.zeros((height, 1), np.uint8), np.ascontiguousarray(rgba).reshape(height, -1)], axis=1)",
-        "rows = np.concatenate([np.zeros((height, 1), np.uint8), np.ascontiguousarray(rgba).reshape(height, -2)], axis=1)",
+        "rows = np.concatenate([np.zeros((height, 1), np.uint8),"
+        " np.ascontiguousarray(rgba).reshape(height, -1)], axis=1)",
+        "rows = np.concatenate([np.zeros((height, 1), np.uint8),"
+        " np.ascontiguousarray(rgba).reshape(height, -2)], axis=1)",
         "numpy infers any negative dimension of a reshape, -2 as well as -1",
     ),
     "shgen.specular.x_halved__mutmut_2": Equivalent(
