@@ -123,13 +123,6 @@ class Rsqrt:
 
 
 @dataclass(frozen=True)
-class Abs:
-    """|value|, componentwise."""
-
-    value: Node
-
-
-@dataclass(frozen=True)
 class Exp2:
     """2^value, componentwise."""
 
@@ -173,7 +166,6 @@ class Convert:
 Node = (
     (Input | Normal | Parameter | Const | Uniform | Ref | Add | Sub | Mul | Sum | Dot | Construct | Swizzle | Max)
     | Rsqrt
-    | Abs
     | Exp2
     | Pow
     | Greater
@@ -297,7 +289,7 @@ class _Widths:
         return max(width(child) for child in children(node))
 
     _width_Add = _width_Sub = _width_Mul = _width_Sum = _width_Max = _widest_operand
-    _width_Rsqrt = _width_Convert = _width_Abs = _width_Exp2 = _width_Pow = _widest_operand
+    _width_Rsqrt = _width_Convert = _width_Exp2 = _width_Pow = _widest_operand
 
 
 _WIDTHS = _Widths()
@@ -485,9 +477,6 @@ class _Interpreter:
 
     def _value_Rsqrt(self, node: Rsqrt, kind: type) -> np.ndarray:
         return (kind(1.0) / np.sqrt(self.value(node.value, kind))).astype(kind)
-
-    def _value_Abs(self, node: Abs, kind: type) -> np.ndarray:
-        return np.abs(self.value(node.value, kind)).astype(kind)
 
     def _value_Exp2(self, node: Exp2, kind: type) -> np.ndarray:
         return np.exp2(self.value(node.value, kind)).astype(kind)

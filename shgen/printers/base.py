@@ -7,7 +7,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from shgen.expr import (
-    Abs,
     Add,
     Const,
     Construct,
@@ -87,7 +86,6 @@ class Printer:
     to_full = "{value}"
     rsqrt = "inversesqrt({})"
     # Calls every target spells alike (GLSL, HLSL, Metal and WGSL all name them so).
-    absolute = "abs({})"
     power_of_two = "exp2({})"
     power = "pow({}, {})"
     select = "mix({fallback}, {value}, {truth}({condition}))"  # truth: bool, or bvecN for a vecN
@@ -205,9 +203,6 @@ class Printer:
 
     def _print_Rsqrt(self, node: Rsqrt, context: int) -> str:
         return self.rsqrt.format(self.expression(node.value))
-
-    def _print_Abs(self, node: Abs, context: int) -> str:
-        return self.absolute.format(self.expression(node.value))
 
     def _print_Exp2(self, node: Exp2, context: int) -> str:
         return self.power_of_two.format(self.expression(node.value))
