@@ -17,7 +17,7 @@ import numpy as np
 
 from shgen import measure
 from shgen.coefficients import CoefficientSet
-from shgen.commands.tradeoff import FORMS, GPU_LIST, ORDERS, PRECISION_LIST, budget_rule, lobes_rule
+from shgen.commands.tradeoff import FORMS, GPU_LIST, LOBES_RULE, ORDERS, PRECISION_LIST, budget_rule
 from shgen.cost import TARGETS
 from shgen.errors import ShgenError
 from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS
@@ -65,7 +65,7 @@ class PreviewOptions(OptionSet):
     lobes: int = option(LOBES_OPTION)
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(PREVIEW_ORDERS), lobes_rule())
+    RULES = (budget_rule(PREVIEW_ORDERS), LOBES_RULE)
 
 
 def sphere_normals(size: int = SIZE) -> np.ndarray:

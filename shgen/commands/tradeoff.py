@@ -8,6 +8,7 @@ import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Protocol
 
 from shgen import measure
 from shgen.basis import MAX_ORDER
@@ -63,16 +64,22 @@ PRECISION_LIST = Option(
 )
 
 
-def lobes_rule() -> Rule:
-    """--lobes only where the forms measured include one that takes it."""
-    return Rule(
-        ("--lobes", "--forms"),
-        lambda o: (
-            None
-            if o.lobes == LOBES_OPTION.default or o.forms is None or any(f in LOBED_FORMS for f in o.forms)
-            else f"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out"
-        ),
-    )
+class _Lobed(Protocol):
+    """The options lobes_problem reads: tradeoff's and preview's."""
+
+    lobes: int
+    forms: tuple[str, ...] | None
+
+
+def lobes_problem(options: _Lobed) -> str | None:
+    """--lobes only where the forms measured include one that takes it (a function, not a rule
+    built by a function, so that it runs, and is tested, each time it is checked)."""
+    if options.lobes == LOBES_OPTION.default or options.forms is None or any(f in LOBED_FORMS for f in options.forms):
+        return None
+    return f"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out"
+
+
+LOBES_RULE = Rule(("--lobes", "--forms"), lobes_problem)
 
 
 def budget_rule(default_orders: tuple[int, ...]) -> Rule:
@@ -98,7 +105,7 @@ class TradeoffOptions(OptionSet):
     plot: str | None = option(Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png"))
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(measure.DEFAULT_ORDERS), lobes_rule())
+    RULES = (budget_rule(measure.DEFAULT_ORDERS), LOBES_RULE)
 
 
 @dataclass(frozen=True)
