@@ -12,7 +12,7 @@ from shgen.errors import ShgenError
 from shgen.gaussians import DEFAULT_LOBES, LOBES
 from shgen.inputs import ImageOptions
 from shgen.kernels import QUANTITIES
-from shgen.optionset import Option, OptionSet, nested, option, positive_integer
+from shgen.optionset import Option, OptionSet, integer_in, nested, option, positive_integer
 from shgen.windows import WINDOWS
 
 DEFAULT_NAMES = {"radiance": "shRadiance", "irradiance": "shIrradiance", "sky": "shSky"}
@@ -48,20 +48,10 @@ ORDER = Option(
 )
 
 
-def lobe_count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"the number of lobes must be an integer, got {text!r}") from None
-    if value not in LOBES:
-        raise argparse.ArgumentTypeError(f"the number of lobes is {LOBES[0]} to {LOBES[-1]}, got {value}")
-    return value
-
-
 LOBES_OPTION = Option(
     "--lobes",
     f"the sg form's number of spherical Gaussians, {LOBES[0]} to {LOBES[-1]}",
-    parse=lobe_count,
+    parse=integer_in("the number of lobes", LOBES.__contains__, f"is {LOBES[0]} to {LOBES[-1]}"),
     default=DEFAULT_LOBES,
     metavar="N",
     quiet_default=True,

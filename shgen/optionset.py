@@ -97,19 +97,25 @@ class Rule:
     broken: Callable[[Any], str | None]
 
 
-def positive_integer(noun: str) -> Callable[[str], int]:
-    """A parser for a whole number of at least 1, its messages naming what it counts."""
+def integer_in(noun: str, allowed: Callable[[int], bool], rule: str) -> Callable[[str], int]:
+    """A parser for a whole number that `allowed` accepts, its messages naming what it counts
+    and, for a number refused, the `rule` it breaks ("must be at least 1")."""
 
     def parse(text: str) -> int:
         try:
             value = int(text)
         except ValueError:
             raise argparse.ArgumentTypeError(f"{noun} must be an integer, got {text!r}") from None
-        if value < 1:
-            raise argparse.ArgumentTypeError(f"{noun} must be at least 1, got {value}")
+        if not allowed(value):
+            raise argparse.ArgumentTypeError(f"{noun} {rule}, got {value}")
         return value
 
     return parse
+
+
+def positive_integer(noun: str) -> Callable[[str], int]:
+    """A parser for a whole number of at least 1, its messages naming what it counts."""
+    return integer_in(noun, lambda value: value >= 1, "must be at least 1")
 
 
 def nearest(key: str, valid: list[str]) -> str:

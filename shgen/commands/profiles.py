@@ -3,7 +3,6 @@ for the image the user gives that engine, and back."""
 
 from __future__ import annotations
 
-import argparse
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -14,7 +13,7 @@ from shgen.atomic import Output
 from shgen.coefficients import CoefficientSet
 from shgen.errors import ShgenError
 from shgen.inputs import ImageOptions, load_coefficients, load_map
-from shgen.optionset import Option, OptionSet, Rule, nested, option
+from shgen.optionset import Option, OptionSet, Rule, integer_in, nested, option
 from shgen.profiles import GLTF_HANDEDNESS, LAMBERTIAN, PROFILE_NAMES, PROFILES
 from shgen.reading import read_text
 from shgen.specular import SPECULAR_SIZES
@@ -26,16 +25,11 @@ EXPORT_WINDOWS = ("none", "cmgen")
 GLTF_ONLY = ("specular_size", "specular_images", "gltf_scene", "gltf_handedness")
 
 
-def specular_size(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"the specular size must be an integer, got {text!r}") from None
-    if value not in SPECULAR_SIZES:
-        raise argparse.ArgumentTypeError(
-            f"the specular size must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}, got {value}"
-        )
-    return value
+parse_specular_size = integer_in(
+    "the specular size",
+    SPECULAR_SIZES.__contains__,
+    f"must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}",
+)
 
 
 @dataclass(frozen=True)
@@ -56,7 +50,7 @@ class ExportOptions(OptionSet):
             "glTF: the faces of the specular cube's mip 0, a power of two from 32 to 1024; its mips halve down to"
             " 16 x 16, mip k filtered for roughness k / (mips - 1)",
             default=256,
-            parse=specular_size,
+            parse=parse_specular_size,
             metavar="N",
         )
     )
