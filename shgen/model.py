@@ -19,6 +19,7 @@ from shgen.forms import (
     DEFAULT_FORM,
     FORM_ORDERS,
     FORM_RECORDS,
+    NEVER_NEGATIVE_FORMS,
     UNEXPANDED_FORM,
     Prepared,
     build_function,
@@ -157,7 +158,7 @@ def fit_minimum(prepared: Prepared, form: str, lobes: int) -> Extreme:
     """The least value of a fitted form's function (without the lights, which add only light),
     over dense normals: what its negativity warning reports, instead of the SH sum's."""
     normals = check_normals(FIT_MINIMUM_NORMALS)
-    values = form_values(prepared, form, normals, lobes, np.zeros((1, 3)))
+    values = fitted_values(prepared, form, normals, lobes)
     index = np.unravel_index(int(np.argmin(values)), values.shape)
     direction = tuple(float(v) for v in normals[index[0]])
     channel = int(index[1]) if prepared.colour is None else 0
@@ -178,9 +179,15 @@ def build_cached(coefficients: np.ndarray, variant: Variant, lights: tuple[Light
 def form_values(prepared: Prepared, form: str, normals: np.ndarray, lobes: int, coefficients: np.ndarray) -> np.ndarray:
     """What a form's function stands for at (K, 3) normals, without the lights, in float64: the
     SH sum of `coefficients` (windowed and pruned as the function is), or a fitted form's fit."""
-    reference = FORM_RECORDS[form].reference
-    if reference is None:
+    if not FORM_RECORDS[form].fitted:
         return evaluate(coefficients, normals, prepared.quantity)
+    return fitted_values(prepared, form, normals, lobes)
+
+
+def fitted_values(prepared: Prepared, form: str, normals: np.ndarray, lobes: int) -> np.ndarray:
+    """A fitted form's fit at (K, 3) normals, in RGB, without the lights, in float64."""
+    reference = FORM_RECORDS[form].reference
+    assert reference is not None
     values = reference(prepared.values, normals, lobes)
     return (
         values * np.array(prepared.colour)[None, :]
@@ -245,7 +252,7 @@ def negativity_warning(prepared: Prepared, quantity: str, form: str = DEFAULT_FO
     channel = f"channel {'rgb'[low.channel]}" if prepared.channels == 3 else "in every channel"
     hint = ""
     if FORM_RECORDS[form].fitted:
-        hint = "; l1-geomerics and ambient-cube never go negative"
+        hint = f"; {' and '.join(NEVER_NEGATIVE_FORMS)} never go negative"
     elif prepared.requested_window != "auto":
         hint = "; --window auto removes the ringing"
     elif prepared.dropped:  # auto windows the whole function; pruning comes after it

@@ -52,6 +52,7 @@ class Form:
     reference: Reference | None = None
     summary: Callable[[np.ndarray, int], str] | None = None  # the banner's account of a fit's numbers
     lobed: bool = False  # takes --lobes
+    never_negative: bool = False  # its function is never negative, whatever the map
 
     @property
     def fitted(self) -> bool:
@@ -108,6 +109,7 @@ FORM_TABLE = (
         medium_band_zero=True,
         reference=lambda values, normals, lobes: cube_values(fits.cube_colours(values), normals),
         summary=lambda values, lobes: fits.cube_summary(values),
+        never_negative=True,
     ),
     Form(
         "l1-geomerics",
@@ -118,6 +120,7 @@ FORM_TABLE = (
         medium_band_zero=True,
         reference=lambda values, normals, lobes: fits.reconstruction(values).values(normals),
         summary=lambda values, lobes: fits.reconstruction_summary(values),
+        never_negative=True,
     ),
     Form(
         "sg",
@@ -139,6 +142,7 @@ FORMS = tuple(
 )  # the forms of a whole SH sum, at any order
 FITTED_FORMS = tuple(f.name for f in FORM_TABLE if f.fitted)
 LOBED_FORMS = tuple(f.name for f in FORM_TABLE if f.lobed)  # the forms --lobes is for
+NEVER_NEGATIVE_FORMS = tuple(f.name for f in FORM_TABLE if f.never_negative)
 # The forms whose function reads run-time constants, which emit writes to a constants file.
 UNIFORM_FORMS = tuple(f.name for f in FORM_TABLE if f.runtime_constants)
 # The order a form takes, where it takes only one: ZH3 reads bands 0-2, its estimate 0-1.
@@ -175,6 +179,7 @@ __all__ = [
     "FORM_RECORDS",
     "FORM_TABLE",
     "LOBED_FORMS",
+    "NEVER_NEGATIVE_FORMS",
     "PRECISIONS",
     "UNEXPANDED_FORM",
     "UNIFORM_FORMS",
