@@ -70,16 +70,27 @@ def fit(samples: np.ndarray, count: int = DEFAULT_LOBES) -> Gaussians:
     # Golden-section search on log lambda between the best rung's neighbours.
     low = math.log(usable[max(best - 1, 0)][0])
     high = math.log(usable[min(best + 1, len(usable) - 1)][0])
+    steps = REFINE_STEPS if high > low else 0
+    if not steps:
+        return Gaussians(axes, sharpness, colours)
     ratio = (math.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(REFINE_STEPS if high > low else 0):
-        left, right = high - ratio * (high - low), low + ratio * (high - low)
-        left_fit, right_fit = _fit_at(samples, axes, math.exp(left)), _fit_at(samples, axes, math.exp(right))
+    left, right = high - ratio * (high - low), low + ratio * (high - low)
+    left_fit, right_fit = _fit_at(samples, axes, math.exp(left)), _fit_at(samples, axes, math.exp(right))
+    for step in range(steps):
+        # The better point stays inside the narrowed bracket, as the other interior point of the
+        # next step (ratio^2 = 1 - ratio): each step fits at one new sharpness.
         if _better(left_fit, right_fit):
-            high = right
             candidate, at = left_fit, left
+            high, right, right_fit = right, left, left_fit
+            left = high - ratio * (high - low)
+            if step + 1 < steps:
+                left_fit = _fit_at(samples, axes, math.exp(left))
         else:
-            low = left
             candidate, at = right_fit, right
+            low, left, left_fit = left, right, right_fit
+            right = low + ratio * (high - low)
+            if step + 1 < steps:
+                right_fit = _fit_at(samples, axes, math.exp(right))
         if candidate[2] and candidate[0] < error:
             sharpness, error, colours = math.exp(at), candidate[0], candidate[1]
     return Gaussians(axes, sharpness, colours)
