@@ -24,7 +24,6 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from shgen import ambient_cube  # noqa: E402
 from shgen.expr import interpret  # noqa: E402
 from shgen.inputs import ImageOptions, load_coefficients, load_environment  # noqa: E402
 from shgen.layouts import Equirect  # noqa: E402
@@ -44,6 +43,12 @@ REPRESENTATIONS = (
     ("SG 8", "sg", 9, 8),
     ("SG 4", "sg", 9, 4),
 )
+# The fitted forms again, fitted as Probulator fits and scores: every pixel alike (--fit-over latlong).
+OVER_PIXELS = tuple(
+    (f"{column} over latlong", form, order, lobes)
+    for column, form, order, lobes in REPRESENTATIONS
+    if form != "folded" and lobes == 12
+)
 
 
 def measured(path: str) -> tuple[dict[str, tuple[float, float]], dict[str, np.ndarray], tuple[int, int]]:
@@ -57,8 +62,9 @@ def measured(path: str) -> tuple[dict[str, tuple[float, float]], dict[str, np.nd
     truth = texel_irradiance(environment, directions) / math.pi
     coefficients = load_coefficients([path], 9, options)
     errors, maps = {}, {}
-    for column, form, order, lobes in REPRESENTATIONS:
-        built = build(coefficients.values[: order * order], Variant(form=form, lobes=lobes))
+    for column, form, order, lobes in REPRESENTATIONS + OVER_PIXELS:
+        over = "latlong" if column.endswith("over latlong") else "sphere"
+        built = build(coefficients.values[: order * order], Variant(form=form, lobes=lobes, fit_over=over))
         values = interpret(built.function, directions, np.float32)
         squared = (values - truth) ** 2
         errors[column] = (float(squared.mean()), float((squared.mean(axis=1) * weights).sum() / weights.sum()))
@@ -69,14 +75,6 @@ def measured(path: str) -> tuple[dict[str, tuple[float, float]], dict[str, np.nd
                 float(clamped.mean()),
                 float((clamped.mean(axis=1) * weights).sum() / weights.sum()),
             )
-    # Probulator's own objective for the cube: non-negative least squares over the map's pixels,
-    # every pixel alike (shgen's is over the sphere, by solid angle).
-    colours = ambient_cube.fit(truth, directions)
-    squared = (ambient_cube.evaluate(colours, directions) - truth) ** 2
-    errors["ambient cube, fitted over the pixels"] = (
-        float(squared.mean()),
-        float((squared.mean(axis=1) * weights).sum() / weights.sum()),
-    )
     return errors, maps, shape
 
 
@@ -107,7 +105,7 @@ def main() -> None:
     parser.add_argument("--maps", dest="folder", type=Path, help="also write each map's error maps here")
     arguments = parser.parse_args()
     columns = [c for c, *_ in REPRESENTATIONS]
-    columns += ["SH L1 clamped", "SH L2 clamped", "SH L4 clamped", "ambient cube, fitted over the pixels"]
+    columns += ["SH L1 clamped", "SH L2 clamped", "SH L4 clamped"] + [c for c, *_ in OVER_PIXELS]
     print("| map | " + " | ".join(columns) + " |")
     print("|---|" + "---|" * len(columns))
     weighted_rows = []

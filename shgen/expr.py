@@ -351,12 +351,14 @@ def with_full_precision_parts(
     fallback: tuple[float, float, float] = (0.0, 0.0, 0.0),
     scale: float = 1.0,
     offset: tuple[float, float, float] = (0.0, 0.0, 0.0),
+    clamp: bool = False,
 ) -> Function:
     """A form's body with what runs at full precision around it.
 
     The normal is normalized on entry (a zero or NaN normal then returns `fallback`), a medium
     body gets its own copy of the normal, and its result is multiplied by `scale` and offset
-    by `offset` after it is taken back to full precision.
+    by `offset` after it is taken back to full precision; with `clamp`, what is returned is
+    at least 0 in every channel.
     """
     medium = precision == "medium"
     entry: list[Let] = []
@@ -381,6 +383,8 @@ def with_full_precision_parts(
             value = Add(value, Const(offset))
         if normalize:
             value = Select(Greater(Ref("len2", 1), Const((SHORTEST_SQUARED,))), value, Const(fallback))
+    if clamp:
+        value = Max(value, Const((0.0, 0.0, 0.0)))
     return replace(body, lets=tuple(lets), result=value, precision=precision, source=source)
 
 

@@ -2,10 +2,12 @@
 Gaussians) share: where they are fitted and the function they are fitted to.
 
 Each is fitted to the function an SH sum stands for (the map's irradiance, E/pi or radiance,
-band-scaled as `forms.prepare` makes it), sampled at equal-area directions: a least-squares fit
-over them minimises the error integrated over the sphere. They are not the directions accuracy
-is measured at (`sphere.check_normals(ACCURACY_NORMALS)`), so a measured error is not a fit's
-own residual."""
+band-scaled as `forms.prepare` makes it), sampled at the directions of a fit grid (`FIT_GRIDS`),
+each alike. Over equal-area directions (the default) a least-squares fit minimises the error
+integrated over the sphere; over a latitude-longitude image's pixel centres it minimises the
+error every pixel of such an image shows alike (Probulator's figure), which weighs the poles
+1/cos(latitude) more. They are not the directions accuracy is measured at
+(`sphere.check_normals(ACCURACY_NORMALS)`), so a measured error is not a fit's own residual."""
 
 from __future__ import annotations
 
@@ -14,10 +16,22 @@ from functools import lru_cache
 import numpy as np
 
 from shgen.basis import order_of
+from shgen.frames import FRAMES
 from shgen.projection import basis_matrix
-from shgen.sphere import fibonacci_directions
+from shgen.sphere import Grid, fibonacci_directions
 
 FIT_DIRECTIONS = 4096
+# Probulator's output image, whose pixels are its probes' texels; and a cube map's faces.
+FIT_LATLONG = Grid(height=128, width=256)
+FIT_CUBE = Grid(size=48)
+# Where a fitted form can be fitted (--fit-over), each in words for the banner.
+FIT_GRIDS = {
+    "sphere": f"{FIT_DIRECTIONS} equal-area directions",
+    "latlong": f"the {FIT_LATLONG.texels} pixel centres of a {FIT_LATLONG.width} x {FIT_LATLONG.height}"
+    " latitude-longitude image, each alike",
+    "cube": f"the {FIT_CUBE.texels} texel centres of six {FIT_CUBE.size} x {FIT_CUBE.size} cube faces, each alike",
+}
+DEFAULT_FIT_GRID = "sphere"
 # The SH order a fitted form is fitted to when an image gives no --order: the Lambert kernel's
 # factor for every band above it is below 0.5% of band 0's (A_10 / A_0 = 0.0046). What those
 # bands carry still depends on the map: order 9 is 2.6% off the texels' irradiance at worst
@@ -25,10 +39,20 @@ FIT_DIRECTIONS = 4096
 FITTED_ORDER = 9
 
 
-@lru_cache(maxsize=1)
-def fit_directions() -> np.ndarray:
-    """The equal-area directions every fit is made over; read-only."""
-    return fibonacci_directions(FIT_DIRECTIONS)
+@lru_cache(maxsize=16)
+def fit_directions(grid: str = DEFAULT_FIT_GRID, frame: str = "gl") -> np.ndarray:
+    """The (K, 3) directions a fit over `grid` is made at, as normals of `frame` (a map's
+    latitude-longitude grid has shgen's +Y as its pole); read-only."""
+    if grid == "sphere":
+        return fibonacci_directions(FIT_DIRECTIONS)
+    if grid not in FIT_GRIDS:
+        raise ValueError(f"no fit grid {grid!r}")
+    texels = FIT_LATLONG if grid == "latlong" else FIT_CUBE
+    directions = np.concatenate([block for block, _ in texels.blocks()])
+    # d_shgen = F d_frame, so a frame's normal is F^T d_shgen: as rows, d_shgen @ F.
+    directions = np.ascontiguousarray(directions @ np.array(FRAMES[frame], dtype=np.float64))
+    directions.setflags(write=False)
+    return directions
 
 
 def sampled(values: np.ndarray, directions: np.ndarray) -> np.ndarray:

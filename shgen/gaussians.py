@@ -49,21 +49,25 @@ def lobe_values(normals: np.ndarray, axes: np.ndarray, sharpness: float) -> np.n
     return np.exp(sharpness * (cosines - 1.0))
 
 
-def _fit_at(samples: np.ndarray, axes: np.ndarray, sharpness: float) -> tuple[float, np.ndarray, bool]:
+def _fit_at(
+    samples: np.ndarray, directions: np.ndarray, axes: np.ndarray, sharpness: float
+) -> tuple[float, np.ndarray, bool]:
     """(rms residual, colours, whether the lobes stay within CANCELLATION_MOST) at one lambda."""
-    design = lobe_values(fit_directions(), axes, sharpness)
+    design = lobe_values(directions, axes, sharpness)
     colours = least_squares(design, samples)
     peak = max(float(np.abs(samples).max()), np.finfo(float).tiny)
     keeps_digits = float(np.abs(colours).sum(axis=0).max()) <= CANCELLATION_MOST * peak
     return residual_rms(design, colours, samples), colours, keeps_digits
 
 
-def fit(samples: np.ndarray, count: int = DEFAULT_LOBES) -> Gaussians:
-    """N lobes closest to `samples` (at `fit_directions()`)."""
+def fit(samples: np.ndarray, count: int = DEFAULT_LOBES, directions: np.ndarray | None = None) -> Gaussians:
+    """N lobes closest to `samples`, at `directions` (by default `fit_directions()`)."""
+    if directions is None:
+        directions = fit_directions()
     if count not in LOBES:
         raise ValueError(f"spherical Gaussians take {LOBES[0]} to {LOBES[-1]} lobes, not {count}")
     axes = lobe_axes(count)
-    trials = [(sharpness, *_fit_at(samples, axes, sharpness)) for sharpness in SHARPNESS_LADDER]
+    trials = [(sharpness, *_fit_at(samples, directions, axes, sharpness)) for sharpness in SHARPNESS_LADDER]
     usable = [trial for trial in trials if trial[3]] or trials[-1:]
     best = min(range(len(usable)), key=lambda k: usable[k][1])
     sharpness, error, colours, _ = usable[best]
@@ -75,7 +79,10 @@ def fit(samples: np.ndarray, count: int = DEFAULT_LOBES) -> Gaussians:
         return Gaussians(axes, sharpness, colours)
     ratio = (math.sqrt(5.0) - 1.0) / 2.0
     left, right = high - ratio * (high - low), low + ratio * (high - low)
-    left_fit, right_fit = _fit_at(samples, axes, math.exp(left)), _fit_at(samples, axes, math.exp(right))
+    left_fit, right_fit = (
+        _fit_at(samples, directions, axes, math.exp(left)),
+        _fit_at(samples, directions, axes, math.exp(right)),
+    )
     for step in range(steps):
         # The better point stays inside the narrowed bracket, as the other interior point of the
         # next step (ratio^2 = 1 - ratio): each step fits at one new sharpness.
@@ -84,13 +91,13 @@ def fit(samples: np.ndarray, count: int = DEFAULT_LOBES) -> Gaussians:
             high, right, right_fit = right, left, left_fit
             left = high - ratio * (high - low)
             if step + 1 < steps:
-                left_fit = _fit_at(samples, axes, math.exp(left))
+                left_fit = _fit_at(samples, directions, axes, math.exp(left))
         else:
             candidate, at = right_fit, right
             low, left, left_fit = left, right, right_fit
             right = low + ratio * (high - low)
             if step + 1 < steps:
-                right_fit = _fit_at(samples, axes, math.exp(right))
+                right_fit = _fit_at(samples, directions, axes, math.exp(right))
         if candidate[2] and candidate[0] < error:
             sharpness, error, colours = math.exp(at), candidate[0], candidate[1]
     return Gaussians(axes, sharpness, colours)

@@ -66,10 +66,12 @@ def from_band_one(values: np.ndarray) -> Reconstruction:
     return Reconstruction(values[0] * Y00, 0.5 * band_one_vector(values) * Y1)
 
 
-def fit(values: np.ndarray, samples: np.ndarray) -> Reconstruction:
-    """The reconstruction closest to `samples` (at `fit_directions()`), from Enlighten's start."""
+def fit(values: np.ndarray, samples: np.ndarray, directions: np.ndarray | None = None) -> Reconstruction:
+    """The reconstruction closest to `samples` at `directions` (by default `fit_directions()`),
+    from Enlighten's start."""
     start = from_band_one(values)
-    directions = fit_directions()
+    if directions is None:
+        directions = fit_directions()
     means, vectors = [], []
     for channel in range(samples.shape[1]):
         parameters = np.array([start.mean[channel], *start.vector[:, channel]])

@@ -17,19 +17,21 @@ from shgen.coefficients import CoefficientSet
 from shgen.cost import MOBILE_TARGETS, TARGETS, CostTarget, Figures, check_targets
 from shgen.errors import ShgenError
 from shgen.expr import Construct, Function, Input, interpret
+from shgen.fitting import DEFAULT_FIT_GRID
 from shgen.forms import (
     ALL_FORMS,
+    DEFAULT_FIT,
     FITTED_FORMS,
     FORM_ORDERS,
     FORM_RECORDS,
     FORM_TABLE,
     PRECISIONS,
+    FitChoice,
     form_coefficients,
     prepare,
 )
 from shgen.forms.prepare import light_terms
 from shgen.frames import Rotation
-from shgen.gaussians import DEFAULT_LOBES
 from shgen.inputs import (
     ImageOptions,
     is_coefficient_file,
@@ -63,6 +65,8 @@ class Measured:
     front: frozenset[str] = frozenset()  # the targets on whose Pareto front it is
     lights: int = 0  # compact lights modelled analytically beside the SH sum
     lobes: int | None = None  # of a form that takes --lobes
+    fit_over: str | None = None  # where a fitted form is fitted (--fit-over)
+    clamped: bool = False  # returns max(value, 0) (--clamp)
     function: Function | None = field(default=None, compare=False, repr=False)  # what was measured
 
     @property
@@ -73,6 +77,10 @@ class Measured:
             base = f"fitted to order {self.order}"
             if self.lobes is not None:
                 base = f"{self.lobes} lobes {base}"
+            if self.fit_over is not None and self.fit_over != DEFAULT_FIT_GRID:
+                base = f"{base} over {self.fit_over}"
+        if self.clamped:
+            base = f"{base} clamped"
         if not self.lights:
             return base
         return f"{base} + {self.lights} light{'s' if self.lights > 1 else ''}"
@@ -83,6 +91,8 @@ class Measured:
             "lights": self.lights,
             "form": self.form,
             **({"lobes": self.lobes} if self.lobes is not None else {}),
+            **({"fit_over": self.fit_over} if self.fit_over is not None else {}),
+            **({"clamped": True} if self.clamped else {}),
             "precision": self.precision,
             "max_error": self.max_error,
             "rms_error": self.rms_error,
@@ -253,11 +263,12 @@ def measure(
     prune: float = 0.0,
     window: str = "none",
     targets: tuple[str, ...] = ("spirv",),
-    lobes: int = DEFAULT_LOBES,
+    fit: FitChoice = DEFAULT_FIT,
+    clamp: bool = False,
 ) -> list[Measured]:
     """Every (order, form, precision) of every coefficient set (one per light count), with its
     figures on each target, sorted by the first target's cost, each target's Pareto front marked."""
-    built = list(_variants(sets, quantity, orders, forms, precisions, prune, window, lobes))
+    built = list(_variants(sets, quantity, orders, forms, precisions, prune, window, fit, clamp))
     if not built:
         raise ShgenError(
             "no variant to measure: zh3 is built at order 3 and zh3-hallucinated at order 2, and with --prune"
@@ -273,10 +284,20 @@ def measure(
         timing = time_per_normal(function) if gl.has_hardware_gpu() else None
         result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
         errors_found = errors(result, truth.values)
-        lobed = lobes if FORM_RECORDS[form].lobed else None
+        record = FORM_RECORDS[form]
         measured.append(
             Measured(
-                order, form, precision, costs, *errors_found, timing, lights=lights, lobes=lobed, function=function
+                order,
+                form,
+                precision,
+                costs,
+                *errors_found,
+                timing,
+                lights=lights,
+                lobes=fit.lobes if record.lobed else None,
+                fit_over=fit.grid if record.fitted else None,
+                clamped=clamp and not record.never_negative,
+                function=function,
             )
         )
     first = TARGETS[targets[0]]
@@ -291,7 +312,8 @@ def _variants(
     precisions: tuple[str, ...],
     prune: float,
     window: str,
-    lobes: int,
+    fit: FitChoice,
+    clamp: bool,
 ) -> Iterator[tuple[int, int, str, str, Function]]:
     """(lights, order, form, precision, function) of every variant asked for."""
     for coefficients in sets:
@@ -312,7 +334,8 @@ def _variants(
                 if form in FORM_ORDERS:
                     prepared = prepare(form_coefficients(values, form), quantity, prune, window, coefficients.lights)
                 for precision in precisions:
-                    function = make_function(prepared, form, precision, lobes=lobes).function
+                    clamped = clamp and not FORM_RECORDS[form].never_negative  # the others need none
+                    function = make_function(prepared, form, precision, fit=fit, clamp=clamped).function
                     yield lights, order, form, precision, function
 
 

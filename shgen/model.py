@@ -15,12 +15,15 @@ from shgen import ranges
 from shgen.basis import Y00, order_of
 from shgen.errors import ShgenError
 from shgen.expr import Function, interpret, with_full_precision_parts
+from shgen.fitting import DEFAULT_FIT_GRID, FIT_GRIDS
 from shgen.forms import (
+    DEFAULT_FIT,
     DEFAULT_FORM,
     FORM_ORDERS,
     FORM_RECORDS,
     NEVER_NEGATIVE_FORMS,
     UNEXPANDED_FORM,
+    FitChoice,
     Prepared,
     build_function,
     form_coefficients,
@@ -52,6 +55,12 @@ class Variant:
     normalize: bool = False
     frame: str = "gl"  # the world the function's normals are in (shgen.frames)
     lobes: int = DEFAULT_LOBES  # of the sg form
+    fit_over: str = DEFAULT_FIT_GRID  # where a fitted form is fitted (shgen.fitting.FIT_GRIDS)
+    clamp: bool = False  # the function returns max(value, 0)
+
+    @property
+    def fit(self) -> FitChoice:
+        return FitChoice(self.lobes, self.fit_over, self.frame)
 
 
 @dataclass(frozen=True)
@@ -97,6 +106,10 @@ def variant_problem(order: int, variant: Variant) -> str | None:
         return f"--prune is not for the {variant.form} form: it is fitted to the whole function, not a sum of SH terms"
     if variant.lobes not in LOBES:
         return f"--lobes takes {LOBES[0]} to {LOBES[-1]}, not {variant.lobes}"
+    if variant.clamp and FORM_RECORDS[variant.form].never_negative:
+        return f"--clamp is not for the {variant.form} form: it never goes negative"
+    if variant.fit_over not in FIT_GRIDS:
+        return f"--fit-over takes {', '.join(FIT_GRIDS)}, not {variant.fit_over!r}"
     if FORM_RECORDS[variant.form].expands and order > EXPANDED_ORDER_LIMIT:
         return (
             f"the {variant.form} form expands the SH sum into monomials, which cancel beyond float32 above"
@@ -124,7 +137,7 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
             f"the {variant.quantity} reaches {prepared.peak:.3g}, beyond what a float32 shader can hold"
             f" ({FLOAT32_LIMIT:.3g}); scale the map down"
         )
-    shaped = make_function(prepared, variant.form, variant.precision, variant.normalize, variant.lobes)
+    shaped = make_function(prepared, variant.form, variant.precision, variant.normalize, variant.fit, variant.clamp)
     target = coefficients
     if prepared.window is not None:
         target = coefficients * per_coefficient(prepared.window.factors)[:, None]
@@ -132,9 +145,7 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
         target = target.copy()
         target[list(prepared.dropped)] = 0.0
     normals = check_normals()
-    reference = form_values(prepared, variant.form, normals, variant.lobes, target) + light_values(
-        prepared.lights, normals
-    )
+    reference = variant_values(prepared, variant, normals, target)
     scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
 
     def error(dtype: type) -> float:
@@ -146,7 +157,9 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
     if FORM_RECORDS[variant.form].fitted:
         sh_sum = evaluate(target, normals, variant.quantity) + light_values(prepared.lights, normals)
         fit_error = float(np.abs(reference - sh_sum).max() / max(float(np.abs(sh_sum).max()), np.finfo(float).tiny))
-        prepared = replace(prepared, lowest=fit_minimum(prepared, variant.form, variant.lobes))
+        prepared = replace(prepared, lowest=fit_minimum(prepared, variant.form, variant.fit))
+    if variant.clamp and prepared.lowest is not None:  # what is emitted stops at 0
+        prepared = replace(prepared, lowest=replace(prepared.lowest, value=max(prepared.lowest.value, 0.0)))
     return Built(variant, prepared, shaped, target, measured, float32, fit_error)
 
 
@@ -154,11 +167,11 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
 FIT_MINIMUM_NORMALS = 20000
 
 
-def fit_minimum(prepared: Prepared, form: str, lobes: int) -> Extreme:
+def fit_minimum(prepared: Prepared, form: str, fit: FitChoice) -> Extreme:
     """The least value of a fitted form's function (without the lights, which add only light),
     over dense normals: what its negativity warning reports, instead of the SH sum's."""
     normals = check_normals(FIT_MINIMUM_NORMALS)
-    values = fitted_values(prepared, form, normals, lobes)
+    values = fitted_values(prepared, form, normals, fit)
     index = np.unravel_index(int(np.argmin(values)), values.shape)
     direction = tuple(float(v) for v in normals[index[0]])
     channel = int(index[1]) if prepared.colour is None else 0
@@ -176,19 +189,30 @@ def build_cached(coefficients: np.ndarray, variant: Variant, lights: tuple[Light
     return _build_from_bytes(values.tobytes(), values.shape, variant, lights)
 
 
-def form_values(prepared: Prepared, form: str, normals: np.ndarray, lobes: int, coefficients: np.ndarray) -> np.ndarray:
+def variant_values(prepared: Prepared, variant: Variant, normals: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
+    """What a variant's function stands for at (K, 3) normals, in float64: the form's values of
+    `coefficients`, plus the lights, clamped at 0 where the variant is."""
+    values = form_values(prepared, variant.form, normals, variant.fit, coefficients) + light_values(
+        prepared.lights, normals
+    )
+    return np.maximum(values, 0.0) if variant.clamp else values
+
+
+def form_values(
+    prepared: Prepared, form: str, normals: np.ndarray, fit: FitChoice, coefficients: np.ndarray
+) -> np.ndarray:
     """What a form's function stands for at (K, 3) normals, without the lights, in float64: the
     SH sum of `coefficients` (windowed and pruned as the function is), or a fitted form's fit."""
     if not FORM_RECORDS[form].fitted:
         return evaluate(coefficients, normals, prepared.quantity)
-    return fitted_values(prepared, form, normals, lobes)
+    return fitted_values(prepared, form, normals, fit)
 
 
-def fitted_values(prepared: Prepared, form: str, normals: np.ndarray, lobes: int) -> np.ndarray:
+def fitted_values(prepared: Prepared, form: str, normals: np.ndarray, fit: FitChoice) -> np.ndarray:
     """A fitted form's fit at (K, 3) normals, in RGB, without the lights, in float64."""
     reference = FORM_RECORDS[form].reference
     assert reference is not None
-    values = reference(prepared.values, normals, lobes)
+    values = reference(prepared.values, normals, fit)
     return (
         values * np.array(prepared.colour)[None, :]
         if prepared.colour is not None
@@ -197,7 +221,12 @@ def fitted_values(prepared: Prepared, form: str, normals: np.ndarray, lobes: int
 
 
 def make_function(
-    prepared: Prepared, form: str, precision: str, normalize: bool = False, lobes: int = DEFAULT_LOBES
+    prepared: Prepared,
+    form: str,
+    precision: str,
+    normalize: bool = False,
+    fit: FitChoice = DEFAULT_FIT,
+    clamp: bool = False,
 ) -> Shaped:
     """The form's expression, with what surrounds the body at full precision.
 
@@ -212,15 +241,15 @@ def make_function(
         values = prepared.values.copy()
         values[0] = 0.0
         body = replace(prepared, values=values)
-    function = build_function(body, form, lobes)
+    function = build_function(body, form, fit)
     exponent = ranges.scale_exponent(function, precision, body.values)
     if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
-        function = build_function(scaled(body, 2.0**-exponent), form, lobes)
+        function = build_function(scaled(body, 2.0**-exponent), form, fit)
         ranges.check_range(function, precision)
     fallback = average_value(prepared) if normalize else (0.0, 0.0, 0.0)
     scale = 2.0**exponent
     whole = with_full_precision_parts(
-        function, precision, normalize=normalize, fallback=fallback, scale=scale, offset=offset
+        function, precision, normalize=normalize, fallback=fallback, scale=scale, offset=offset, clamp=clamp
     )
     return Shaped(whole, scale, offset)
 

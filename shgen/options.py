@@ -9,6 +9,7 @@ import argparse
 from dataclasses import dataclass
 
 from shgen.errors import ShgenError
+from shgen.fitting import DEFAULT_FIT_GRID, FIT_GRIDS
 from shgen.gaussians import DEFAULT_LOBES, LOBES
 from shgen.inputs import ImageOptions
 from shgen.kernels import QUANTITIES
@@ -55,6 +56,23 @@ LOBES_OPTION = Option(
     default=DEFAULT_LOBES,
     metavar="N",
     quiet_default=True,
+)
+
+FIT_OVER_OPTION = Option(
+    "--fit-over",
+    "where a fitted form (ambient-cube, l1-geomerics, sg) is fitted: sphere (equal-area: the error over"
+    " the sphere, what tradeoff measures), latlong (every pixel of a 256 x 128 latitude-longitude image alike,"
+    " as Probulator fits and scores) or cube (every texel of a cube map alike)",
+    tuple(FIT_GRIDS),
+    DEFAULT_FIT_GRID,
+    quiet_default=True,
+)
+
+CLAMP_OPTION = Option(
+    "--clamp",
+    "return max(value, 0): never negative light where the SH sum rings below zero (one max per function;"
+    " the ambient cube and l1-geomerics never go negative and take no clamp)",
+    switch=True,
 )
 
 

@@ -320,6 +320,9 @@ def test_tradeoff_refuses_what_measures_nothing(words: list[str], message: str) 
         (["--form", "sg", "--lobes", "13"], "the number of lobes is 4 to 12, got 13"),
         (["--form", "folded", "--lobes", "8"], "--lobes is for --form sg"),
         (["--form", "ambient-cube", "--prune", "0.01"], "--prune is not for the ambient-cube form"),
+        (["--form", "l1-geomerics", "--clamp"], "--clamp is not for the l1-geomerics form: it never goes negative"),
+        (["--form", "zh3", "--fit-over", "cube"], "--fit-over is for the fitted forms"),
+        (["--form", "sg", "--fit-over", "texels"], "argument --fit-over: invalid choice: 'texels'"),
     ],
 )
 def test_the_fitted_forms_refuse_what_they_are_not(tmp_path, words: list[str], message: str) -> None:
@@ -363,3 +366,88 @@ def test_a_coefficient_file_is_fitted_at_its_own_order_for_the_quantity_asked(tm
     expected = _published(form, target, normals, text)
     output = LANGUAGES["glsl"].run(text, "shIrradiance", normals, None)
     assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
+
+
+def _latlong_target(frame_matrix: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The centres of a 256 x 128 latitude-longitude image's pixels (CONVENTIONS' equirect
+    mapping), as normals of a frame whose d_shgen = F d_frame, and the forest's E/pi there."""
+    coefficients = reference.project(reference.read_image(FOREST)[..., :3], 9)
+    pixels = reference.equirect_directions(128, 256).reshape(-1, 3)
+    matrix = np.eye(3) if frame_matrix is None else frame_matrix
+    return pixels @ matrix, reference.evaluate(coefficients, pixels, "radiance")
+
+
+@pytest.mark.parametrize("form", ["ambient-cube", "l1-geomerics", "sg"])
+def test_fitted_over_the_latlong_pixels_each_alike(tmp_path, fit_target, form: str) -> None:
+    """--fit-over latlong fits every pixel of a 256 x 128 latitude-longitude image alike (what
+    Probulator fits and scores): the snippet is the published formula fitted here over those
+    pixels, and over them it errs less than the equal-area fit does."""
+    target = _latlong_target()
+    text = _emit(tmp_path, "glsl", form, "--fit-over", "latlong")
+    assert "over the 32768 pixel centres of a 256 x 128 latitude-longitude image, each alike" in text
+    normals = reference.check_normals(512)
+    expected = _published(form, target, normals, text)
+    output = LANGUAGES["glsl"].run(text, "shRadiance", normals, None)
+    assert np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max()
+    pixels, values = target
+    over_pixels = float(np.mean((LANGUAGES["glsl"].run(text, "shRadiance", pixels, None) - values) ** 2))
+    sphere = LANGUAGES["glsl"].run(_emit(tmp_path, "glsl", form), "shRadiance", pixels, None)
+    assert over_pixels < 0.99 * float(np.mean((sphere - values) ** 2))
+
+
+def test_a_latlong_fit_keeps_the_maps_pole_in_another_world(tmp_path) -> None:
+    """In Unreal's world (+Z up; shgen's direction is (y, z, -x)) the pixels fitted over are the
+    map's, whose pole is shgen's +Y: the function is the gl one, turned, not a fit over a grid
+    with its pole on Unreal's y."""
+    unreal = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]])
+    gl = _emit(tmp_path, "glsl", "ambient-cube", "--fit-over", "latlong")
+    turned = _emit(tmp_path, "glsl", "ambient-cube", "--fit-over", "latlong", "--frame", "unreal")
+    normals = reference.check_normals(512)  # in Unreal's world
+    expected = LANGUAGES["glsl"].run(gl, "shRadiance", normals @ unreal.T, None)
+    output = LANGUAGES["glsl"].run(turned, "shRadiance", normals, None)
+    assert np.abs(output - expected).max() <= 1e-5 * np.abs(expected).max()
+    fitted_here = _ambient_cube(_latlong_target(unreal), normals)  # the map's pixels, in Unreal's world
+    assert np.abs(output - fitted_here).max() <= 2e-5 * np.abs(fitted_here).max()
+    coefficients = reference.project(reference.read_image(FOREST)[..., :3], 9)
+    grid = reference.equirect_directions(128, 256).reshape(-1, 3)  # with its pole on Unreal's y
+    wrong_pole = _ambient_cube((grid, reference.evaluate(coefficients, grid @ unreal.T, "radiance")), normals)
+    assert np.abs(output - wrong_pole).max() > 1e-3 * np.abs(wrong_pole).max()
+
+
+def test_clamp_returns_the_sum_where_it_is_positive_and_zero_elsewhere(tmp_path) -> None:
+    """--clamp: max(SH sum, 0) per channel, in every language; under a sun order 2 goes negative,
+    and the clamped snippet neither warns nor returns negative light."""
+    sun = _sun_map(tmp_path)
+    coefficients = reference.project(reference.read_image(sun)[..., :3], 2)
+    normals = reference.check_normals(2048)
+    sum_of_terms = reference.evaluate(coefficients, normals, "radiance")
+    assert sum_of_terms.min() < -0.01 * sum_of_terms.max()
+    for lang in sorted(world_languages()):
+        snippet = tmp_path / f"clamped{LANGUAGES[lang].extensions[0]}"
+        result = run_cli("emit", sun, "--lang", lang, "--order", "2", "--clamp", "-o", snippet)
+        assert result.code == 0 and "goes negative" not in result.stderr, result.stderr
+        text = snippet.read_text()
+        assert "clamped at 0" in text and run_cli("validate", snippet).code == 0
+        output = LANGUAGES[lang].run(text, "shRadiance", normals, None)
+        expected = np.maximum(sum_of_terms, 0.0)
+        assert output.min() >= 0.0 and np.abs(output - expected).max() <= 2e-5 * np.abs(expected).max(), lang
+
+
+def test_tradeoff_measures_the_clamped_sums_and_the_fits_over_pixels(tmp_path) -> None:
+    """tradeoff --clamp measures max(sum, 0) (never further from light that is never negative)
+    and --fit-over measures the fit made there; the JSON says which."""
+    sun = _sun_map(tmp_path)
+
+    def variants(*extra: str) -> dict[str, dict]:
+        report = tmp_path / "t.json"
+        words = ("--forms", "folded,ambient-cube", "--orders", "2", "--precisions", "high", "--gpu", "spirv")
+        result = run_cli("tradeoff", sun, *words, *extra, "--json", report)
+        assert result.code == 0, result.stderr
+        return {v["form"]: v for v in json.loads(report.read_text())["variants"]}
+
+    plain, chosen = variants(), variants("--clamp", "--fit-over", "latlong")
+    assert chosen["folded"]["clamped"] is True and "clamped" not in chosen["ambient-cube"]
+    assert chosen["ambient-cube"]["fit_over"] == "latlong" and plain["ambient-cube"]["fit_over"] == "sphere"
+    assert chosen["folded"]["rms_error"] < plain["folded"]["rms_error"]
+    assert chosen["folded"]["max_error"] <= plain["folded"]["max_error"]
+    assert chosen["ambient-cube"]["rms_error"] != plain["ambient-cube"]["rms_error"]

@@ -27,12 +27,15 @@ BROKEN = [
     (EmitOptions(lang="glsl", form="zh3", order=3, prune=0.1), "--prune is not for the zh3 form"),
     (EmitOptions(lang="glsl", form="folded", order=21), "the folded form expands the SH sum"),
     (EmitOptions(lang="glsl", form="folded", lobes=8), "--lobes is for --form sg"),
+    (EmitOptions(lang="glsl", form="folded", fit_over="latlong"), "--fit-over is for the fitted forms"),
     (ExportOptions(profile="three", window="cmgen"), "--window cmgen is Filament's cmgen window"),
     (ExportOptions(profile="unity", specular_size=64), "--specular-size applies to --profile gltf only"),
     (ExportOptions(profile="filament", image=ImageOptions(lights=1)), "--profile filament stores SH only"),
     (TradeoffOptions(orders=tuple(range(1, 102))), "measuring orders 1-101"),
     (TradeoffOptions(forms=("folded",), lobes=5), "--lobes is for the sg form, which --forms leaves out"),
     (PreviewOptions(forms=("folded",), lobes=5), "--lobes is for the sg form, which --forms leaves out"),
+    (TradeoffOptions(forms=("zh3",), fit_over="cube"), "--fit-over is for the fitted forms"),
+    (PreviewOptions(forms=("packed",), fit_over="cube"), "--fit-over is for the fitted forms"),
     (PreviewOptions(orders=tuple(range(1, 102))), "measuring orders 1-101"),
 ]
 KEPT = [
@@ -46,11 +49,15 @@ KEPT = [
     EmitOptions(lang="glsl", form="recurrence", order=21),
     EmitOptions(lang="glsl", form="folded", order=20),
     EmitOptions(lang="glsl", form="sg", lobes=8),
+    EmitOptions(lang="glsl", form="ambient-cube", fit_over="latlong"),
+    EmitOptions(lang="glsl", form="folded", fit_over="latlong", max_error=0.01),
     ExportOptions(profile="filament", window="cmgen"),
     ExportOptions(profile="gltf", specular_size=64),
     ExportOptions(profile="filament"),
     TradeoffOptions(orders=(1, 2, 3)),
     TradeoffOptions(forms=("folded", "sg"), lobes=5),
+    TradeoffOptions(forms=("folded", "l1-geomerics"), fit_over="cube"),
+    PreviewOptions(fit_over="latlong"),
     PreviewOptions(),
 ]
 

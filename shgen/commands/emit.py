@@ -22,11 +22,13 @@ from shgen.fitting import FITTED_ORDER
 from shgen.forms import (
     ALL_FORMS,
     DEFAULT_FORM,
+    FITTED_FORMS,
     FORM_RECORDS,
     LOBED_FORMS,
     PRECISIONS,
     UNEXPANDED_FORM,
     UNIFORM_FORMS,
+    FitChoice,
 )
 from shgen.frames import FRAME_NAMES, FRAME_WORDS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
@@ -43,7 +45,9 @@ from shgen.model import (
     variant_problem,
 )
 from shgen.options import (
+    CLAMP_OPTION,
     DEFAULT_NAMES,
+    FIT_OVER_OPTION,
     LOBES_OPTION,
     ORDER,
     PRUNE,
@@ -104,6 +108,8 @@ class EmitOptions(OptionSet):
         Option("--precision", "medium: mediump / min16float / half inside the function", PRECISIONS, "high")
     )
     lobes: int = option(LOBES_OPTION)
+    fit_over: str = option(FIT_OVER_OPTION)
+    clamp: bool = option(CLAMP_OPTION)
     quantity: str = option(QUANTITY)
     name: str | None = option(Option("--name", "name of the emitted function", parse=_function_name, metavar="NAME"))
     window: str = option(WINDOW)
@@ -164,6 +170,14 @@ class EmitOptions(OptionSet):
                 None
                 if o.lobes == LOBES_OPTION.default or o.form in LOBED_FORMS or o.max_error is not None
                 else f"--lobes is for --form {' or '.join(LOBED_FORMS)}"
+            ),
+        ),
+        Rule(
+            ("--fit-over", "--form"),
+            lambda o: (
+                None
+                if o.fit_over == FIT_OVER_OPTION.default or o.form in FITTED_FORMS or o.max_error is not None
+                else f"--fit-over is for the fitted forms: {', '.join(FITTED_FORMS)}"
             ),
         ),
         Rule(
@@ -230,7 +244,16 @@ class EmitOptions(OptionSet):
     @property
     def variant(self) -> Variant:
         return Variant(
-            self.quantity, self.form, self.precision, self.prune, self.window, self.normalize, self.frame, self.lobes
+            self.quantity,
+            self.form,
+            self.precision,
+            self.prune,
+            self.window,
+            self.normalize,
+            self.frame,
+            self.lobes,
+            self.fit_over,
+            self.clamp,
         )
 
     def resolved(self, order: int, output: str) -> EmitOptions:
@@ -307,8 +330,10 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
     source = f"fitted to the SH order-{prepared.order} sum's function" if form.fitted else f"SH order {prepared.order}"
     lines.append(f"Form: {form.description}, {source}, {options.precision} precision.")
     if form.summary is not None:
-        lines.append(f"Fit: {form.summary(prepared.values, built.variant.lobes)}.")
+        lines.append(f"Fit: {form.summary(prepared.values, built.variant.fit)}.")
     lines += [f"The arrangement {note}." for note in shaped.function.notes]
+    if options.clamp:
+        lines.append("The result is clamped at 0 in every channel (--clamp): one max, where the sum rings negative.")
     if options.normalize:
         lines.append("The normal is normalized on entry; a zero or NaN normal returns the band-0 value.")
     else:
@@ -444,7 +469,8 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
         prune=options.prune,
         window=options.window,
         targets=targets[:1],
-        lobes=options.lobes,
+        fit=FitChoice(options.lobes, options.fit_over),
+        clamp=options.clamp,
     )
     deciding = TARGETS[targets[0]]
     best = measure.cheapest_within(measured, options.max_error, deciding.name)
@@ -462,9 +488,18 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
         f" {truth.description}; the cheapest of {qualifying} of {len(measured)} variants within it"
     )
     diagnostics.note(f"chose {account}")
-    lobes = options.lobes if FORM_RECORDS[best.form].lobed else LOBES_OPTION.default  # --lobes is sg's alone
+    record = FORM_RECORDS[best.form]
+    lobes = options.lobes if record.lobed else LOBES_OPTION.default  # --lobes is sg's alone
+    fit_over = options.fit_over if record.fitted else FIT_OVER_OPTION.default
+    clamp = options.clamp and not record.never_negative
     chosen = options.with_values(
-        order=best.order, form=best.form, precision=best.precision, lobes=lobes, max_error=None
+        order=best.order,
+        form=best.form,
+        precision=best.precision,
+        lobes=lobes,
+        fit_over=fit_over,
+        clamp=clamp,
+        max_error=None,
     )
     if not is_coefficient_file(inputs[0]):  # the light count measured, which a rerun takes the same way
         chosen = chosen.with_values(image=chosen.image.with_values(lights=best.lights))

@@ -17,15 +17,23 @@ import numpy as np
 
 from shgen import measure
 from shgen.coefficients import CoefficientSet
-from shgen.commands.tradeoff import FORMS, GPU_LIST, LOBES_RULE, ORDERS, PRECISION_LIST, budget_rule
+from shgen.commands.tradeoff import (
+    FIT_OVER_RULE,
+    FORMS,
+    GPU_LIST,
+    LOBES_RULE,
+    ORDERS,
+    PRECISION_LIST,
+    budget_rule,
+)
 from shgen.cost import TARGETS
 from shgen.errors import ShgenError
-from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS
+from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS, FitChoice
 from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, Projector, TexelStrips, is_coefficient_file, load_environment, turned
 from shgen.languages import LANGUAGES
 from shgen.layouts import HCROSS_CELLS, EnvironmentMap, Equirect
-from shgen.options import LOBES_OPTION, PRUNE, WINDOW
+from shgen.options import CLAMP_OPTION, FIT_OVER_OPTION, LOBES_OPTION, PRUNE, WINDOW
 from shgen.optionset import OptionSet, nested, option
 from shgen.projection import point_irradiance
 from shgen.rendering import render, template_root
@@ -63,9 +71,11 @@ class PreviewOptions(OptionSet):
     window: str = option(WINDOW)
     prune: float = option(PRUNE)
     lobes: int = option(LOBES_OPTION)
+    fit_over: str = option(FIT_OVER_OPTION)
+    clamp: bool = option(CLAMP_OPTION)
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(PREVIEW_ORDERS), LOBES_RULE)
+    RULES = (budget_rule(PREVIEW_ORDERS), LOBES_RULE, FIT_OVER_RULE)
 
 
 def sphere_normals(size: int = SIZE) -> np.ndarray:
@@ -334,7 +344,8 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
         options.prune,
         options.window,
         targets,
-        options.lobes,
+        FitChoice(options.lobes, options.fit_over),
+        options.clamp,
     )
     normals = sphere_normals()
     reference = reference_values(coarse, normals, rotation)

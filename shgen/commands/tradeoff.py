@@ -14,9 +14,9 @@ from shgen import measure
 from shgen.basis import MAX_ORDER
 from shgen.commands.emit import target_list
 from shgen.cost import TARGETS
-from shgen.forms import ALL_FORMS, LOBED_FORMS, PRECISIONS
+from shgen.forms import ALL_FORMS, FITTED_FORMS, LOBED_FORMS, PRECISIONS, FitChoice
 from shgen.inputs import ImageOptions
-from shgen.options import LOBES_OPTION, PRUNE, QUANTITY, WINDOW
+from shgen.options import CLAMP_OPTION, FIT_OVER_OPTION, LOBES_OPTION, PRUNE, QUANTITY, WINDOW
 from shgen.optionset import Option, OptionSet, Rule, nested, option
 
 
@@ -65,9 +65,10 @@ PRECISION_LIST = Option(
 
 
 class _Lobed(Protocol):
-    """The options lobes_problem reads: tradeoff's and preview's."""
+    """The options lobes_problem and fit_over_problem read: tradeoff's and preview's."""
 
     lobes: int
+    fit_over: str
     forms: tuple[str, ...] | None
 
 
@@ -80,6 +81,18 @@ def lobes_problem(options: _Lobed) -> str | None:
 
 
 LOBES_RULE = Rule(("--lobes", "--forms"), lobes_problem)
+
+
+def fit_over_problem(options: _Lobed) -> str | None:
+    """--fit-over only where the forms measured include a fitted one."""
+    if options.fit_over == FIT_OVER_OPTION.default or options.forms is None:
+        return None
+    if any(f in FITTED_FORMS for f in options.forms):
+        return None
+    return f"--fit-over is for the fitted forms ({', '.join(FITTED_FORMS)}), which --forms leaves out"
+
+
+FIT_OVER_RULE = Rule(("--fit-over", "--forms"), fit_over_problem)
 
 
 def budget_rule(default_orders: tuple[int, ...]) -> Rule:
@@ -101,11 +114,13 @@ class TradeoffOptions(OptionSet):
     window: str = option(WINDOW)
     prune: float = option(PRUNE)
     lobes: int = option(LOBES_OPTION)
+    fit_over: str = option(FIT_OVER_OPTION)
+    clamp: bool = option(CLAMP_OPTION)
     json: str | None = option(Option("--json", "also write the measurements as JSON", metavar="FILE"))
     plot: str | None = option(Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png"))
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(measure.DEFAULT_ORDERS), LOBES_RULE)
+    RULES = (budget_rule(measure.DEFAULT_ORDERS), LOBES_RULE, FIT_OVER_RULE)
 
 
 @dataclass(frozen=True)
@@ -145,7 +160,8 @@ def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffRes
         options.prune,
         options.window,
         targets,
-        options.lobes,
+        FitChoice(options.lobes, options.fit_over),
+        options.clamp,
     )
     return TradeoffResult(tuple(inputs), options.quantity, truth, targets, tuple(measured))
 

@@ -19,7 +19,7 @@ from shgen.expr import interpret
 from shgen.images import file_sha256
 from shgen.inputs import load_coefficients
 from shgen.languages import BANNER_LINE_MOST, LANGUAGES, Language
-from shgen.model import HIGH_PRECISION_TOLERANCE, build, form_values, light_values
+from shgen.model import HIGH_PRECISION_TOLERANCE, build, variant_values
 from shgen.reading import read_text
 from shgen.sphere import check_normals
 from shgen.table import format_table as table_lines
@@ -190,9 +190,7 @@ def check_snippet(path: Path, in_browser: bool = False) -> Outcome:
     coefficients = load_coefficients([str(p) for p in recipe.inputs], options.order, options.image)
     normals = check_normals()
     built = build(coefficients.values, options.variant_for(coefficients), coefficients.lights)
-    reference = form_values(built.prepared, options.form, normals, options.lobes, built.target) + light_values(
-        built.prepared.lights, normals
-    )
+    reference = variant_values(built.prepared, built.variant, normals, built.target)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
     if options.precision == "medium" and language.medium_in_half():

@@ -18,6 +18,7 @@ from shgen.ambient_cube import evaluate as cube_values
 from shgen.expr import Function, live_lets
 from shgen.forms import fits
 from shgen.forms.ambient_cube import ambient_cube_function
+from shgen.forms.fits import DEFAULT_FIT, FitChoice
 from shgen.forms.folded import folded_function
 from shgen.forms.gaussians import gaussians_function
 from shgen.forms.geomerics import geomerics_function
@@ -27,18 +28,17 @@ from shgen.forms.prepare import Prepared, prepare
 from shgen.forms.recurrence import recurrence_function
 from shgen.forms.runtime import with_runtime_constants
 from shgen.forms.zh3 import zh3_function
-from shgen.gaussians import DEFAULT_LOBES
 from shgen.zh3 import hallucinated, zonal_projection
 
 # A fitted form's float64 values at (K, 3) normals, of the band-scaled SH values it is fitted
-# to, for a number of lobes: (K, channels), the reference its snippets are checked against.
-Reference = Callable[[np.ndarray, np.ndarray, int], np.ndarray]
+# to, fitted as chosen: (K, channels), the reference its snippets are checked against.
+Reference = Callable[[np.ndarray, np.ndarray, FitChoice], np.ndarray]
 
 
 @dataclass(frozen=True)
 class Form:
     name: str
-    builder: Callable[..., Function]  # (prepared), and the number of lobes for a fitted form
+    builder: Callable[..., Function]  # (prepared), and the FitChoice for a fitted form
     description: str  # the banner's "Form:" line
     marker: str  # its matplotlib marker in tradeoff --plot
     order: int | None = None  # the one SH order it is built from, where it takes only one
@@ -48,9 +48,9 @@ class Form:
     lifts_literals: bool = False  # its body's vector literals become run-time constants (forms/runtime.py)
     medium_band_zero: bool = False  # a medium body keeps band 0 (in the packed layout's constants)
     # A fitted form is not the SH sum: it is fitted to the function the sum stands for (by
-    # shgen.fitting), its builder takes the number of lobes, and this is its float64 value.
+    # shgen.fitting), its builder takes how it is fitted, and this is its float64 value.
     reference: Reference | None = None
-    summary: Callable[[np.ndarray, int], str] | None = None  # the banner's account of a fit's numbers
+    summary: Callable[[np.ndarray, FitChoice], str] | None = None  # the banner's account of a fit's numbers
     lobed: bool = False  # takes --lobes
     never_negative: bool = False  # its function is never negative, whatever the map
 
@@ -107,8 +107,8 @@ FORM_TABLE = (
         "X",
         expands=False,
         medium_band_zero=True,
-        reference=lambda values, normals, lobes: cube_values(fits.cube_colours(values), normals),
-        summary=lambda values, lobes: fits.cube_summary(values),
+        reference=lambda values, normals, fit: cube_values(fits.cube_colours(values, fit), normals),
+        summary=fits.cube_summary,
         never_negative=True,
     ),
     Form(
@@ -118,8 +118,8 @@ FORM_TABLE = (
         "v",
         expands=False,
         medium_band_zero=True,
-        reference=lambda values, normals, lobes: fits.reconstruction(values).values(normals),
-        summary=lambda values, lobes: fits.reconstruction_summary(values),
+        reference=lambda values, normals, fit: fits.reconstruction(values, fit).values(normals),
+        summary=fits.reconstruction_summary,
         never_negative=True,
     ),
     Form(
@@ -129,8 +129,8 @@ FORM_TABLE = (
         "*",
         expands=False,
         medium_band_zero=True,
-        reference=lambda values, normals, lobes: fits.lobes_of(values, lobes).values(normals),
-        summary=lambda values, lobes: fits.lobes_summary(values, lobes),
+        reference=lambda values, normals, fit: fits.lobes_of(values, fit).values(normals),
+        summary=fits.lobes_summary,
         lobed=True,
     ),
 )
@@ -160,10 +160,10 @@ def form_coefficients(coefficients: np.ndarray, form: str) -> np.ndarray:
 PRECISIONS = ("high", "medium")
 
 
-def build_function(prepared: Prepared, form: str, lobes: int = DEFAULT_LOBES) -> Function:
+def build_function(prepared: Prepared, form: str, fit: FitChoice = DEFAULT_FIT) -> Function:
     """The form's function, keeping only the temporaries its result reads."""
     record = FORM_RECORDS[form]
-    body = record.builder(prepared, lobes) if record.fitted else record.builder(prepared)  # type: ignore[call-arg]
+    body = record.builder(prepared, fit) if record.fitted else record.builder(prepared)
     if record.lifts_literals:
         body = with_runtime_constants(body)
     function = with_light_terms(body, prepared.lights, packed=record.runtime_constants)
@@ -172,6 +172,7 @@ def build_function(prepared: Prepared, form: str, lobes: int = DEFAULT_LOBES) ->
 
 __all__ = [
     "ALL_FORMS",
+    "DEFAULT_FIT",
     "DEFAULT_FORM",
     "FITTED_FORMS",
     "FORMS",
@@ -183,6 +184,7 @@ __all__ = [
     "PRECISIONS",
     "UNEXPANDED_FORM",
     "UNIFORM_FORMS",
+    "FitChoice",
     "Form",
     "Prepared",
     "build_function",

@@ -13,13 +13,13 @@ import numpy as np
 
 from shgen.expr import Const, Function, Greater, Input, Let, Mul, Node, Normal, Ref, Select, Swizzle, constant, sum_of
 from shgen.forms.colour import apply_colour
-from shgen.forms.fits import cube_colours
+from shgen.forms.fits import DEFAULT_FIT, FitChoice, cube_colours
 from shgen.forms.prepare import Prepared
 from shgen.polynomial import AXES
 
 
-def ambient_cube_function(prepared: Prepared, lobes: int = 0) -> Function:
-    colours = cube_colours(prepared.values)  # (6, channels): +x, -x, +y, -y, +z, -z
+def ambient_cube_function(prepared: Prepared, fit: FitChoice = DEFAULT_FIT) -> Function:
+    colours = cube_colours(prepared.values, fit)  # (6, channels): +x, -x, +y, -y, +z, -z
     lets: list[Let] = []
     terms: list[Node] = []
     for axis in range(3):

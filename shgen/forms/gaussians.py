@@ -15,12 +15,12 @@ import numpy as np
 
 from shgen.expr import Const, Dot, Exp2, Function, Let, Mul, Node, Normal, Sub, constant, sum_of
 from shgen.forms.colour import apply_colour
-from shgen.forms.fits import lobes_of
+from shgen.forms.fits import DEFAULT_FIT, FitChoice, lobes_of
 from shgen.forms.prepare import Prepared
 
 
-def gaussians_function(prepared: Prepared, lobes: int) -> Function:
-    fitted = lobes_of(prepared.values, lobes)
+def gaussians_function(prepared: Prepared, fit: FitChoice = DEFAULT_FIT) -> Function:
+    fitted = lobes_of(prepared.values, fit)
     rate = fitted.sharpness / math.log(2.0)
     terms: list[Node] = []
     for axis, colour in zip(fitted.axes, fitted.colours, strict=True):

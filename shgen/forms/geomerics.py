@@ -12,12 +12,12 @@ import numpy as np
 
 from shgen.expr import Add, Const, Construct, Dot, Function, Let, Max, Mul, Node, Normal, Pow, Ref, constant
 from shgen.forms.colour import apply_colour
-from shgen.forms.fits import reconstruction
+from shgen.forms.fits import DEFAULT_FIT, FitChoice, reconstruction
 from shgen.forms.prepare import Prepared
 
 
-def geomerics_function(prepared: Prepared, lobes: int = 0) -> Function:
-    half_direction, power, constant_part, amplitude = reconstruction(prepared.values).shape_constants()
+def geomerics_function(prepared: Prepared, fit: FitChoice = DEFAULT_FIT) -> Function:
+    half_direction, power, constant_part, amplitude = reconstruction(prepared.values, fit).shape_constants()
     channels = prepared.channels
     lets: list[Let] = []
     if not np.any(amplitude):
