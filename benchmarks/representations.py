@@ -43,11 +43,14 @@ REPRESENTATIONS = (
     ("SG 8", "sg", 9, 8),
     ("SG 4", "sg", 9, 4),
 )
-# The fitted forms again, fitted as Probulator fits and scores: every pixel alike (--fit-over latlong).
-OVER_PIXELS = tuple(
+# Fitted as Probulator fits and scores, every pixel alike (--fit-over latlong); the SH sums
+# clamped at 0 as Probulator clamps them (--clamp).
+AS_PROBULATOR = tuple(
     (f"{column} over latlong", form, order, lobes)
     for column, form, order, lobes in REPRESENTATIONS
     if form != "folded" and lobes == 12
+) + tuple(
+    (f"{column} clamped", form, order, lobes) for column, form, order, lobes in REPRESENTATIONS if form == "folded"
 )
 
 
@@ -62,19 +65,14 @@ def measured(path: str) -> tuple[dict[str, tuple[float, float]], dict[str, np.nd
     truth = texel_irradiance(environment, directions) / math.pi
     coefficients = load_coefficients([path], 9, options)
     errors, maps = {}, {}
-    for column, form, order, lobes in REPRESENTATIONS + OVER_PIXELS:
+    for column, form, order, lobes in REPRESENTATIONS + AS_PROBULATOR:
         over = "latlong" if column.endswith("over latlong") else "sphere"
-        built = build(coefficients.values[: order * order], Variant(form=form, lobes=lobes, fit_over=over))
+        variant = Variant(form=form, lobes=lobes, fit_over=over, clamp=column.endswith("clamped"))
+        built = build(coefficients.values[: order * order], variant)
         values = interpret(built.function, directions, np.float32)
         squared = (values - truth) ** 2
         errors[column] = (float(squared.mean()), float((squared.mean(axis=1) * weights).sum() / weights.sum()))
         maps[column] = np.sqrt(squared.mean(axis=1)).reshape(shape) / max(float(np.abs(truth).max()), 1e-30)
-        if form == "folded":  # Probulator clamps its SH irradiance at 0; shgen's sum is not clamped
-            clamped = (np.maximum(values, 0.0) - truth) ** 2
-            errors[f"{column} clamped"] = (
-                float(clamped.mean()),
-                float((clamped.mean(axis=1) * weights).sum() / weights.sum()),
-            )
     return errors, maps, shape
 
 
@@ -105,15 +103,15 @@ def main() -> None:
     parser.add_argument("--maps", dest="folder", type=Path, help="also write each map's error maps here")
     arguments = parser.parse_args()
     columns = [c for c, *_ in REPRESENTATIONS]
-    columns += ["SH L1 clamped", "SH L2 clamped", "SH L4 clamped"] + [c for c, *_ in OVER_PIXELS]
+    columns += [c for c, *_ in AS_PROBULATOR]
     print("| map | " + " | ".join(columns) + " |")
     print("|---|" + "---|" * len(columns))
     weighted_rows = []
     for path in arguments.maps:
         name = Path(path).stem
         errors, maps, _ = measured(path)
-        print(f"| {name} | " + " | ".join(f"{errors[c][0]:.3g}" for c in columns) + " |")
-        weighted_rows.append(f"| {name} | " + " | ".join(f"{errors[c][1]:.3g}" for c in columns) + " |")
+        print(f"| {name} | " + " | ".join(f"{errors[c][0]:.4g}" for c in columns) + " |")
+        weighted_rows.append(f"| {name} | " + " | ".join(f"{errors[c][1]:.4g}" for c in columns) + " |")
         if arguments.folder is not None:
             error_maps(name, maps, arguments.folder)
     print("\nweighted by solid angle:\n")
