@@ -20,6 +20,7 @@ CACHE_KEY = "tests/values/test_cache_key_spelling.py"
 IMPORT_REFUSALS = "tests/values/test_import_refusals.py"
 PLOT = "tests/values/test_plot_picture.py"
 IMPORTED = "tests/values/test_imported_file_fields.py"
+EXPORT_PLANNING = "tests/values/test_export_planning.py"
 
 CASES = [
     (
@@ -1242,6 +1243,153 @@ CASES = [
         "colour = np.maximum(np.asarray(radiance, dtype=np.float64), 0.0)",
         "colour = np.maximum(np.asarray(radiance, ), 0.0)",
         "tests/values/test_rgbd_float32.py",
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_4",
+        "shgen/commands/profiles.py",
+        'if self.profile == "gltf" and target is not None and self.specular_images == "beside":',
+        'if self.profile != "gltf" and target is not None and self.specular_images == "beside":',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_5",
+        "shgen/commands/profiles.py",
+        'if self.profile == "gltf" and target is not None and self.specular_images == "beside":',
+        'if self.profile == "XXgltfXX" and target is not None and self.specular_images == "beside":',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_6",
+        "shgen/commands/profiles.py",
+        'if self.profile == "gltf" and target is not None and self.specular_images == "beside":',
+        'if self.profile == "GLTF" and target is not None and self.specular_images == "beside":',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_8",
+        "shgen/commands/profiles.py",
+        'if self.profile == "gltf" and target is not None and self.specular_images == "beside":',
+        'if self.profile == "gltf" and target is not None and self.specular_images != "beside":',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_9",
+        "shgen/commands/profiles.py",
+        'if self.profile == "gltf" and target is not None and self.specular_images == "beside":',
+        'if self.profile == "gltf" and target is not None and self.specular_images == "XXbesideXX":',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_10",
+        "shgen/commands/profiles.py",
+        'if self.profile == "gltf" and target is not None and self.specular_images == "beside":',
+        'if self.profile == "gltf" and target is not None and self.specular_images == "BESIDE":',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_12",
+        "shgen/commands/profiles.py",
+        "names = gltf.image_names(target.stem, self.specular_size)",
+        "names = gltf.image_names(None, self.specular_size)",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_19",
+        "shgen/commands/profiles.py",
+        'planned += [Output(target.with_name(name), "the specular image beside -o") for name in names]',
+        "planned += [Output(target.with_name(name), None) for name in names]",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_23",
+        "shgen/commands/profiles.py",
+        'planned += [Output(target.with_name(name), "the specular image beside -o") for name in names]',
+        'planned += [Output(target.with_name(name), "XXthe specular image beside -oXX") for name in names]',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_24",
+        "shgen/commands/profiles.py",
+        'planned += [Output(target.with_name(name), "the specular image beside -o") for name in names]',
+        'planned += [Output(target.with_name(name), "THE SPECULAR IMAGE BESIDE -O") for name in names]',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_28",
+        "shgen/commands/profiles.py",
+        'planned.append(Output(Path(self.gltf_scene), "--gltf-scene", (".gltf",)))',
+        'planned.append(Output(Path(self.gltf_scene), None, (".gltf",)))',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_export_files__mutmut_5",
+        "shgen/commands/profiles.py",
+        'raise ShgenError(f"--profile {profile.name} stores SH only: export coefficients without lights")',
+        "raise ShgenError(None)",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_export_files__mutmut_18",
+        "shgen/commands/profiles.py",
+        "coefficients = given.truncated(profile.order)",
+        "coefficients = None",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_export_files__mutmut_19",
+        "shgen/commands/profiles.py",
+        "coefficients = given.truncated(profile.order)",
+        "coefficients = given.truncated(None)",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_export_files__mutmut_22",
+        "shgen/commands/profiles.py",
+        "coefficients = load_coefficients(inputs, profile.order, options.image)",
+        "coefficients = load_coefficients(inputs, None, options.image)",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x__gltf_files__mutmut_3",
+        "shgen/commands/profiles.py",
+        'raise ShgenError("--profile gltf bakes a specular cube from the texels: export from the image files")',
+        'raise ShgenError("XX--profile gltf bakes a specular cube from the texels: export from the image filesXX")',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_import_set__mutmut_5",
+        "shgen/commands/profiles.py",
+        'text = read_text(path, what="engine file")',
+        "text = read_text(path, what=None)",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_import_set__mutmut_7",
+        "shgen/commands/profiles.py",
+        'text = read_text(path, what="engine file")',
+        "text = read_text(path, )",
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_import_set__mutmut_8",
+        "shgen/commands/profiles.py",
+        'text = read_text(path, what="engine file")',
+        'text = read_text(path, what="XXengine fileXX")',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_import_set__mutmut_9",
+        "shgen/commands/profiles.py",
+        'text = read_text(path, what="engine file")',
+        'text = read_text(path, what="ENGINE FILE")',
+        EXPORT_PLANNING,
+    ),
+    (
+        "shgen.commands.profiles.x_import_set__mutmut_17",
+        "shgen/commands/profiles.py",
+        "return profile.import_set(profile.parse(text, path), path, options.texture)",
+        "return profile.import_set(profile.parse(text, None), path, options.texture)",
+        EXPORT_PLANNING,
     ),
 ]
 

@@ -47,6 +47,11 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_16": Equivalent(
+        'planned += [Output(target.with_name(name), "the specular image beside -o") for name in names]',
+        'planned = [Output(target.with_name(name), "the specular image beside -o") for name in names]',
+        "planned is the empty list two lines above and nothing is added between: = and += give the same list",
+    ),
     "shgen.specular.x__supersampled__mutmut_50": Equivalent(
         "for row_start in range(0, size, STRIP_ROWS):",
         "for row_start in range(0, STRIP_ROWS):",

@@ -85,7 +85,7 @@ def read_bytes(path: Path | str, limit: int = TEXT_LIMIT, what: str = "file") ->
 
 def _read_all(descriptor: int, size: int, path: Path, limit: int, what: str) -> bytes:
     if size > limit:
-        raise ShgenError(f"{named(path)}: {size} bytes is larger than a {what} can be ({limit} bytes)")
+        raise ShgenError(f"{named(path)}: {size} bytes, more than shgen reads in one {what} ({limit} bytes)")
     chunks, total = [], 0
     while True:
         try:
@@ -97,7 +97,7 @@ def _read_all(descriptor: int, size: int, path: Path, limit: int, what: str) -> 
         chunks.append(chunk)
         total += len(chunk)
         if total > limit:  # a file that grows while it is read
-            raise ShgenError(f"{named(path)}: larger than a {what} can be ({limit} bytes)")
+            raise ShgenError(f"{named(path)}: more than shgen reads in one {what} ({limit} bytes)")
     return b"".join(chunks)
 
 

@@ -245,7 +245,7 @@ def test_an_entry_too_large_is_said_to_be_a_cache_entry(tmp_path: Path, quiet: N
         handle.truncate(TEXT_LIMIT + 1)
     cache.cached_coefficients(paths, 2, ImageOptions(), store)
     (line,) = diagnostics.pending()
-    assert line.endswith(f"{TEXT_LIMIT + 1} bytes is larger than a cache entry can be ({TEXT_LIMIT} bytes)")
+    assert line.endswith(f"{TEXT_LIMIT + 1} bytes, more than shgen reads in one cache entry ({TEXT_LIMIT} bytes)")
 
 
 def test_an_entry_is_written_as_shgen_writes_it(tmp_path: Path, quiet: None) -> None:

@@ -104,7 +104,7 @@ def test_a_generated_file_too_large_to_read_is_said_so(project: Path) -> None:
     with pytest.raises(ShgenError) as raised:
         build.run_check(str(project), {}, stdout=io.StringIO(), stderr=io.StringIO())
     assert str(raised.value).endswith(
-        f"{TEXT_LIMIT + 1} bytes is larger than a generated file can be ({TEXT_LIMIT} bytes)"
+        f"{TEXT_LIMIT + 1} bytes, more than shgen reads in one generated file ({TEXT_LIMIT} bytes)"
     )
     os.unlink(target)
 
