@@ -21,6 +21,7 @@ IMPORT_REFUSALS = "tests/values/test_import_refusals.py"
 PLOT = "tests/values/test_plot_picture.py"
 IMPORTED = "tests/values/test_imported_file_fields.py"
 EXPORT_PLANNING = "tests/values/test_export_planning.py"
+BROWSER_PAGE = "tests/values/test_browser_page.py"
 
 CASES = [
     (
@@ -1390,6 +1391,111 @@ CASES = [
         "return profile.import_set(profile.parse(text, path), path, options.texture)",
         "return profile.import_set(profile.parse(text, None), path, options.texture)",
         EXPORT_PLANNING,
+    ),
+    (
+        "shgen.toolchain.browser.x_run_fragment_shader__mutmut_41",
+        "shgen/toolchain/browser.py",
+        'raise ToolFailure(" ".join(str(answer["error"]).split()))',
+        'raise ToolFailure("XX XX".join(str(answer["error"]).split()))',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_7",
+        "shgen/toolchain/browser.py",
+        "deadline = time.monotonic() + timeout",
+        "deadline = None",
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_8",
+        "shgen/toolchain/browser.py",
+        "deadline = time.monotonic() + timeout",
+        "deadline = time.monotonic() - timeout",
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_12",
+        "shgen/toolchain/browser.py",
+        'raise ShgenError(f"{path}: the page did not get ready in {timeout:g} s")',
+        "raise ShgenError(None)",
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_13",
+        "shgen/toolchain/browser.py",
+        "time.sleep(0.05)",
+        "time.sleep(None)",
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_14",
+        "shgen/toolchain/browser.py",
+        "time.sleep(0.05)",
+        "time.sleep(1.05)",
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_15",
+        "shgen/toolchain/browser.py",
+        'entry["message"] for entry',
+        'entry["XXmessageXX"] for entry',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_16",
+        "shgen/toolchain/browser.py",
+        'entry["message"] for entry',
+        'entry["MESSAGE"] for entry',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_20",
+        "shgen/toolchain/browser.py",
+        'if entry["level"] in',
+        'if entry["XXlevelXX"] in',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_21",
+        "shgen/toolchain/browser.py",
+        'if entry["level"] in',
+        'if entry["LEVEL"] in',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_22",
+        "shgen/toolchain/browser.py",
+        'if entry["level"] in',
+        'if entry["level"] not in',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_23",
+        "shgen/toolchain/browser.py",
+        '("WARNING", "SEVERE")',
+        '("XXWARNINGXX", "SEVERE")',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_24",
+        "shgen/toolchain/browser.py",
+        '("WARNING", "SEVERE")',
+        '("warning", "SEVERE")',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_25",
+        "shgen/toolchain/browser.py",
+        '("WARNING", "SEVERE")',
+        '("WARNING", "XXSEVEREXX")',
+        BROWSER_PAGE,
+    ),
+    (
+        "shgen.toolchain.browser.x_open_page__mutmut_26",
+        "shgen/toolchain/browser.py",
+        '("WARNING", "SEVERE")',
+        '("WARNING", "severe")',
+        BROWSER_PAGE,
     ),
 ]
 

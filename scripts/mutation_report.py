@@ -47,6 +47,13 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.toolchain.browser.x_open_page__mutmut_11": Equivalent(
+        "if time.monotonic() > deadline:",
+        "if time.monotonic() >= deadline:",
+        "the two differ only when a poll reads the clock exactly at the deadline's float; either way the page is"
+        " given up on at the first poll at or past it, and polls are 50 ms apart, so no page and no input can"
+        " tell them apart",
+    ),
     "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_16": Equivalent(
         'planned += [Output(target.with_name(name), "the specular image beside -o") for name in names]',
         'planned = [Output(target.with_name(name), "the specular image beside -o") for name in names]',
