@@ -16,7 +16,7 @@ import itertools
 
 import numpy as np
 
-from shgen.fitting import fit_directions, least_squares
+from shgen.fitting import least_squares
 
 FACES = ("+x", "-x", "+y", "-y", "+z", "-z")
 
@@ -32,13 +32,10 @@ def face_weights(normals: np.ndarray) -> np.ndarray:
     return weights
 
 
-def fit(samples: np.ndarray, directions: np.ndarray | None = None, weights: np.ndarray | None = None) -> np.ndarray:
-    """The (6, channels) non-negative face colours closest to `samples`, in FACES order: at
-    `fit_directions()` (equal-area), or at `directions` weighted by `weights`."""
-    design = face_weights(fit_directions() if directions is None else directions)
-    if weights is not None:
-        root = np.sqrt(np.asarray(weights, dtype=np.float64))[:, None]
-        design, samples = design * root, samples * root
+def fit(samples: np.ndarray, directions: np.ndarray) -> np.ndarray:
+    """The (6, channels) non-negative face colours closest to `samples` at (K, 3) `directions`,
+    in FACES order."""
+    design = face_weights(directions)
     return np.stack([non_negative_least_squares(design, samples[:, c]) for c in range(samples.shape[1])], axis=1)
 
 

@@ -12,6 +12,7 @@ error every pixel of such an image shows alike (Probulator's figure), which weig
 from __future__ import annotations
 
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -21,15 +22,34 @@ from shgen.projection import basis_matrix
 from shgen.sphere import Grid, fibonacci_directions
 
 FIT_DIRECTIONS = 4096
+
+
+class FitGrid(NamedTuple):
+    """Where a fit can be made (--fit-over): the equal-area spiral, or a map's texel centres."""
+
+    words: str  # for the banner
+    texels: Grid | None = None  # None: the spiral of FIT_DIRECTIONS
+    # Whether its directions depend on where the world's up is. A latitude-longitude grid has
+    # its pole there; the spiral is nearly uniform, and a cube grid maps onto itself under the
+    # signed axis permutations every frame is (frames.FRAMES), so a fit over either is the same
+    # in every frame.
+    has_pole: bool = False
+
+
 # Probulator's output image, whose pixels are its probes' texels; and a cube map's faces.
-FIT_LATLONG = Grid(height=128, width=256)
-FIT_CUBE = Grid(size=48)
-# Where a fitted form can be fitted (--fit-over), each in words for the banner.
+_LATLONG = Grid(height=128, width=256)
+_CUBE = Grid(size=48)
 FIT_GRIDS = {
-    "sphere": f"{FIT_DIRECTIONS} equal-area directions",
-    "latlong": f"the {FIT_LATLONG.texels} pixel centres of a {FIT_LATLONG.width} x {FIT_LATLONG.height}"
-    " latitude-longitude image, each alike",
-    "cube": f"the {FIT_CUBE.texels} texel centres of six {FIT_CUBE.size} x {FIT_CUBE.size} cube faces, each alike",
+    "sphere": FitGrid(f"{FIT_DIRECTIONS} equal-area directions"),
+    "latlong": FitGrid(
+        f"the {_LATLONG.texels} pixel centres of a {_LATLONG.width} x {_LATLONG.height} latitude-longitude image,"
+        " each alike",
+        _LATLONG,
+        has_pole=True,
+    ),
+    "cube": FitGrid(
+        f"the {_CUBE.texels} texel centres of six {_CUBE.size} x {_CUBE.size} cube faces, each alike", _CUBE
+    ),
 }
 DEFAULT_FIT_GRID = "sphere"
 # The SH order a fitted form is fitted to when an image gives no --order: the Lambert kernel's
@@ -41,13 +61,11 @@ FITTED_ORDER = 9
 
 @lru_cache(maxsize=16)
 def fit_directions(grid: str = DEFAULT_FIT_GRID, frame: str = "gl") -> np.ndarray:
-    """The (K, 3) directions a fit over `grid` is made at, as normals of `frame` (a map's
-    latitude-longitude grid has shgen's +Y as its pole); read-only."""
-    if grid == "sphere":
+    """The (K, 3) directions a fit over `grid` is made at, as normals of `frame` (a latitude-
+    longitude grid's pole is the up of shgen's world, +Y, after any --rotate); read-only."""
+    texels = FIT_GRIDS[grid].texels
+    if texels is None:
         return fibonacci_directions(FIT_DIRECTIONS)
-    if grid not in FIT_GRIDS:
-        raise ValueError(f"no fit grid {grid!r}")
-    texels = FIT_LATLONG if grid == "latlong" else FIT_CUBE
     directions = np.concatenate([block for block, _ in texels.blocks()])
     # d_shgen = F d_frame, so a frame's normal is F^T d_shgen: as rows, d_shgen @ F.
     directions = np.ascontiguousarray(directions @ np.array(FRAMES[frame], dtype=np.float64))

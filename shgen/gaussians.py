@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shgen.fitting import fit_directions, least_squares, residual_rms
+from shgen.fitting import least_squares, residual_rms
 from shgen.sphere import fibonacci_directions
 
 LOBES = tuple(range(4, 13))
@@ -60,10 +60,8 @@ def _fit_at(
     return residual_rms(design, colours, samples), colours, keeps_digits
 
 
-def fit(samples: np.ndarray, count: int = DEFAULT_LOBES, directions: np.ndarray | None = None) -> Gaussians:
-    """N lobes closest to `samples`, at `directions` (by default `fit_directions()`)."""
-    if directions is None:
-        directions = fit_directions()
+def fit(samples: np.ndarray, count: int, directions: np.ndarray) -> Gaussians:
+    """N lobes closest to `samples` at (K, 3) `directions`."""
     if count not in LOBES:
         raise ValueError(f"spherical Gaussians take {LOBES[0]} to {LOBES[-1]} lobes, not {count}")
     axes = lobe_axes(count)

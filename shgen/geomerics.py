@@ -19,7 +19,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from shgen.basis import Y00, Y1
-from shgen.fitting import fit_directions
 from shgen.zh3 import band_one_vector
 
 # Levenberg-Marquardt: steps, the damping's start and its factor on a rejected or kept step.
@@ -66,12 +65,9 @@ def from_band_one(values: np.ndarray) -> Reconstruction:
     return Reconstruction(values[0] * Y00, 0.5 * band_one_vector(values) * Y1)
 
 
-def fit(values: np.ndarray, samples: np.ndarray, directions: np.ndarray | None = None) -> Reconstruction:
-    """The reconstruction closest to `samples` at `directions` (by default `fit_directions()`),
-    from Enlighten's start."""
+def fit(values: np.ndarray, samples: np.ndarray, directions: np.ndarray) -> Reconstruction:
+    """The reconstruction closest to `samples` at (K, 3) `directions`, from Enlighten's start."""
     start = from_band_one(values)
-    if directions is None:
-        directions = fit_directions()
     means, vectors = [], []
     for channel in range(samples.shape[1]):
         parameters = np.array([start.mean[channel], *start.vector[:, channel]])

@@ -85,6 +85,18 @@ class Measured:
             return base
         return f"{base} + {self.lights} light{'s' if self.lights > 1 else ''}"
 
+    @property
+    def form_spelled(self) -> str:
+        """The form, with what was chosen for it other than the defaults: sg (8 lobes, over latlong)."""
+        chosen = []
+        if self.lobes is not None and self.lobes != DEFAULT_FIT.lobes:
+            chosen.append(f"{self.lobes} lobes")
+        if self.fit_over is not None and self.fit_over != DEFAULT_FIT_GRID:
+            chosen.append(f"over {self.fit_over}")
+        if self.clamped:
+            chosen.append("clamped")
+        return f"{self.form} ({', '.join(chosen)})" if chosen else self.form
+
     def as_dict(self) -> dict[str, object]:
         return {
             "order": self.order,
@@ -296,7 +308,7 @@ def measure(
                 lights=lights,
                 lobes=fit.lobes if record.lobed else None,
                 fit_over=fit.grid if record.fitted else None,
-                clamped=clamp and not record.never_negative,
+                clamped=record.clamps(clamp),
                 function=function,
             )
         )
@@ -334,7 +346,7 @@ def _variants(
                 if form in FORM_ORDERS:
                     prepared = prepare(form_coefficients(values, form), quantity, prune, window, coefficients.lights)
                 for precision in precisions:
-                    clamped = clamp and not FORM_RECORDS[form].never_negative  # the others need none
+                    clamped = FORM_RECORDS[form].clamps(clamp)
                     function = make_function(prepared, form, precision, fit=fit, clamp=clamped).function
                     yield lights, order, form, precision, function
 
@@ -393,7 +405,7 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
             (
                 str(m.order),
                 str(m.lights),
-                m.form,
+                m.form_spelled,
                 m.precision,
                 *spelled,
                 f"{m.max_error:.2e}",

@@ -106,7 +106,7 @@ def variant_problem(order: int, variant: Variant) -> str | None:
         return f"--prune is not for the {variant.form} form: it is fitted to the whole function, not a sum of SH terms"
     if variant.lobes not in LOBES:
         return f"--lobes takes {LOBES[0]} to {LOBES[-1]}, not {variant.lobes}"
-    if variant.clamp and FORM_RECORDS[variant.form].never_negative:
+    if variant.clamp and not FORM_RECORDS[variant.form].clamps(variant.clamp):
         return f"--clamp is not for the {variant.form} form: it never goes negative"
     if variant.fit_over not in FIT_GRIDS:
         return f"--fit-over takes {', '.join(FIT_GRIDS)}, not {variant.fit_over!r}"
@@ -145,7 +145,8 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
         target = target.copy()
         target[list(prepared.dropped)] = 0.0
     normals = check_normals()
-    reference = variant_values(prepared, variant, normals, target)
+    unclamped = variant_values(prepared, variant, normals, target)
+    reference = clamped(unclamped, variant.clamp)
     scale = max(float(np.abs(reference).max()), np.finfo(float).tiny)
 
     def error(dtype: type) -> float:
@@ -156,7 +157,7 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
     fit_error = None
     if FORM_RECORDS[variant.form].fitted:
         sh_sum = evaluate(target, normals, variant.quantity) + light_values(prepared.lights, normals)
-        fit_error = float(np.abs(reference - sh_sum).max() / max(float(np.abs(sh_sum).max()), np.finfo(float).tiny))
+        fit_error = float(np.abs(unclamped - sh_sum).max() / max(float(np.abs(sh_sum).max()), np.finfo(float).tiny))
         prepared = replace(prepared, lowest=fit_minimum(prepared, variant.form, variant.fit))
     if variant.clamp and prepared.lowest is not None:  # what is emitted stops at 0
         prepared = replace(prepared, lowest=replace(prepared.lowest, value=max(prepared.lowest.value, 0.0)))
@@ -190,12 +191,16 @@ def build_cached(coefficients: np.ndarray, variant: Variant, lights: tuple[Light
 
 
 def variant_values(prepared: Prepared, variant: Variant, normals: np.ndarray, coefficients: np.ndarray) -> np.ndarray:
-    """What a variant's function stands for at (K, 3) normals, in float64: the form's values of
-    `coefficients`, plus the lights, clamped at 0 where the variant is."""
-    values = form_values(prepared, variant.form, normals, variant.fit, coefficients) + light_values(
+    """What a variant's function stands for at (K, 3) normals before any clamp, in float64: the
+    form's values of `coefficients`, plus the lights."""
+    return form_values(prepared, variant.form, normals, variant.fit, coefficients) + light_values(
         prepared.lights, normals
     )
-    return np.maximum(values, 0.0) if variant.clamp else values
+
+
+def clamped(values: np.ndarray, clamp: bool) -> np.ndarray:
+    """What --clamp makes of a function's values: max(value, 0) in every channel."""
+    return np.maximum(values, 0.0) if clamp else values
 
 
 def form_values(
@@ -281,9 +286,9 @@ def negativity_warning(prepared: Prepared, quantity: str, form: str = DEFAULT_FO
     channel = f"channel {'rgb'[low.channel]}" if prepared.channels == 3 else "in every channel"
     hint = ""
     if FORM_RECORDS[form].fitted:
-        hint = f"; {' and '.join(NEVER_NEGATIVE_FORMS)} never go negative"
+        hint = f"; {' and '.join(NEVER_NEGATIVE_FORMS)} never go negative, --clamp stops it at 0"
     elif prepared.requested_window != "auto":
-        hint = "; --window auto removes the ringing"
+        hint = "; --window auto removes the ringing, --clamp stops it at 0"
     elif prepared.dropped:  # auto windows the whole function; pruning comes after it
         hint = "; the terms --prune drops make it so (auto windows the sum before pruning)"
     return (

@@ -60,9 +60,9 @@ LOBES_OPTION = Option(
 
 FIT_OVER_OPTION = Option(
     "--fit-over",
-    "where a fitted form (ambient-cube, l1-geomerics, sg) is fitted: sphere (equal-area: the error over"
-    " the sphere, what tradeoff measures), latlong (every pixel of a 256 x 128 latitude-longitude image alike,"
-    " as Probulator fits and scores) or cube (every texel of a cube map alike)",
+    "where a fitted form is fitted: sphere (equal-area: the error over the sphere, what tradeoff measures),"
+    " latlong (every pixel of a 256 x 128 latitude-longitude image alike, as Probulator fits and scores; its"
+    " pole is the world's up after --rotate) or cube (every texel of a cube map alike)",
     tuple(FIT_GRIDS),
     DEFAULT_FIT_GRID,
     quiet_default=True,
@@ -70,8 +70,8 @@ FIT_OVER_OPTION = Option(
 
 CLAMP_OPTION = Option(
     "--clamp",
-    "return max(value, 0): never negative light where the SH sum rings below zero (one max per function;"
-    " the ambient cube and l1-geomerics never go negative and take no clamp)",
+    "return max(value, 0): never negative light where the function rings below zero (one max; the forms"
+    " that never go negative take none)",
     switch=True,
 )
 

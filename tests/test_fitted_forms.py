@@ -443,6 +443,8 @@ def test_tradeoff_measures_the_clamped_sums_and_the_fits_over_pixels(tmp_path) -
         words = ("--forms", "folded,ambient-cube", "--orders", "2", "--precisions", "high", "--gpu", "spirv")
         result = run_cli("tradeoff", sun, *words, *extra, "--json", report)
         assert result.code == 0, result.stderr
+        assert ("folded (clamped)" in result.stdout) == ("--clamp" in extra), result.stdout
+        assert ("ambient-cube (over latlong)" in result.stdout) == ("--fit-over" in extra), result.stdout
         return {v["form"]: v for v in json.loads(report.read_text())["variants"]}
 
     plain, chosen = variants(), variants("--clamp", "--fit-over", "latlong")

@@ -36,6 +36,11 @@ BROKEN = [
     (PreviewOptions(forms=("folded",), lobes=5), "--lobes is for the sg form, which --forms leaves out"),
     (TradeoffOptions(forms=("zh3",), fit_over="cube"), "--fit-over is for the fitted forms"),
     (PreviewOptions(forms=("packed",), fit_over="cube"), "--fit-over is for the fitted forms"),
+    (
+        TradeoffOptions(forms=("ambient-cube", "l1-geomerics"), clamp=True),
+        "--clamp is for the forms that can go negative; ambient-cube, l1-geomerics never do",
+    ),
+    (PreviewOptions(forms=("ambient-cube",), clamp=True), "--clamp is for the forms that can go negative"),
     (PreviewOptions(orders=tuple(range(1, 102))), "measuring orders 1-101"),
 ]
 KEPT = [
@@ -58,6 +63,8 @@ KEPT = [
     TradeoffOptions(forms=("folded", "sg"), lobes=5),
     TradeoffOptions(forms=("folded", "l1-geomerics"), fit_over="cube"),
     PreviewOptions(fit_over="latlong"),
+    TradeoffOptions(forms=("ambient-cube", "sg"), clamp=True),
+    PreviewOptions(clamp=True),
     PreviewOptions(),
 ]
 

@@ -333,7 +333,7 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         lines.append(f"Fit: {form.summary(prepared.values, built.variant.fit)}.")
     lines += [f"The arrangement {note}." for note in shaped.function.notes]
     if options.clamp:
-        lines.append("The result is clamped at 0 in every channel (--clamp): one max, where the sum rings negative.")
+        lines.append("The result is clamped at 0 in every channel (--clamp): one max at full precision.")
     if options.normalize:
         lines.append("The normal is normalized on entry; a zero or NaN normal returns the band-0 value.")
     else:
@@ -375,6 +375,8 @@ def banner_lines(request: EmitRequest, coefficients: CoefficientSet, built: Buil
         against = f"the float64 fit (its published formula, the fitted numbers){lights}"
     else:
         against = f"the float64 SH sum of order {prepared.order}{' as pruned' if prepared.dropped else ''}{lights}"
+    if options.clamp:
+        against += ", clamped at 0"
     lines.append(
         f"Measured: max |error| {built.max_error:.2e} of the maximum against {against}"
         f" ({evaluation} evaluation, {len(check_normals())} normals)."
@@ -469,7 +471,7 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
         prune=options.prune,
         window=options.window,
         targets=targets[:1],
-        fit=FitChoice(options.lobes, options.fit_over),
+        fit=FitChoice(options.lobes, options.fit_over),  # measured in shgen's world, as the truth is
         clamp=options.clamp,
     )
     deciding = TARGETS[targets[0]]
@@ -491,7 +493,7 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
     record = FORM_RECORDS[best.form]
     lobes = options.lobes if record.lobed else LOBES_OPTION.default  # --lobes is sg's alone
     fit_over = options.fit_over if record.fitted else FIT_OVER_OPTION.default
-    clamp = options.clamp and not record.never_negative
+    clamp = record.clamps(options.clamp)
     chosen = options.with_values(
         order=best.order,
         form=best.form,

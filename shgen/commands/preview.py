@@ -18,6 +18,7 @@ import numpy as np
 from shgen import measure
 from shgen.coefficients import CoefficientSet
 from shgen.commands.tradeoff import (
+    CLAMP_RULE,
     FIT_OVER_RULE,
     FORMS,
     GPU_LIST,
@@ -25,10 +26,11 @@ from shgen.commands.tradeoff import (
     ORDERS,
     PRECISION_LIST,
     budget_rule,
+    fit_choice,
 )
 from shgen.cost import TARGETS
 from shgen.errors import ShgenError
-from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS, FitChoice
+from shgen.forms import ALL_FORMS, DEFAULT_FORM, PRECISIONS
 from shgen.frames import Rotation
 from shgen.inputs import ImageOptions, Projector, TexelStrips, is_coefficient_file, load_environment, turned
 from shgen.languages import LANGUAGES
@@ -75,7 +77,7 @@ class PreviewOptions(OptionSet):
     clamp: bool = option(CLAMP_OPTION)
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(PREVIEW_ORDERS), LOBES_RULE, FIT_OVER_RULE)
+    RULES = (budget_rule(PREVIEW_ORDERS), LOBES_RULE, FIT_OVER_RULE, CLAMP_RULE)
 
 
 def sphere_normals(size: int = SIZE) -> np.ndarray:
@@ -344,7 +346,7 @@ def preview_document(inputs: list[str], options: PreviewOptions) -> dict[str, ob
         options.prune,
         options.window,
         targets,
-        FitChoice(options.lobes, options.fit_over),
+        fit_choice(options),
         options.clamp,
     )
     normals = sphere_normals()

@@ -14,7 +14,7 @@ from shgen import measure
 from shgen.basis import MAX_ORDER
 from shgen.commands.emit import target_list
 from shgen.cost import TARGETS
-from shgen.forms import ALL_FORMS, FITTED_FORMS, LOBED_FORMS, PRECISIONS, FitChoice
+from shgen.forms import ALL_FORMS, FITTED_FORMS, FORM_RECORDS, LOBED_FORMS, PRECISIONS, FitChoice
 from shgen.inputs import ImageOptions
 from shgen.options import CLAMP_OPTION, FIT_OVER_OPTION, LOBES_OPTION, PRUNE, QUANTITY, WINDOW
 from shgen.optionset import Option, OptionSet, Rule, nested, option
@@ -64,15 +64,21 @@ PRECISION_LIST = Option(
 )
 
 
-class _Lobed(Protocol):
-    """The options lobes_problem and fit_over_problem read: tradeoff's and preview's."""
+class _Measured(Protocol):
+    """The options the rules below read: tradeoff's and preview's."""
 
     lobes: int
     fit_over: str
+    clamp: bool
     forms: tuple[str, ...] | None
 
 
-def lobes_problem(options: _Lobed) -> str | None:
+def fit_choice(options: _Measured) -> FitChoice:
+    """How the fitted forms measured are fitted."""
+    return FitChoice(options.lobes, options.fit_over)
+
+
+def lobes_problem(options: _Measured) -> str | None:
     """--lobes only where the forms measured include one that takes it (a function, not a rule
     built by a function, so that it runs, and is tested, each time it is checked)."""
     if options.lobes == LOBES_OPTION.default or options.forms is None or any(f in LOBED_FORMS for f in options.forms):
@@ -83,7 +89,7 @@ def lobes_problem(options: _Lobed) -> str | None:
 LOBES_RULE = Rule(("--lobes", "--forms"), lobes_problem)
 
 
-def fit_over_problem(options: _Lobed) -> str | None:
+def fit_over_problem(options: _Measured) -> str | None:
     """--fit-over only where the forms measured include a fitted one."""
     if options.fit_over == FIT_OVER_OPTION.default or options.forms is None:
         return None
@@ -93,6 +99,16 @@ def fit_over_problem(options: _Lobed) -> str | None:
 
 
 FIT_OVER_RULE = Rule(("--fit-over", "--forms"), fit_over_problem)
+
+
+def clamp_problem(options: _Measured) -> str | None:
+    """--clamp only where the forms measured include one it applies to."""
+    if not options.clamp or options.forms is None or any(FORM_RECORDS[f].clamps(True) for f in options.forms):
+        return None
+    return f"--clamp is for the forms that can go negative; {', '.join(options.forms)} never do"
+
+
+CLAMP_RULE = Rule(("--clamp", "--forms"), clamp_problem)
 
 
 def budget_rule(default_orders: tuple[int, ...]) -> Rule:
@@ -120,7 +136,7 @@ class TradeoffOptions(OptionSet):
     plot: str | None = option(Option("--plot", "also draw max error against cost (PNG)", metavar="FILE.png"))
     image: ImageOptions = nested(ImageOptions)
 
-    RULES = (budget_rule(measure.DEFAULT_ORDERS), LOBES_RULE, FIT_OVER_RULE)
+    RULES = (budget_rule(measure.DEFAULT_ORDERS), LOBES_RULE, FIT_OVER_RULE, CLAMP_RULE)
 
 
 @dataclass(frozen=True)
@@ -160,7 +176,7 @@ def measure_tradeoff(inputs: list[str], options: TradeoffOptions) -> TradeoffRes
         options.prune,
         options.window,
         targets,
-        FitChoice(options.lobes, options.fit_over),
+        fit_choice(options),
         options.clamp,
     )
     return TradeoffResult(tuple(inputs), options.quantity, truth, targets, tuple(measured))

@@ -19,7 +19,7 @@ from shgen.expr import interpret
 from shgen.images import file_sha256
 from shgen.inputs import load_coefficients
 from shgen.languages import BANNER_LINE_MOST, LANGUAGES, Language
-from shgen.model import HIGH_PRECISION_TOLERANCE, build, variant_values
+from shgen.model import HIGH_PRECISION_TOLERANCE, build, clamped, variant_values
 from shgen.reading import read_text
 from shgen.sphere import check_normals
 from shgen.table import format_table as table_lines
@@ -190,7 +190,7 @@ def check_snippet(path: Path, in_browser: bool = False) -> Outcome:
     coefficients = load_coefficients([str(p) for p in recipe.inputs], options.order, options.image)
     normals = check_normals()
     built = build(coefficients.values, options.variant_for(coefficients), coefficients.lights)
-    reference = variant_values(built.prepared, built.variant, normals, built.target)
+    reference = clamped(variant_values(built.prepared, built.variant, normals, built.target), built.variant.clamp)
     scale = max(float(np.abs(reference).max()), np.finfo(np.float64).tiny)
     compared_with = "float64"
     if options.precision == "medium" and language.medium_in_half():
@@ -248,7 +248,7 @@ def format_table(outcomes: list[Outcome]) -> str:
     lines = table_lines([header, *(_row(outcome) for outcome in outcomes)])
     note = (
         f"deviations are |snippet - reference| / max |reference| over {len(check_normals())} normals;"
-        " the reference is the float64 SH sum, or a fitted form's float64 fit"
+        " the reference is the float64 SH sum, or a fitted form's float64 fit (either clamped at 0 where --clamp is)"
         f" (tolerance {HIGH_PRECISION_TOLERANCE:g}), or the float16 emulation of the emitted expression where"
         f" the backend evaluates in half (tolerance {HALF_TOLERANCE:g})"
     )

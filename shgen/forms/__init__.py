@@ -58,6 +58,10 @@ class Form:
     def fitted(self) -> bool:
         return self.reference is not None
 
+    def clamps(self, asked: bool) -> bool:
+        """Whether --clamp, if `asked`, applies: a form that never goes negative takes none."""
+        return asked and not self.never_negative
+
 
 FORM_TABLE = (
     Form("folded", folded_function, "folded (Horner's rule, every constant multiplied in)", "o"),

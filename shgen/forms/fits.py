@@ -30,7 +30,7 @@ class FitChoice:
 
     @property
     def where(self) -> str:
-        return FIT_GRIDS[self.grid]
+        return FIT_GRIDS[self.grid].words
 
 
 DEFAULT_FIT = FitChoice()
@@ -68,13 +68,14 @@ def _gaussians(data: bytes, shape: tuple[int, ...], fit: FitChoice) -> Gaussians
 
 
 # What a fit does not read is left out of its key, so that one fit serves every choice that
-# differs only there (the cube and Geomerics take no lobes; the sphere has no pole).
+# differs only there (the cube and Geomerics take no lobes; a grid without a pole is the same
+# in every frame).
 def _unlobed(fit: FitChoice) -> FitChoice:
     return _framed(FitChoice(DEFAULT_LOBES, fit.grid, fit.frame))
 
 
 def _framed(fit: FitChoice) -> FitChoice:
-    return fit if fit.grid == "latlong" else FitChoice(fit.lobes, fit.grid, "gl")
+    return fit if FIT_GRIDS[fit.grid].has_pole else FitChoice(fit.lobes, fit.grid, "gl")
 
 
 def cube_colours(values: np.ndarray, fit: FitChoice = DEFAULT_FIT) -> np.ndarray:

@@ -10,7 +10,7 @@
 // The arrangement relies on |n| = 1 (z*z is replaced by 1 - x*x - y*y).
 // n must have unit length (nothing normalizes it; --normalize would).
 // The band-0 term (the average) is added at full precision after the medium body.
-// Warning: the emitted sky goes negative: minimum -1.739 (-0.738 of the peak 2.356) at n = (0.4703, -0.6969, -0.5414), in every channel; --window auto removes the ringing.
+// Warning: the emitted sky goes negative: minimum -1.739 (-0.738 of the peak 2.356) at n = (0.4703, -0.6969, -0.5414), in every channel; --window auto removes the ringing, --clamp stops it at 0.
 // The map's chroma is uniform: one scalar polynomial times the colour (1.0, 0.5, 0.25).
 // Measured: max |error| 2.01e-03 of the maximum against the float64 SH sum of order 4 (float16 evaluation, 4110 normals).
 

@@ -9,7 +9,7 @@
 // Form: packed (run-time vec4 constants, dot products), SH order 4, high precision.
 // The arrangement relies on |n| = 1 (z*z is replaced by 1 - x*x - y*y).
 // n must have unit length (nothing normalizes it; --normalize would).
-// Warning: the emitted sky goes negative: minimum -1.739 (-0.738 of the peak 2.356) at n = (0.4703, -0.6969, -0.5414), in every channel; --window auto removes the ringing.
+// Warning: the emitted sky goes negative: minimum -1.739 (-0.738 of the peak 2.356) at n = (0.4703, -0.6969, -0.5414), in every channel; --window auto removes the ringing, --clamp stops it at 0.
 // The map's chroma is uniform: one scalar polynomial times the colour (1.0, 0.5, 0.25).
 // Measured: max |error| 3.82e-07 of the maximum against the float64 SH sum of order 4 (float32 evaluation, 4110 normals).
 

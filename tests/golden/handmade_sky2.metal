@@ -9,7 +9,7 @@
 // Form: folded (Horner's rule, every constant multiplied in), SH order 2, high precision.
 // The arrangement relies on |n| = 1 (z*z is replaced by 1 - x*x - y*y).
 // n must have unit length (nothing normalizes it; --normalize would).
-// Warning: the emitted sky goes negative: minimum -0.1433 (-0.113 of the peak 1.272) at n = (0.1560, -0.9640, 0.2154), channel r; --window auto removes the ringing.
+// Warning: the emitted sky goes negative: minimum -0.1433 (-0.113 of the peak 1.272) at n = (0.1560, -0.9640, 0.2154), channel r; --window auto removes the ringing, --clamp stops it at 0.
 // Measured: max |error| 1.43e-07 of the maximum against the float64 SH sum of order 2 (float32 evaluation, 4110 normals).
 
 #ifndef SHGEN_SHSKY_METAL

@@ -9,7 +9,7 @@
 // Form: packed (run-time vec4 constants, dot products), SH order 4, high precision.
 // The arrangement relies on |n| = 1 (z*z is replaced by 1 - x*x - y*y).
 // n must have unit length (nothing normalizes it; --normalize would).
-// Warning: the emitted sky goes negative: minimum -1.739 (-0.564 of the peak 3.086) at n = (0.4703, -0.6969, -0.5414), channel r; --window auto removes the ringing.
+// Warning: the emitted sky goes negative: minimum -1.739 (-0.564 of the peak 3.086) at n = (0.4703, -0.6969, -0.5414), channel r; --window auto removes the ringing, --clamp stops it at 0.
 // Measured: max |error| 2.91e-07 of the maximum against the float64 SH sum of order 4 (float32 evaluation, 4110 normals).
 
 #ifndef SHGEN_SHSKY_GLSL

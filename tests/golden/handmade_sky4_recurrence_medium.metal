@@ -9,7 +9,7 @@
 // Form: recurrence (Legendre recurrence in z, complex powers of x + iy), SH order 4, medium precision.
 // n must have unit length (nothing normalizes it; --normalize would).
 // The band-0 term (the average) is added at full precision after the medium body.
-// Warning: the emitted sky goes negative: minimum -1.739 (-0.564 of the peak 3.086) at n = (0.4703, -0.6969, -0.5414), channel r; --window auto removes the ringing.
+// Warning: the emitted sky goes negative: minimum -1.739 (-0.564 of the peak 3.086) at n = (0.4703, -0.6969, -0.5414), channel r; --window auto removes the ringing, --clamp stops it at 0.
 // Measured: max |error| 1.54e-03 of the maximum against the float64 SH sum of order 4 (float16 evaluation, 4110 normals).
 
 #ifndef SHGEN_SHSKY_METAL
