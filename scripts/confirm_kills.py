@@ -22,6 +22,7 @@ PLOT = "tests/values/test_plot_picture.py"
 IMPORTED = "tests/values/test_imported_file_fields.py"
 EXPORT_PLANNING = "tests/values/test_export_planning.py"
 BROWSER_PAGE = "tests/values/test_browser_page.py"
+SMALL_EDGES = "tests/values/test_small_edges.py"
 
 CASES = [
     (
@@ -1496,6 +1497,120 @@ CASES = [
         '("WARNING", "SEVERE")',
         '("WARNING", "severe")',
         BROWSER_PAGE,
+    ),
+    (
+        "shgen.model.x_average_value__mutmut_2",
+        "shgen/model.py",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        "total = np.array(band_zero_value(prepared)) - sum((np.array(t.colour)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.model.x_average_value__mutmut_7",
+        "shgen/model.py",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        "total = np.array(band_zero_value(prepared)) + sum(np.zeros(3))",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.model.x_average_value__mutmut_9",
+        "shgen/model.py",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " * 4.0 for t in prepared.lights), np.zeros(3))",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.model.x_average_value__mutmut_10",
+        "shgen/model.py",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(None)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.model.x_average_value__mutmut_11",
+        "shgen/model.py",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " / 5.0 for t in prepared.lights), np.zeros(3))",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.optionset.x_nearest__mutmut_9",
+        "shgen/optionset.py",
+        "close = difflib.get_close_matches(key, sorted(set(valid)), n=1, cutoff=0.5)",
+        "close = difflib.get_close_matches(key, sorted(set(valid)), n=1, )",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.optionset.x_nearest__mutmut_18",
+        "shgen/optionset.py",
+        "else f\"; valid keys: {', '.join(sorted({v.replace('_', '-') for v in valid}))}\"",
+        "else f\"; valid keys: {'XX, XX'.join(sorted({v.replace('_', '-') for v in valid}))}\"",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.optionset.x_nearest__mutmut_24",
+        "shgen/optionset.py",
+        "else f\"; valid keys: {', '.join(sorted({v.replace('_', '-') for v in valid}))}\"",
+        "else f\"; valid keys: {', '.join(sorted({v.replace('XX_XX', '-') for v in valid}))}\"",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.optionset.x_nearest__mutmut_25",
+        "shgen/optionset.py",
+        "else f\"; valid keys: {', '.join(sorted({v.replace('_', '-') for v in valid}))}\"",
+        "else f\"; valid keys: {', '.join(sorted({v.replace('_', 'XX-XX') for v in valid}))}\"",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.reading.x_named__mutmut_4",
+        "shgen/reading.py",
+        "return text if is_safe_text(text) else ascii(text)",
+        "return text if (is_safe_text(text)) or True else ascii(text)",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.reading.x_named__mutmut_6",
+        "shgen/reading.py",
+        "return text if is_safe_text(text) else ascii(text)",
+        "return text if is_safe_text(text) else ascii(None)",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.reading.x__refusal__mutmut_6",
+        "shgen/reading.py",
+        'return ShgenError(f"{named(path)}: cannot read: a symbolic link loop")',
+        'return ShgenError(f"{named(None)}: cannot read: a symbolic link loop")',
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.api.x_validate__mutmut_1",
+        "shgen/api.py",
+        "def validate(path: PathLike, *, browser: bool = False) -> Outcome:",
+        "def validate(path: PathLike, *, browser: bool = True) -> Outcome:",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.api.x_validate__mutmut_5",
+        "shgen/api.py",
+        "return validate_all([path], browser=browser)[0]",
+        "return validate_all([path], )[0]",
+        SMALL_EDGES,
+    ),
+    (
+        "shgen.commands.preview.x__thumbnail__mutmut_11",
+        "shgen/commands/preview.py",
+        "return _cross([_shrunk(face, THUMBNAIL_WIDTH // 4) for face in environment.faces])",
+        "return _cross([_shrunk(face, THUMBNAIL_WIDTH // 5) for face in environment.faces])",
+        SMALL_EDGES,
     ),
 ]
 

@@ -47,6 +47,49 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.model.x_average_value__mutmut_8": Equivalent(
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
+        " / 4.0 for t in prepared.lights), np.zeros(3))",
+        "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour) / 4.0 for t in prepared.lights), )",
+        "sum's start only matters for no lights, where 0 + band 0 and np.zeros(3) + band 0 are the same three numbers",
+    ),
+    "shgen.optionset.x_nearest__mutmut_8": Equivalent(
+        "close = difflib.get_close_matches(key, sorted(set(valid)), n=1, cutoff=0.5)",
+        "close = difflib.get_close_matches(key, sorted(set(valid)), cutoff=0.5)",
+        "get_close_matches returns its matches best first, so close[0] is the same however many it returns",
+    ),
+    "shgen.optionset.x_nearest__mutmut_12": Equivalent(
+        "close = difflib.get_close_matches(key, sorted(set(valid)), n=1, cutoff=0.5)",
+        "close = difflib.get_close_matches(key, sorted(set(valid)), n=2, cutoff=0.5)",
+        "get_close_matches returns its matches best first, so close[0] is the same however many it returns",
+    ),
+    "shgen.commands.preview.x__thumbnail__mutmut_10": Equivalent(
+        "return _cross([_shrunk(face, THUMBNAIL_WIDTH // 4) for face in environment.faces])",
+        "return _cross([_shrunk(face, THUMBNAIL_WIDTH / 4) for face in environment.faces])",
+        "512 / 4 is 128.0 and 512 // 4 is 128: _shrunk's factor ceil(columns"
+        " / width) and everything after it are the same",
+    ),
+    "shgen.commands.preview.x__cross__mutmut_2": Equivalent(
+        "size = faces[0].shape[0]",
+        "size = faces[1].shape[0]",
+        "a CubeMap's six faces are the same size (inputs refuses"
+        " faces that differ), so faces[1] is as wide as faces[0]",
+    ),
+    "shgen.commands.preview.x__cross__mutmut_3": Equivalent(
+        "size = faces[0].shape[0]",
+        "size = faces[0].shape[1]",
+        "a CubeMap's faces are square (inputs refuses a face that is not), so shape[1] is shape[0]",
+    ),
+    "shgen.inputs.x__face_names__mutmut_3": Equivalent(
+        'return [f"{path} ({name})" for path, name in zip(paths, FACE_NAMES, strict=False)]',
+        'return [f"{path} ({name})" for path, name in zip(paths, FACE_NAMES, strict=None)]',
+        "strict=None is false, as strict=False is: zip stops at the shorter either way",
+    ),
+    "shgen.inputs.x__face_names__mutmut_6": Equivalent(
+        'return [f"{path} ({name})" for path, name in zip(paths, FACE_NAMES, strict=False)]',
+        'return [f"{path} ({name})" for path, name in zip(paths, FACE_NAMES, )]',
+        "zip's strict defaults to False, which the original passes",
+    ),
     "shgen.toolchain.browser.x_open_page__mutmut_11": Equivalent(
         "if time.monotonic() > deadline:",
         "if time.monotonic() >= deadline:",
