@@ -17,7 +17,7 @@ from typing import NamedTuple
 import numpy as np
 
 from shgen.basis import order_of
-from shgen.frames import FRAMES
+from shgen.frames import directions_in_frame
 from shgen.projection import basis_matrix
 from shgen.sphere import Grid, fibonacci_directions
 
@@ -67,8 +67,7 @@ def fit_directions(grid: str = DEFAULT_FIT_GRID, frame: str = "gl") -> np.ndarra
     if texels is None:
         return fibonacci_directions(FIT_DIRECTIONS)
     directions = np.concatenate([block for block, _ in texels.blocks()])
-    # d_shgen = F d_frame, so a frame's normal is F^T d_shgen: as rows, d_shgen @ F.
-    directions = np.ascontiguousarray(directions @ np.array(FRAMES[frame], dtype=np.float64))
+    directions = np.ascontiguousarray(directions_in_frame(directions, frame))
     directions.setflags(write=False)
     return directions
 

@@ -133,6 +133,11 @@ def transformed(coefficients: np.ndarray, matrix: tuple[tuple[float, ...], ...],
     return (band_matrix.T if transpose else band_matrix) @ coefficients
 
 
+def directions_in_frame(directions: np.ndarray, frame: str) -> np.ndarray:
+    """(K, 3) directions of shgen's world written in the frame: F^T d, as rows d @ F."""
+    return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)
+
+
 def lights_in_frame(lights: tuple[Light, ...], frame: str) -> tuple[Light, ...]:
     """The lights' directions written in the frame: F^T d."""
     return lights if frame == "gl" else _moved(lights, np.array(FRAMES[frame]).T)

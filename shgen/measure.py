@@ -31,7 +31,7 @@ from shgen.forms import (
     prepare,
 )
 from shgen.forms.prepare import light_terms
-from shgen.frames import Rotation
+from shgen.frames import Rotation, directions_in_frame, in_frame, lights_in_frame
 from shgen.inputs import (
     ImageOptions,
     is_coefficient_file,
@@ -279,7 +279,9 @@ def measure(
     clamp: bool = False,
 ) -> list[Measured]:
     """Every (order, form, precision) of every coefficient set (one per light count), with its
-    figures on each target, sorted by the first target's cost, each target's Pareto front marked."""
+    figures on each target, sorted by the first target's cost, each target's Pareto front marked.
+    Each function is built for normals of `fit.frame` (the world emit writes it for) and measured
+    at the truth's normals written in that world."""
     built = list(_variants(sets, quantity, orders, forms, precisions, prune, window, fit, clamp))
     if not built:
         raise ShgenError(
@@ -291,10 +293,11 @@ def measure(
     with ThreadPoolExecutor(max_workers=max(2, min(8, os.cpu_count() or 1))) as pool:
         figures = list(pool.map(lambda job: job[1].figures(job[0]), jobs))
     measured: list[Measured] = []
+    normals = directions_in_frame(truth.normals, fit.frame)
     for index, (lights, order, form, precision, function) in enumerate(built):
         costs = dict(zip(targets, figures[index * len(targets) : (index + 1) * len(targets)], strict=True))
         timing = time_per_normal(function) if gl.has_hardware_gpu() else None
-        result = interpret(function, truth.normals, EVALUATION_TYPES[precision])
+        result = interpret(function, normals, EVALUATION_TYPES[precision])
         errors_found = errors(result, truth.values)
         record = FORM_RECORDS[form]
         measured.append(
@@ -335,8 +338,9 @@ def _variants(
                 raise ShgenError(
                     f"order {order} asked for, but the coefficients only go up to order {coefficients.order}"
                 )
-            values = coefficients.values[: order * order]
-            plain = prepare(values, quantity, prune, window, coefficients.lights)
+            values = in_frame(coefficients.values[: order * order], fit.frame)
+            in_world = lights_in_frame(coefficients.lights, fit.frame)
+            plain = prepare(values, quantity, prune, window, in_world)
             for form in forms:
                 if FORM_ORDERS.get(form, order) != order or (form in FORM_ORDERS and prune > 0.0):
                     continue  # ZH3 is one order (and keeps one term for band 2: nothing to prune)
@@ -344,7 +348,7 @@ def _variants(
                     continue  # fitted once, to the highest order measured; not a sum of terms to prune
                 prepared = plain
                 if form in FORM_ORDERS:
-                    prepared = prepare(form_coefficients(values, form), quantity, prune, window, coefficients.lights)
+                    prepared = prepare(form_coefficients(values, form), quantity, prune, window, in_world)
                 for precision in precisions:
                     clamped = FORM_RECORDS[form].clamps(clamp)
                     function = make_function(prepared, form, precision, fit=fit, clamp=clamped).function

@@ -453,3 +453,24 @@ def test_tradeoff_measures_the_clamped_sums_and_the_fits_over_pixels(tmp_path) -
     assert chosen["folded"]["rms_error"] < plain["folded"]["rms_error"]
     assert chosen["folded"]["max_error"] <= plain["folded"]["max_error"]
     assert chosen["ambient-cube"]["rms_error"] != plain["ambient-cube"]["rms_error"]
+
+
+def test_max_error_measures_a_form_in_the_world_it_is_written_for(tmp_path) -> None:
+    """The lobes' axes are the spiral in the snippet's own world, so sg written for Unreal is
+    another function than sg for GL: what --max-error weighs is the snippet it writes, run at the
+    truth's normals as Unreal writes them."""
+    from shgen import measure
+    from shgen.forms import FitChoice
+    from shgen.inputs import ImageOptions
+
+    unreal = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [-1.0, 0.0, 0.0]])  # d_shgen = F d_unreal
+    sets, truth = measure.load_for_measuring([str(FOREST)], ImageOptions(), "radiance", 9)
+    found = {}
+    for frame in ("gl", "unreal"):
+        (measured,) = measure.measure(sets, truth, "radiance", (9,), ("sg",), ("high",), fit=FitChoice(frame=frame))
+        found[frame] = measured.max_error
+    text = _emit(tmp_path, "glsl", "sg", "--frame", "unreal")
+    output = LANGUAGES["glsl"].run(text, "shRadiance", truth.normals @ unreal, None)
+    error = float(np.abs(output - truth.values).max() / np.abs(truth.values).max())
+    assert found["unreal"] == pytest.approx(error, rel=1e-4)
+    assert abs(found["unreal"] - found["gl"]) > 1e-3 * found["gl"]  # another function, another error

@@ -28,7 +28,6 @@ from shgen.forms import (
     PRECISIONS,
     UNEXPANDED_FORM,
     UNIFORM_FORMS,
-    FitChoice,
 )
 from shgen.frames import FRAME_NAMES, FRAME_WORDS
 from shgen.inputs import ImageOptions, is_coefficient_file, load_coefficients
@@ -471,7 +470,7 @@ def choose_variant(inputs: list[str], options: EmitOptions) -> tuple[EmitOptions
         prune=options.prune,
         window=options.window,
         targets=targets[:1],
-        fit=FitChoice(options.lobes, options.fit_over),  # measured in shgen's world, as the truth is
+        fit=options.variant_for(sets[0]).fit,  # in the world the snippet will be written for
         clamp=options.clamp,
     )
     deciding = TARGETS[targets[0]]
