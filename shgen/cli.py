@@ -225,7 +225,14 @@ def command_reference() -> str:
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT)
 
 
+# The stop signals that came during this main(): a stop that lands inside code which catches
+# and wraps whatever it meets (numpy's import turns any error in loading its C extension into an
+# ImportError) reaches main() as another error, and is still a stop.
+_received: list[int] = []
+
+
 def _stop(signum: int, frame: object) -> None:
+    _received.append(signum)
     raise Stopped(signum)
 
 
@@ -291,6 +298,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     named = next((w for w in words if w in {c.name for c in COMMANDS}), None)
     if {"-h", "--help"} & set(words[: words.index(named)] if named else words):
         named = None  # the tool's own help lists every command
+    _received.clear()
     previous = _catch_stop_signals()
     try:
         # --debug may stand anywhere (before or after the command), like the tool's own flag.
@@ -299,35 +307,35 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stdout.flush()  # a full disk shows here, while the error can still be said
         diagnostics.flush()
         return code
-    except ShgenError as error:
+    except (Exception, Stopped, KeyboardInterrupt) as error:
         diagnostics.discard()
-        _say(f"shgen: error: {error}")
-        return 2
-    except Stopped as stop:
-        diagnostics.discard()
-        return stop.exit_code
-    except KeyboardInterrupt:
-        diagnostics.discard()
-        return 130
-    except MemoryError:
-        diagnostics.discard()
-        _say("shgen: error: out of memory (a smaller image, a lower --order or --max-pixels help)")
-        return 2
-    except RecursionError:
-        diagnostics.discard()
-        _say("shgen: error: the input is nested too deeply to read")
-        return 2
-    except Exception as error:  # no traceback for the user; --debug shows it
-        if debug:
-            raise
-        diagnostics.discard()
-        message = " ".join(f"{type(error).__name__}: {error}".split())[:500]
-        _say(f"shgen: error: internal error ({message}); run again with --debug for the traceback")
-        return 2
+        if _received:  # whatever it became on the way, a stop
+            return Stopped(_received[0]).exit_code
+        return _failure(error, debug)
     finally:
         sys.stdout = given_stdout  # type: ignore[assignment]
         for number, handler in previous.items():
             signal.signal(number, handler)  # type: ignore[arg-type]
+
+
+def _failure(error: BaseException, debug: bool) -> int:
+    """The exit code of a command that raised `error`, its one line said."""
+    if isinstance(error, Stopped):
+        return error.exit_code
+    if isinstance(error, KeyboardInterrupt):
+        return 130
+    if isinstance(error, ShgenError):
+        _say(f"shgen: error: {error}")
+    elif isinstance(error, MemoryError):
+        _say("shgen: error: out of memory (a smaller image, a lower --order or --max-pixels help)")
+    elif isinstance(error, RecursionError):
+        _say("shgen: error: the input is nested too deeply to read")
+    elif debug:  # no traceback for the user; --debug shows it
+        raise error
+    else:
+        message = " ".join(f"{type(error).__name__}: {error}".split())[:500]
+        _say(f"shgen: error: internal error ({message}); run again with --debug for the traceback")
+    return 2
 
 
 def run() -> None:
