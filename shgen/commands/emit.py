@@ -87,6 +87,12 @@ def _function_name(text: str) -> str:
     return text
 
 
+def _for_forms(options: EmitOptions, given: bool, forms: tuple[str, ...], refusal: str) -> str | None:
+    """An option given (`given`) for a form it is not for is refused, unless --max-error
+    chooses the form (and leaves the option out where the form it chooses takes none)."""
+    return refusal if given and options.form not in forms and options.max_error is None else None
+
+
 @dataclass(frozen=True)
 class EmitOptions(OptionSet):
     """What a snippet depends on, in the order its banner records them."""
@@ -165,26 +171,26 @@ class EmitOptions(OptionSet):
     RULES = (
         Rule(
             ("--lobes", "--form"),
-            lambda o: (
-                None
-                if o.lobes == LOBES_OPTION.default or o.form in LOBED_FORMS or o.max_error is not None
-                else f"--lobes is for --form {' or '.join(LOBED_FORMS)}"
+            lambda o: _for_forms(
+                o, o.lobes != LOBES_OPTION.default, LOBED_FORMS, f"--lobes is for --form {' or '.join(LOBED_FORMS)}"
             ),
         ),
         Rule(
             ("--fit-over", "--form"),
-            lambda o: (
-                None
-                if o.fit_over == FIT_OVER_OPTION.default or o.form in FITTED_FORMS or o.max_error is not None
-                else f"--fit-over is for the fitted forms: {', '.join(FITTED_FORMS)}"
+            lambda o: _for_forms(
+                o,
+                o.fit_over != FIT_OVER_OPTION.default,
+                FITTED_FORMS,
+                f"--fit-over is for the fitted forms: {', '.join(FITTED_FORMS)}",
             ),
         ),
         Rule(
             ("--constants", "--form", "--max-error"),
-            lambda o: (
-                None
-                if not o.constants or o.form in UNIFORM_FORMS or o.max_error is not None
-                else f"--constants is for the forms with run-time constants: {', '.join(UNIFORM_FORMS)}"
+            lambda o: _for_forms(
+                o,
+                bool(o.constants),
+                UNIFORM_FORMS,
+                f"--constants is for the forms with run-time constants: {', '.join(UNIFORM_FORMS)}",
             ),
         ),
         Rule(
