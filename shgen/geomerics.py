@@ -111,7 +111,12 @@ def _levenberg_marquardt(parameters: np.ndarray, directions: np.ndarray, target:
         normal = jacobian.T @ jacobian
         gradient = jacobian.T @ residual
         while damping < 1e12:
-            trial = _within_mean(parameters - np.linalg.solve(normal + damping * np.diag(np.diag(normal)), gradient))
+            try:
+                step = np.linalg.solve(normal + damping * np.diag(np.diag(normal)), gradient)
+            except np.linalg.LinAlgError:  # a parameter the residual does not move (a flat channel)
+                damping *= DAMPING_FACTOR
+                continue
+            trial = _within_mean(parameters - step)
             if trial[0] > 0.0:
                 trial_residual = _channel(trial, directions) - target
                 trial_cost = float(trial_residual @ trial_residual)

@@ -132,11 +132,6 @@ def build(coefficients: np.ndarray, variant: Variant, lights: tuple[Light, ...] 
     coefficients = form_coefficients(in_frame(coefficients, variant.frame), variant.form)
     lights = lights_in_frame(lights, variant.frame)
     prepared = prepare(coefficients, variant.quantity, variant.prune, variant.window, lights)
-    if not np.isfinite(prepared.peak) or prepared.peak > FLOAT32_LIMIT:
-        raise ShgenError(
-            f"the {variant.quantity} reaches {prepared.peak:.3g}, beyond what a float32 shader can hold"
-            f" ({FLOAT32_LIMIT:.3g}); scale the map down"
-        )
     shaped = make_function(prepared, variant.form, variant.precision, variant.normalize, variant.fit, variant.clamp)
     target = coefficients
     if prepared.window is not None:
@@ -233,12 +228,18 @@ def make_function(
     fit: FitChoice = DEFAULT_FIT,
     clamp: bool = False,
 ) -> Shaped:
-    """The form's expression, with what surrounds the body at full precision.
+    """The form's expression, with what surrounds the body at full precision; refused where
+    its values are beyond what float32 holds (before any fit is made of them).
 
     A medium body leaves out the band-0 term (the average, usually the largest part of the
     result) and it is added at full precision after the body: half precision then only has to
     carry the variation, which roughly halves its error. The packed form keeps it, as a
     run-time constant must stay in the constants."""
+    if not np.isfinite(prepared.peak) or prepared.peak > FLOAT32_LIMIT:
+        raise ShgenError(
+            f"the {prepared.quantity} reaches {prepared.peak:.3g}, beyond what a float32 shader can hold"
+            f" ({FLOAT32_LIMIT:.3g}); scale the map down"
+        )
     offset = (0.0, 0.0, 0.0)
     body = prepared
     if precision == "medium" and not FORM_RECORDS[form].medium_band_zero and np.any(prepared.values[0]):

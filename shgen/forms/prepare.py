@@ -146,7 +146,12 @@ def dominant_direction(rows: list[list[float]]) -> list[float]:
     plain IEEE arithmetic: exactly rounded sums and a power iteration on the Gram matrix give
     the same bits on every machine, where LAPACK's SVD differs in the last bits from one CPU's
     kernels to another's and would change the emitted constants."""
-    columns = [list(column) for column in zip(*rows, strict=True)]
+    # Scaled by a power of two (exact) so the largest entry is below 1: the products of entries
+    # as large as a file may hold (coefficients.VALUE_MOST) would overflow, and the direction
+    # does not change with the scale.
+    largest = max((abs(v) for row in rows for v in row), default=0.0)
+    shift = -math.frexp(largest)[1] if largest > 0.0 else 0
+    columns = [[math.ldexp(v, shift) for v in column] for column in zip(*rows, strict=True)]
     gram = [[math.fsum(a * b for a, b in zip(p, q, strict=True)) for q in columns] for p in columns]
     start = max(range(len(gram)), key=lambda k: gram[k][k])  # the column with the most energy
     vector = _largest_one(gram[start])
