@@ -132,9 +132,9 @@ class FragmentPass:
 
 
 def _holds_constants_of(member: str, function: str) -> bool:
-    """Whether a program member is the function's vec4 array or (cross-compiled) uniform block."""
-    stem = member.split("[")[0]
-    return stem == f"{function}_packed" or stem.endswith(f"{function}_constants")
+    """Whether a program member is the function's vec4 array or (cross-compiled) uniform block
+    (moderngl names an array without its [0])."""
+    return member == f"{function}_packed" or member.endswith(f"{function}_constants")
 
 
 def run_fragment_shader(source: str, normals: np.ndarray, uploads: list[Upload]) -> list[np.ndarray]:
