@@ -93,9 +93,9 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.toolchain.browser.x_open_page__mutmut_11": Equivalent(
         "if time.monotonic() > deadline:",
         "if time.monotonic() >= deadline:",
-        "the two differ only when a poll reads the clock exactly at the deadline's float; either way the page is"
-        " given up on at the first poll at or past it, and polls are 50 ms apart, so no page and no input can"
-        " tell them apart",
+        "the two differ only when a poll reads the clock exactly at the deadline's float (the original then waits"
+        " one more 50 ms poll, the mutant gives up); time.monotonic has nanosecond resolution on Linux and a"
+        " WebDriver round trip between two reads takes milliseconds, so no page and no input can set that up",
     ),
     "shgen.commands.profiles.xǁExportOptionsǁoutputs__mutmut_16": Equivalent(
         'planned += [Output(target.with_name(name), "the specular image beside -o") for name in names]',
