@@ -23,6 +23,8 @@ IMPORTED = "tests/values/test_imported_file_fields.py"
 EXPORT_PLANNING = "tests/values/test_export_planning.py"
 BROWSER_PAGE = "tests/values/test_browser_page.py"
 SMALL_EDGES = "tests/values/test_small_edges.py"
+MAIN_OUTCOMES = "tests/values/test_main_outcomes.py"
+OPTION_RULES = "tests/test_option_rules.py"
 
 CASES = [
     (
@@ -1611,6 +1613,69 @@ CASES = [
         "return _cross([_shrunk(face, THUMBNAIL_WIDTH // 4) for face in environment.faces])",
         "return _cross([_shrunk(face, THUMBNAIL_WIDTH // 5) for face in environment.faces])",
         SMALL_EDGES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_1",
+        "shgen/cli.py",
+        "return 130",
+        "return 131",
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_3",
+        "shgen/cli.py",
+        '_say("shgen: error: out of memory (a smaller image, a lower --order or --max-pixels help)")',
+        "_say(None)",
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_4",
+        "shgen/cli.py",
+        '_say("shgen: error: out of memory (a smaller image, a lower --order or --max-pixels help)")',
+        '_say("XXshgen: error: out of memory (a smaller image, a lower --order or --max-pixels help)XX")',
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_5",
+        "shgen/cli.py",
+        '_say("shgen: error: out of memory (a smaller image, a lower --order or --max-pixels help)")',
+        '_say("SHGEN: ERROR: OUT OF MEMORY (A SMALLER IMAGE, A LOWER --ORDER OR --MAX-PIXELS HELP)")',
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_6",
+        "shgen/cli.py",
+        '_say("shgen: error: the input is nested too deeply to read")',
+        "_say(None)",
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_7",
+        "shgen/cli.py",
+        '_say("shgen: error: the input is nested too deeply to read")',
+        '_say("XXshgen: error: the input is nested too deeply to readXX")',
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_8",
+        "shgen/cli.py",
+        '_say("shgen: error: the input is nested too deeply to read")',
+        '_say("SHGEN: ERROR: THE INPUT IS NESTED TOO DEEPLY TO READ")',
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.cli.x__failure__mutmut_13",
+        "shgen/cli.py",
+        'message = " ".join(f"{type(error).__name__}: {error}".split())[:500]',
+        'message = " ".join(f"{type(error).__name__}: {error}".split())[:501]',
+        MAIN_OUTCOMES,
+    ),
+    (
+        "shgen.commands.tradeoff.x_fit_over_problem__mutmut_7",
+        "shgen/commands/tradeoff.py",
+        "return f\"--fit-over is for the fitted forms ({', '.join(FITTED_FORMS)}), which --forms leaves out\"",
+        "return f\"--fit-over is for the fitted forms ({'XX, XX'.join(FITTED_FORMS)}), which --forms leaves out\"",
+        OPTION_RULES,
     ),
 ]
 

@@ -47,6 +47,16 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.commands.tradeoff.x_lobes_problem__mutmut_8": Equivalent(
+        "return f\"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out\"",
+        "return f\"--lobes is for the {'XX or XX'.join(LOBED_FORMS)} form, which --forms leaves out\"",
+        "LOBED_FORMS is one form (sg): joining one name gives the name, whatever the separator",
+    ),
+    "shgen.commands.tradeoff.x_lobes_problem__mutmut_9": Equivalent(
+        "return f\"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out\"",
+        "return f\"--lobes is for the {' OR '.join(LOBED_FORMS)} form, which --forms leaves out\"",
+        "LOBED_FORMS is one form (sg): joining one name gives the name, whatever the separator",
+    ),
     "shgen.model.x_average_value__mutmut_8": Equivalent(
         "total = np.array(band_zero_value(prepared)) + sum((np.array(t.colour)"
         " / 4.0 for t in prepared.lights), np.zeros(3))",

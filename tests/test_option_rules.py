@@ -27,14 +27,20 @@ BROKEN = [
     (EmitOptions(lang="glsl", form="zh3", order=3, prune=0.1), "--prune is not for the zh3 form"),
     (EmitOptions(lang="glsl", form="folded", order=21), "the folded form expands the SH sum"),
     (EmitOptions(lang="glsl", form="folded", lobes=8), "--lobes is for --form sg"),
-    (EmitOptions(lang="glsl", form="folded", fit_over="latlong"), "--fit-over is for the fitted forms"),
+    (
+        EmitOptions(lang="glsl", form="folded", fit_over="latlong"),
+        "--fit-over is for the fitted forms: ambient-cube, l1-geomerics, sg",
+    ),
     (ExportOptions(profile="three", window="cmgen"), "--window cmgen is Filament's cmgen window"),
     (ExportOptions(profile="unity", specular_size=64), "--specular-size applies to --profile gltf only"),
     (ExportOptions(profile="filament", image=ImageOptions(lights=1)), "--profile filament stores SH only"),
     (TradeoffOptions(orders=tuple(range(1, 102))), "measuring orders 1-101"),
     (TradeoffOptions(forms=("folded",), lobes=5), "--lobes is for the sg form, which --forms leaves out"),
     (PreviewOptions(forms=("folded",), lobes=5), "--lobes is for the sg form, which --forms leaves out"),
-    (TradeoffOptions(forms=("zh3",), fit_over="cube"), "--fit-over is for the fitted forms"),
+    (
+        TradeoffOptions(forms=("zh3",), fit_over="cube"),
+        "--fit-over is for the fitted forms (ambient-cube, l1-geomerics, sg), which --forms leaves out",
+    ),
     (PreviewOptions(forms=("packed",), fit_over="cube"), "--fit-over is for the fitted forms"),
     (
         TradeoffOptions(forms=("ambient-cube", "l1-geomerics"), clamp=True),
