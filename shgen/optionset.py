@@ -97,25 +97,37 @@ class Rule:
     broken: Callable[[Any], str | None]
 
 
-def integer_in(noun: str, allowed: Callable[[int], bool], rule: str) -> Callable[[str], int]:
+@dataclass(frozen=True)
+class IntegerIn:
     """A parser for a whole number that `allowed` accepts, its messages naming what it counts
-    and, for a number refused, the `rule` it breaks ("must be at least 1")."""
+    and, for a number refused, the `rule` it breaks ("must be at least 1"). A record, not a
+    closure made when an option is declared: each value is read by parse_integer itself."""
 
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{noun} must be an integer, got {text!r}") from None
-        if not allowed(value):
-            raise argparse.ArgumentTypeError(f"{noun} {rule}, got {value}")
-        return value
+    noun: str
+    allowed: Callable[[int], bool]
+    rule: str
 
-    return parse
+    def __call__(self, text: str) -> int:
+        return parse_integer(text, self.noun, self.allowed, self.rule)
 
 
-def positive_integer(noun: str) -> Callable[[str], int]:
+def parse_integer(text: str, noun: str, allowed: Callable[[int], bool], rule: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{noun} must be an integer, got {text!r}") from None
+    if not allowed(value):
+        raise argparse.ArgumentTypeError(f"{noun} {rule}, got {value}")
+    return value
+
+
+def at_least_one(value: int) -> bool:
+    return value >= 1
+
+
+def positive_integer(noun: str) -> IntegerIn:
     """A parser for a whole number of at least 1, its messages naming what it counts."""
-    return integer_in(noun, lambda value: value >= 1, "must be at least 1")
+    return IntegerIn(noun, at_least_one, "must be at least 1")
 
 
 def nearest(key: str, valid: list[str]) -> str:
