@@ -242,16 +242,24 @@ def mobile_sources(function: Function) -> tuple[str, str]:
     return render("harness/mobile.vert.j2"), fragment
 
 
-def _mobile(name: str) -> Callable[[Function], Figures]:
-    def figures(function: Function) -> Figures:
-        return gpu_figures(mobile.GPUS[name], *mobile_sources(function))
+@dataclass(frozen=True)
+class _MobileFigures:
+    """One GPU's figures of a function (a record whose call runs mobile_figures, not a closure
+    made when the table of targets is)."""
 
-    return figures
+    name: str
+
+    def __call__(self, function: Function) -> Figures:
+        return mobile_figures(self.name, function)
+
+
+def mobile_figures(name: str, function: Function) -> Figures:
+    return gpu_figures(mobile.GPUS[name], *mobile_sources(function))
 
 
 def _target(name: str, short: str, ranking: tuple[str, ...], columns: tuple[Column, ...], rule: str) -> CostTarget:
     gpu = mobile.GPUS[name]
-    return CostTarget(name, short, gpu.title, rule, gpu.metrics, ranking, columns, _mobile(name), True)
+    return CostTarget(name, short, gpu.title, rule, gpu.metrics, ranking, columns, _MobileFigures(name), True)
 
 
 _MESA = f"Mesa {mobile.MESA_VERSION}"

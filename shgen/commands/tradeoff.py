@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
@@ -37,19 +36,28 @@ def _order_list(text: str) -> tuple[int, ...]:
     return tuple(sorted(set(orders)))
 
 
-def _choice_list(choices: tuple[str, ...]) -> Callable[[str], tuple[str, ...]]:
-    def parse(text: str) -> tuple[str, ...]:
-        picked = tuple(dict.fromkeys(word.strip() for word in text.split(",") if word.strip()))
-        unknown = [word for word in picked if word not in choices]
-        if unknown or not picked:
-            raise argparse.ArgumentTypeError(f"expected some of {', '.join(choices)}, got {text!r}")
-        return picked
+@dataclass(frozen=True)
+class _ChoiceList:
+    """A parser for a comma-separated list of some of `choices` (a record whose call runs
+    choice_list, not a closure made when the option is declared)."""
 
-    return parse
+    choices: tuple[str, ...]
+
+    def __call__(self, text: str) -> tuple[str, ...]:
+        return choice_list(text, self.choices)
+
+
+def choice_list(text: str, choices: tuple[str, ...]) -> tuple[str, ...]:
+    """The distinct words of a comma-separated list, in order, each one of `choices`."""
+    picked = tuple(dict.fromkeys(word.strip() for word in text.split(",") if word.strip()))
+    unknown = [word for word in picked if word not in choices]
+    if unknown or not picked:
+        raise argparse.ArgumentTypeError(f"expected some of {', '.join(choices)}, got {text!r}")
+    return picked
 
 
 ORDERS = Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
-FORMS = Option("--forms", "forms to measure (default all)", parse=_choice_list(ALL_FORMS), metavar="LIST")
+FORMS = Option("--forms", "forms to measure (default all)", parse=_ChoiceList(ALL_FORMS), metavar="LIST")
 
 
 GPU_LIST = Option(
@@ -60,7 +68,7 @@ GPU_LIST = Option(
     metavar="LIST",
 )
 PRECISION_LIST = Option(
-    "--precisions", "precisions to measure (default both)", parse=_choice_list(PRECISIONS), metavar="LIST"
+    "--precisions", "precisions to measure (default both)", parse=_ChoiceList(PRECISIONS), metavar="LIST"
 )
 
 
