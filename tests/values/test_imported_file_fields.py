@@ -79,3 +79,31 @@ def test_a_value_of_exactly_the_largest_magnitude_is_kept(tmp_path, monkeypatch)
     assert result.code == 0, result.stderr
     rows = json.loads(Path("imported.json").read_text())["coefficients"]
     assert max(abs(v) for row in rows for v in row) == 1e300
+
+
+def test_a_three_probe_for_an_equirect_is_imported_to_the_last_bit(tmp_path, monkeypatch) -> None:
+    """three.js's world for an equirect is shgen's own: the numbers come back as written, not
+    through a rotation by the identity (which moves their last bits)."""
+    monkeypatch.chdir(tmp_path)
+    numbers = [0.1 * k + 1.0 / 3.0 for k in range(27)]
+    probe = {"metadata": {"version": 4.7, "type": "Object"}, "object": {"type": "LightProbe", "sh": numbers}}
+    Path("three.json").write_text(json.dumps(probe))
+    result = run_cli("import", "three.json", "--profile", "three", "--texture", "equirect", "-o", "imported.json")
+    assert result.code == 0, result.stderr
+    rows = json.loads(Path("imported.json").read_text())["coefficients"]
+    assert [v for row in rows for v in row] == numbers
+
+
+def test_an_engine_file_whose_numbers_leave_float64_once_converted_is_named(tmp_path, monkeypatch) -> None:
+    """Babylon's harmonics are the irradiance's: divided by the Lambert factors, a harmonic of
+    1e300 goes past the bound of what shgen reads (1e300), and is refused naming the file."""
+    monkeypatch.chdir(tmp_path)
+    assert run_cli("export", FOREST, "--profile", "babylon", "-o", "babylon.json").code == 0
+    document = json.loads(Path("babylon.json").read_text())
+    document["harmonics"][8] = [1e300, 1e300, 1e300]
+    Path("big.json").write_text(json.dumps(document))
+    result = run_cli("import", "big.json", "--profile", "babylon", "-o", "x.json")
+    assert (result.code, result.stderr) == (
+        2,
+        "shgen: error: big.json: the coefficients leave float64's range once converted; they are too large\n",
+    )
