@@ -1677,6 +1677,13 @@ CASES = [
         "return f\"--fit-over is for the fitted forms ({'XX, XX'.join(FITTED_FORMS)}), which --forms leaves out\"",
         OPTION_RULES,
     ),
+    (
+        "shgen.profiles.xǁEngineProfileǁimported__mutmut_21",
+        "shgen/profiles.py",
+        "values = finite_set(out_of_frame(finite_set(engine, where), self.frames[kind]), where)",
+        "values = finite_set(out_of_frame(finite_set(engine, None), self.frames[kind]), where)",
+        IMPORTED,
+    ),
 ]
 
 

@@ -47,6 +47,19 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.commands.preview.x_gathered_at__mutmut_15": Equivalent(
+        "gathering.add(plane, 0, directions.reshape(*shape, 3), weights.reshape(shape), radiance.reshape(*shape, 3))",
+        "gathering.add(plane, None, directions.reshape(*shape, 3),"
+        " weights.reshape(shape), radiance.reshape(*shape, 3))",
+        "the key (plane, first) only orders the bands (Gathering.result sorts them); a map in memory gives one band"
+        " per plane, so (plane, None) sorts as (plane, 0) does: the planes differ, and None is never compared",
+    ),
+    "shgen.commands.preview.x_gathered_at__mutmut_24": Equivalent(
+        "gathering.add(plane, 0, directions.reshape(*shape, 3), weights.reshape(shape), radiance.reshape(*shape, 3))",
+        "gathering.add(plane, 1, directions.reshape(*shape, 3), weights.reshape(shape), radiance.reshape(*shape, 3))",
+        "the key (plane, first) only orders the bands (Gathering.result sorts them); a map"
+        " in memory gives one band per plane, so (plane, 1) sorts as (plane, 0) does",
+    ),
     "shgen.commands.tradeoff.x_lobes_problem__mutmut_8": Equivalent(
         "return f\"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out\"",
         "return f\"--lobes is for the {'XX or XX'.join(LOBED_FORMS)} form, which --forms leaves out\"",
