@@ -24,6 +24,8 @@ EXPORT_PLANNING = "tests/values/test_export_planning.py"
 BROWSER_PAGE = "tests/values/test_browser_page.py"
 SMALL_EDGES = "tests/values/test_small_edges.py"
 MAIN_OUTCOMES = "tests/values/test_main_outcomes.py"
+API_EDGES = "tests/values/test_api_edges.py"
+FITTED = "tests/test_fitted_forms.py"
 OPTION_RULES = "tests/test_option_rules.py"
 
 CASES = [
@@ -1683,6 +1685,121 @@ CASES = [
         "values = finite_set(out_of_frame(finite_set(engine, where), self.frames[kind]), where)",
         "values = finite_set(out_of_frame(finite_set(engine, None), self.frames[kind]), where)",
         IMPORTED,
+    ),
+    (
+        "shgen.forms.fits.x_cube_summary__mutmut_5",
+        "shgen/forms/fits.py",
+        "colours = cube_colours(values, fit)",
+        "colours = cube_colours(values, )",
+        FITTED,
+    ),
+    (
+        "shgen.forms.fits.x_cube_summary__mutmut_6",
+        "shgen/forms/fits.py",
+        'faces = "; ".join(f"{face} ({_numbers(colour)})" for face,'
+        " colour in zip(ambient_cube.FACES, colours, strict=True))",
+        "faces = None",
+        FITTED,
+    ),
+    (
+        "shgen.forms.fits.x_cube_summary__mutmut_8",
+        "shgen/forms/fits.py",
+        'faces = "; ".join(f"{face} ({_numbers(colour)})" for face,'
+        " colour in zip(ambient_cube.FACES, colours, strict=True))",
+        'faces = "XX; XX".join(f"{face} ({_numbers(colour)})" for face,'
+        " colour in zip(ambient_cube.FACES, colours, strict=True))",
+        FITTED,
+    ),
+    (
+        "shgen.api.xǁCoefficientsǁfrom_array__mutmut_5",
+        "shgen/api.py",
+        "if order * order != len(array) or order < 1:",
+        "if order * order != len(array) and order < 1:",
+        API_EDGES,
+    ),
+    (
+        "shgen.api.xǁCoefficientsǁas_set__mutmut_1",
+        "shgen/api.py",
+        "return CoefficientSet(self.order, self.coefficients, self.sources, lights=self.lights)",
+        "return CoefficientSet(None, self.coefficients, self.sources, lights=self.lights)",
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_15",
+        "shgen/api.py",
+        'chosen = _options(ExportOptions, options, settings, "shgen.export")',
+        "chosen = _options(ExportOptions, options, settings, None)",
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_20",
+        "shgen/api.py",
+        'chosen = _options(ExportOptions, options, settings, "shgen.export")',
+        'chosen = _options(ExportOptions, options, settings, "XXshgen.exportXX")',
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_21",
+        "shgen/api.py",
+        'chosen = _options(ExportOptions, options, settings, "shgen.export")',
+        'chosen = _options(ExportOptions, options, settings, "SHGEN.EXPORT")',
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_23",
+        "shgen/api.py",
+        "planned = chosen.outputs(target)",
+        "planned = chosen.outputs(None)",
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_29",
+        "shgen/api.py",
+        'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        'planned.insert(1, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_31",
+        "shgen/api.py",
+        'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        "planned.insert(0, Output(target, None, (PROFILES[str(chosen.profile)].extension,)))",
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_32",
+        "shgen/api.py",
+        'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        'planned.insert(0, Output(target, "-o", None))',
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_34",
+        "shgen/api.py",
+        'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        "planned.insert(0, Output(target, (PROFILES[str(chosen.profile)].extension,)))",
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_35",
+        "shgen/api.py",
+        'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        'planned.insert(0, Output(target, "-o", ))',
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_36",
+        "shgen/api.py",
+        'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        'planned.insert(0, Output(target, "XX-oXX", (PROFILES[str(chosen.profile)].extension,)))',
+        API_EDGES,
+    ),
+    (
+        "shgen.api.x_export__mutmut_37",
+        "shgen/api.py",
+        'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
+        'planned.insert(0, Output(target, "-O", (PROFILES[str(chosen.profile)].extension,)))',
+        API_EDGES,
     ),
 ]
 

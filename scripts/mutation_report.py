@@ -47,6 +47,58 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.coefficients.x_finite_set__mutmut_6": Equivalent(
+        "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) > VALUE_MOST:",
+        "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=None)) > VALUE_MOST:",
+        "initial= only matters for an empty array, and every set checked"
+        " has N*N >= 1 rows of 3 (the order is at least 1)",
+    ),
+    "shgen.ambient_cube.x_evaluate__mutmut_3": Equivalent(
+        "return face_weights(normals) @ np.asarray(colours, dtype=np.float64)",
+        "return face_weights(normals) @ np.asarray(colours, dtype=None)",
+        "the colours are always float64 (ambient_cube.fit stacks float64 least-squares"
+        " solutions), so asarray with no dtype keeps float64",
+    ),
+    "shgen.ambient_cube.x_evaluate__mutmut_5": Equivalent(
+        "return face_weights(normals) @ np.asarray(colours, dtype=np.float64)",
+        "return face_weights(normals) @ np.asarray(colours, )",
+        "the colours are always float64 (ambient_cube.fit stacks float64 least-squares"
+        " solutions), so asarray with no dtype keeps float64",
+    ),
+    "shgen.frames.x_directions_in_frame__mutmut_1": Equivalent(
+        'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        'return directions if (frame == "gl") and False else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        "gl's matrix is the identity: each product d @ I sums d_j * 1 and exact zeros,"
+        " the same float64 numbers, so skipping the shortcut changes nothing",
+    ),
+    "shgen.frames.x_directions_in_frame__mutmut_4": Equivalent(
+        'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        'return directions if frame == "XXglXX" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        "gl's matrix is the identity: each product d @ I sums d_j * 1 and exact zeros,"
+        " the same float64 numbers, so skipping the shortcut changes nothing",
+    ),
+    "shgen.frames.x_directions_in_frame__mutmut_5": Equivalent(
+        'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        'return directions if frame == "GL" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        "gl's matrix is the identity: each product d @ I sums d_j * 1 and exact zeros,"
+        " the same float64 numbers, so skipping the shortcut changes nothing",
+    ),
+    "shgen.frames.x_directions_in_frame__mutmut_7": Equivalent(
+        'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=None)',
+        "a frame's rows are tuples of Python floats, which np.array makes float64 with no dtype given",
+    ),
+    "shgen.frames.x_directions_in_frame__mutmut_9": Equivalent(
+        'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
+        'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], )',
+        "a frame's rows are tuples of Python floats, which np.array makes float64 with no dtype given",
+    ),
+    "shgen.api.x_import_coefficients__mutmut_50": Equivalent(
+        "return Coefficients(loaded.order, np.array(loaded.values), loaded.sources, loaded.lights)",
+        "return Coefficients(loaded.order, np.array(loaded.values), loaded.sources, )",
+        "an engine file holds SH alone (every profile's import_set returns"
+        " a set without lights), so the lights left out are always ()",
+    ),
     "shgen.commands.preview.x_gathered_at__mutmut_15": Equivalent(
         "gathering.add(plane, 0, directions.reshape(*shape, 3), weights.reshape(shape), radiance.reshape(*shape, 3))",
         "gathering.add(plane, None, directions.reshape(*shape, 3),"

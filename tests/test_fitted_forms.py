@@ -385,6 +385,13 @@ def test_fitted_over_the_latlong_pixels_each_alike(tmp_path, fit_target, form: s
     target = _latlong_target()
     text = _emit(tmp_path, "glsl", form, "--fit-over", "latlong")
     assert "over the 32768 pixel centres of a 256 x 128 latitude-longitude image, each alike" in text
+    if form == "ambient-cube":  # the banner's faces are the fit's, to their four digits, in Valve's order
+        fit_line = text.split("// Fit: ")[1].split("\n")[0]
+        assert re.search(r"; faces \+x \([^)]*\); -x \([^)]*\); \+y \([^)]*\); -y \([^)]*\); \+z", fit_line)
+        faces = re.findall(r"([+-][xyz]) \(([^)]*)\)", fit_line)
+        assert [name for name, _ in faces] == ["+x", "-x", "+y", "-y", "+z", "-z"]
+        shown = np.array([[float(v) for v in numbers.split(",")] for _, numbers in faces])
+        assert np.allclose(shown, _cube_colours(target), rtol=1e-3)
     normals = reference.check_normals(512)
     expected = _published(form, target, normals, text)
     output = LANGUAGES["glsl"].run(text, "shRadiance", normals, None)
