@@ -50,8 +50,8 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.coefficients.x_finite_set__mutmut_6": Equivalent(
         "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) > VALUE_MOST:",
         "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=None)) > VALUE_MOST:",
-        "initial= only matters for an empty array, and every set checked"
-        " has N*N >= 1 rows of 3 (the order is at least 1)",
+        "initial= only matters for an empty array, and every set checked is an engine file's 9 x 3"
+        " (checked finite first; abs is at least 0, so 0.0 never raises the maximum)",
     ),
     "shgen.ambient_cube.x_evaluate__mutmut_3": Equivalent(
         "return face_weights(normals) @ np.asarray(colours, dtype=np.float64)",
@@ -68,20 +68,23 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.frames.x_directions_in_frame__mutmut_1": Equivalent(
         'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
         'return directions if (frame == "gl") and False else directions @ np.array(FRAMES[frame], dtype=np.float64)',
-        "gl's matrix is the identity: each product d @ I sums d_j * 1 and exact zeros,"
-        " the same float64 numbers, so skipping the shortcut changes nothing",
+        "gl's matrix is the identity: d @ I gives the same numbers but for the sign of a zero component (-0"
+        " becomes +0), which reaches no output: the measured normals go only to the interpreter, whose"
+        " operations treat -0 as +0, and the errors through abs",
     ),
     "shgen.frames.x_directions_in_frame__mutmut_4": Equivalent(
         'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
         'return directions if frame == "XXglXX" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
-        "gl's matrix is the identity: each product d @ I sums d_j * 1 and exact zeros,"
-        " the same float64 numbers, so skipping the shortcut changes nothing",
+        "gl's matrix is the identity: d @ I gives the same numbers but for the sign of a zero component (-0"
+        " becomes +0), which reaches no output: the measured normals go only to the interpreter, whose"
+        " operations treat -0 as +0, and the errors through abs",
     ),
     "shgen.frames.x_directions_in_frame__mutmut_5": Equivalent(
         'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
         'return directions if frame == "GL" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
-        "gl's matrix is the identity: each product d @ I sums d_j * 1 and exact zeros,"
-        " the same float64 numbers, so skipping the shortcut changes nothing",
+        "gl's matrix is the identity: d @ I gives the same numbers but for the sign of a zero component (-0"
+        " becomes +0), which reaches no output: the measured normals go only to the interpreter, whose"
+        " operations treat -0 as +0, and the errors through abs",
     ),
     "shgen.frames.x_directions_in_frame__mutmut_7": Equivalent(
         'return directions if frame == "gl" else directions @ np.array(FRAMES[frame], dtype=np.float64)',
