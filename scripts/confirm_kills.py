@@ -25,6 +25,7 @@ BROWSER_PAGE = "tests/values/test_browser_page.py"
 SMALL_EDGES = "tests/values/test_small_edges.py"
 MAIN_OUTCOMES = "tests/values/test_main_outcomes.py"
 API_EDGES = "tests/values/test_api_edges.py"
+PLOT_PICTURE = "tests/values/test_plot_picture.py"
 FITTED = "tests/test_fitted_forms.py"
 OPTION_RULES = "tests/test_option_rules.py"
 
@@ -1800,6 +1801,41 @@ CASES = [
         'planned.insert(0, Output(target, "-o", (PROFILES[str(chosen.profile)].extension,)))',
         'planned.insert(0, Output(target, "-O", (PROFILES[str(chosen.profile)].extension,)))',
         API_EDGES,
+    ),
+    (
+        "shgen.measure.x__panel__mutmut_39",
+        "shgen/measure.py",
+        "if len(measured) > 60 and target.name not in m.front:",
+        "if len(measured) >= 60 and target.name not in m.front:",
+        PLOT_PICTURE,
+    ),
+    (
+        "shgen.measure.x__panel__mutmut_40",
+        "shgen/measure.py",
+        "if len(measured) > 60 and target.name not in m.front:",
+        "if len(measured) > 61 and target.name not in m.front:",
+        PLOT_PICTURE,
+    ),
+    (
+        "shgen.measure.x__panel__mutmut_41",
+        "shgen/measure.py",
+        "if len(measured) > 60 and target.name not in m.front:",
+        "if len(measured) > 60 and target.name in m.front:",
+        PLOT_PICTURE,
+    ),
+    (
+        "shgen.measure.x__panel__mutmut_42",
+        "shgen/measure.py",
+        "continue  # a crowded plot names the front only",
+        "break  # a crowded plot names the front only",
+        PLOT_PICTURE,
+    ),
+    (
+        "shgen.measure.x__panel__mutmut_123",
+        "shgen/measure.py",
+        'axes.grid(True, which="both", linewidth=0.3)',
+        'axes.grid(False, which="both", linewidth=0.3)',
+        PLOT_PICTURE,
     ),
 ]
 

@@ -47,6 +47,126 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.measure.x_plot__mutmut_54": Equivalent(
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
+        'figure.savefig(buffer, format=None, metadata={"Software": None, "Creation Time": None})',
+        "savefig into a buffer with no format takes matplotlib's savefig.format, png, the format given",
+    ),
+    "shgen.measure.x_plot__mutmut_57": Equivalent(
+        'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
+        'figure.savefig(buffer, metadata={"Software": None, "Creation Time": None})',
+        "savefig into a buffer with no format takes matplotlib's savefig.format, png, the format given",
+    ),
+    "shgen.measure.x__panel__mutmut_8": Equivalent(
+        "linewidths=1.0,",
+        "linewidths=None,",
+        "a scatter's edge width by default is matplotlib's patch.linewidth, 1.0, the width given",
+    ),
+    "shgen.measure.x__panel__mutmut_17": Equivalent(
+        "linewidths=1.0,",
+        "",
+        "a scatter's edge width by default is matplotlib's patch.linewidth, 1.0, the width given",
+    ),
+    "shgen.measure.x__panel__mutmut_25": Equivalent(
+        'edgecolors="black" if target.name in m.front else "none",',
+        'edgecolors="BLACK" if target.name in m.front else "none",',
+        "matplotlib reads colour names without regard to case (to_rgba('BLACK') is black's): the same picture",
+    ),
+    "shgen.measure.x__panel__mutmut_28": Equivalent(
+        'edgecolors="black" if target.name in m.front else "none",',
+        'edgecolors="black" if target.name in m.front else "NONE",',
+        "matplotlib reads colour names without regard to case (to_rgba('BLACK') is black's): the same picture",
+    ),
+    "shgen.measure.x__panel__mutmut_91": Equivalent(
+        'color="grey",',
+        'color="GREY",',
+        "matplotlib reads colour names without regard to case (to_rgba('BLACK') is black's): the same picture",
+    ),
+    "shgen.measure.x__panel__mutmut_139": Equivalent(
+        'axes.scatter([], [], marker=form.marker, color="grey", label=form.name)',
+        'axes.scatter([], [], marker=form.marker, color="GREY", label=form.name)',
+        "matplotlib reads colour names without regard to case (to_rgba('BLACK') is black's): the same picture",
+    ),
+    "shgen.measure.x__panel__mutmut_172": Equivalent(
+        'axes.scatter([], [], marker="o", color="white", edgecolors="grey",'
+        ' hatch="////", s=60, label="+ lights (3+1L)")',
+        'axes.scatter([], [], marker="o", color="WHITE", edgecolors="grey",'
+        ' hatch="////", s=60, label="+ lights (3+1L)")',
+        "matplotlib reads colour names without regard to case (to_rgba('BLACK') is black's): the same picture",
+    ),
+    "shgen.measure.x__panel__mutmut_174": Equivalent(
+        'axes.scatter([], [], marker="o", color="white", edgecolors="grey",'
+        ' hatch="////", s=60, label="+ lights (3+1L)")',
+        'axes.scatter([], [], marker="o", color="white", edgecolors="GREY",'
+        ' hatch="////", s=60, label="+ lights (3+1L)")',
+        "matplotlib reads colour names without regard to case (to_rgba('BLACK') is black's): the same picture",
+    ),
+    "shgen.measure.x__panel__mutmut_72": Equivalent(
+        "front = sorted((m for m in measured if target.name in m.front), key=lambda m: (cost(m), -m.max_error))",
+        "front = sorted((m for m in measured if target.name in m.front), key=lambda m: (cost(m), +m.max_error))",
+        "the front's costs are distinct (of two variants at one cost, the more accurate"
+        " dominates the other), so the error never breaks a tie of the sort",
+    ),
+    "shgen.measure.x__panel__mutmut_78": Equivalent(
+        "zorder=2,",
+        "zorder=None,",
+        "a line's zorder by default is 2, the zorder given",
+    ),
+    "shgen.measure.x__panel__mutmut_85": Equivalent(
+        "zorder=2,",
+        "",
+        "a line's zorder by default is 2, the zorder given",
+    ),
+    "shgen.measure.x__panel__mutmut_117": Equivalent(
+        'axes.grid(True, which="both", linewidth=0.3)',
+        'axes.grid(None, which="both", linewidth=0.3)',
+        "grid with line properties and no first argument turns the grid on, as True does",
+    ),
+    "shgen.measure.x__panel__mutmut_120": Equivalent(
+        'axes.grid(True, which="both", linewidth=0.3)',
+        'axes.grid(which="both", linewidth=0.3)',
+        "grid with line properties and no first argument turns the grid on, as True does",
+    ),
+    "shgen.measure.x__panel__mutmut_125": Equivalent(
+        'axes.grid(True, which="both", linewidth=0.3)',
+        'axes.grid(True, which="BOTH", linewidth=0.3)',
+        "matplotlib reads grid's which= without regard to case: 'BOTH' is 'both'",
+    ),
+    "shgen.measure.x__panel__mutmut_142": Equivalent(
+        'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
+        'axes.scatter([], [], marker=None, color=colour, label=f"{precision} precision")',
+        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+    ),
+    "shgen.measure.x__panel__mutmut_147": Equivalent(
+        'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
+        'axes.scatter([], [], color=colour, label=f"{precision} precision")',
+        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+    ),
+    "shgen.measure.x__panel__mutmut_155": Equivalent(
+        'axes.scatter([], [], marker="o", color="white", edgecolors="grey",'
+        ' hatch="////", s=60, label="+ lights (3+1L)")',
+        'axes.scatter([], [], marker=None, color="white", edgecolors="grey",'
+        ' hatch="////", s=60, label="+ lights (3+1L)")',
+        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+    ),
+    "shgen.measure.x__panel__mutmut_163": Equivalent(
+        'axes.scatter([], [], marker="o", color="white", edgecolors="grey",'
+        ' hatch="////", s=60, label="+ lights (3+1L)")',
+        'axes.scatter([], [], color="white", edgecolors="grey", hatch="////", s=60, label="+ lights (3+1L)")',
+        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+    ),
+    "shgen.measure.x__panel__mutmut_143": Equivalent(
+        'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
+        'axes.scatter([], [], marker="o", color=None, label=f"{precision} precision")',
+        "with no colour a scatter takes the next of the colour cycle, and nothing on the legend's axes has taken"
+        " one (every other scatter names its colour): C0 and C1, tab:blue and tab:orange, the colours given",
+    ),
+    "shgen.measure.x__panel__mutmut_148": Equivalent(
+        'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
+        'axes.scatter([], [], marker="o", label=f"{precision} precision")',
+        "with no colour a scatter takes the next of the colour cycle, and nothing on the legend's axes has taken"
+        " one (every other scatter names its colour): C0 and C1, tab:blue and tab:orange, the colours given",
+    ),
     "shgen.coefficients.x_finite_set__mutmut_6": Equivalent(
         "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) > VALUE_MOST:",
         "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=None)) > VALUE_MOST:",

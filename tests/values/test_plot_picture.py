@@ -6,6 +6,7 @@ variants give the same picture, with no time stamp in it."""
 from __future__ import annotations
 
 import struct
+import warnings
 from pathlib import Path
 
 import pytest
@@ -39,7 +40,9 @@ def _variants() -> list[Measured]:
 
 
 def test_the_plot_has_one_panel_per_target_in_two_columns(request: pytest.FixtureRequest) -> None:
-    picture = plot(_variants(), "a fixed set of variants")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # matplotlib says nothing on stderr while it draws
+        picture = plot(_variants(), "a fixed set of variants")
     assert picture[:8] == b"\x89PNG\r\n\x1a\n"
     width, height = struct.unpack(">II", picture[16:24])
     assert (width, height) == (2 * 7 * 110, 2 * round(4.5 * 110))
@@ -55,3 +58,40 @@ def test_one_variant_and_none_draw_their_panels() -> None:
     assert struct.unpack(">II", one[16:24]) == (2 * 7 * 110, 2 * round(4.5 * 110))
     none = plot([], "none")
     assert struct.unpack(">II", none[16:24]) == (7 * 110, round(4.5 * 110))
+
+
+def _names_drawn(monkeypatch: pytest.MonkeyPatch, measured: list[Measured]) -> list[str]:
+    """The labels plot() writes beside its points, on every panel."""
+    from matplotlib.axes import Axes
+
+    drawn: list[str] = []
+    original = Axes.annotate
+
+    def annotate(self: Axes, text: str, *args: object, **kwargs: object) -> object:
+        drawn.append(text)
+        return original(self, text, *args, **kwargs)
+
+    monkeypatch.setattr(Axes, "annotate", annotate)
+    plot(measured, "crowded")
+    return drawn
+
+
+def _many(count: int) -> list[Measured]:
+    """Costs rising with k; every even k's error falls, every odd k's is 0.5 (off the front)."""
+    return mark_pareto(
+        [_variant(k % 9 + 1, "folded", "high", k + 1.0, 0.5 if k % 2 else 1.0 / (k + 2)) for k in range(count)],
+        NAMES,
+    )
+
+
+@pytest.mark.parametrize("count", [60, 61])
+def test_a_crowded_plot_names_the_front_only(monkeypatch: pytest.MonkeyPatch, count: int) -> None:
+    """Up to 60 variants every point is named; past 60 only the front's, on each target's panel."""
+    measured = _many(count)
+    drawn = _names_drawn(monkeypatch, measured)
+    fronts = [[m for m in measured if name in m.front] for name in NAMES]
+    assert all(len(front) == (count + 1) // 2 for front in fronts)  # the even k
+    if count <= 60:
+        assert drawn == [str(m.order) for m in measured] * len(NAMES)
+    else:
+        assert drawn == [str(m.order) for front in fronts for m in front]
