@@ -50,22 +50,26 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.measure.x_plot__mutmut_54": Equivalent(
         'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
         'figure.savefig(buffer, format=None, metadata={"Software": None, "Creation Time": None})',
-        "savefig into a buffer with no format takes matplotlib's savefig.format, png, the format given",
+        "savefig into a buffer with no format takes savefig.format, png, the format given"
+        " (plot draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x_plot__mutmut_57": Equivalent(
         'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
         'figure.savefig(buffer, metadata={"Software": None, "Creation Time": None})',
-        "savefig into a buffer with no format takes matplotlib's savefig.format, png, the format given",
+        "savefig into a buffer with no format takes savefig.format, png, the format given"
+        " (plot draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_8": Equivalent(
         "linewidths=1.0,",
         "linewidths=None,",
-        "a scatter's edge width by default is matplotlib's patch.linewidth, 1.0, the width given",
+        "a filled marker's edge width by default is patch.linewidth, 1.0, the width given; every form's marker"
+        " is filled (o P s ^ D d X v *) (plot draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_17": Equivalent(
         "linewidths=1.0,",
         "",
-        "a scatter's edge width by default is matplotlib's patch.linewidth, 1.0, the width given",
+        "a filled marker's edge width by default is patch.linewidth, 1.0, the width given; every form's marker"
+        " is filled (o P s ^ D d X v *) (plot draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_25": Equivalent(
         'edgecolors="black" if target.name in m.front else "none",',
@@ -75,7 +79,7 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.measure.x__panel__mutmut_28": Equivalent(
         'edgecolors="black" if target.name in m.front else "none",',
         'edgecolors="black" if target.name in m.front else "NONE",',
-        "matplotlib reads colour names without regard to case (to_rgba('BLACK') is black's): the same picture",
+        "matplotlib reads 'none' without regard to case (set_edgecolor lowercases it): no edge either way",
     ),
     "shgen.measure.x__panel__mutmut_91": Equivalent(
         'color="grey",',
@@ -104,8 +108,9 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.measure.x__panel__mutmut_72": Equivalent(
         "front = sorted((m for m in measured if target.name in m.front), key=lambda m: (cost(m), -m.max_error))",
         "front = sorted((m for m in measured if target.name in m.front), key=lambda m: (cost(m), +m.max_error))",
-        "the front's costs are distinct (of two variants at one cost, the more accurate"
-        " dominates the other), so the error never breaks a tie of the sort",
+        "front members at one cost share one error (mark_pareto ranks by the same figure, and a lower error at"
+        " that cost would dominate), so every comparison the sort makes comes out the"
+        " same under -error and +error; costs are finite counts (cost.check_figures)",
     ),
     "shgen.measure.x__panel__mutmut_78": Equivalent(
         "zorder=2,",
@@ -135,37 +140,45 @@ EQUIVALENT: dict[str, Equivalent] = {
     "shgen.measure.x__panel__mutmut_142": Equivalent(
         'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
         'axes.scatter([], [], marker=None, color=colour, label=f"{precision} precision")',
-        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+        "a scatter's marker by default is scatter.marker, 'o', the marker given (plot"
+        " draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_147": Equivalent(
         'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
         'axes.scatter([], [], color=colour, label=f"{precision} precision")',
-        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+        "a scatter's marker by default is scatter.marker, 'o', the marker given (plot"
+        " draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_155": Equivalent(
         'axes.scatter([], [], marker="o", color="white", edgecolors="grey",'
         ' hatch="////", s=60, label="+ lights (3+1L)")',
         'axes.scatter([], [], marker=None, color="white", edgecolors="grey",'
         ' hatch="////", s=60, label="+ lights (3+1L)")',
-        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+        "a scatter's marker by default is scatter.marker, 'o', the marker given (plot"
+        " draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_163": Equivalent(
         'axes.scatter([], [], marker="o", color="white", edgecolors="grey",'
         ' hatch="////", s=60, label="+ lights (3+1L)")',
         'axes.scatter([], [], color="white", edgecolors="grey", hatch="////", s=60, label="+ lights (3+1L)")',
-        "a scatter's marker by default is matplotlib's scatter.marker, 'o', the marker given",
+        "a scatter's marker by default is scatter.marker, 'o', the marker given (plot"
+        " draws in matplotlib's default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_143": Equivalent(
         'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
         'axes.scatter([], [], marker="o", color=None, label=f"{precision} precision")',
-        "with no colour a scatter takes the next of the colour cycle, and nothing on the legend's axes has taken"
-        " one (every other scatter names its colour): C0 and C1, tab:blue and tab:orange, the colours given",
+        "with no colour a scatter takes the next of the patch colour cycle, which nothing on the legend's axes"
+        " has taken (every other scatter names its colour; step draws from the line cycle): #1f77b4 and #ff7f0e,"
+        " tab:blue and tab:orange, the colours given (plot draws in matplotlib's"
+        " default style, whatever the user's matplotlibrc)",
     ),
     "shgen.measure.x__panel__mutmut_148": Equivalent(
         'axes.scatter([], [], marker="o", color=colour, label=f"{precision} precision")',
         'axes.scatter([], [], marker="o", label=f"{precision} precision")',
-        "with no colour a scatter takes the next of the colour cycle, and nothing on the legend's axes has taken"
-        " one (every other scatter names its colour): C0 and C1, tab:blue and tab:orange, the colours given",
+        "with no colour a scatter takes the next of the patch colour cycle, which nothing on the legend's axes"
+        " has taken (every other scatter names its colour; step draws from the line cycle): #1f77b4 and #ff7f0e,"
+        " tab:blue and tab:orange, the colours given (plot draws in matplotlib's"
+        " default style, whatever the user's matplotlibrc)",
     ),
     "shgen.coefficients.x_finite_set__mutmut_6": Equivalent(
         "if not np.all(np.isfinite(values)) or float(np.abs(values).max(initial=0.0)) > VALUE_MOST:",

@@ -431,12 +431,19 @@ def format_table(measured: list[Measured], truth: GroundTruth) -> str:
 
 def plot(measured: list[Measured], title: str) -> bytes:
     """Max error against cost, one panel per cost target, as PNG bytes (no time stamp: the same
-    bytes every time)."""
-    import io
-
+    bytes every time, whatever the user's matplotlibrc says: drawn in matplotlib's own style)."""
     import matplotlib
 
     matplotlib.use("Agg")
+    import matplotlib.style
+
+    with matplotlib.style.context("default"):
+        return _drawn(measured, title)
+
+
+def _drawn(measured: list[Measured], title: str) -> bytes:
+    import io
+
     import matplotlib.pyplot as plt
 
     targets = [TARGETS[name] for name in measured[0].costs] if measured else [TARGETS["spirv"]]

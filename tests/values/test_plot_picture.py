@@ -95,3 +95,21 @@ def test_a_crowded_plot_names_the_front_only(monkeypatch: pytest.MonkeyPatch, co
         assert drawn == [str(m.order) for m in measured] * len(NAMES)
     else:
         assert drawn == [str(m.order) for front in fronts for m in front]
+
+
+def test_the_users_matplotlib_settings_do_not_reach_the_picture() -> None:
+    """A matplotlibrc of the user's (another format, widths, marker, colours, font) changes
+    nothing: the plot is drawn in matplotlib's own style, the golden bytes."""
+    import matplotlib
+    from cycler import cycler
+
+    hostile = {
+        "savefig.format": "svg",
+        "patch.linewidth": 3.0,
+        "lines.linewidth": 4.0,
+        "scatter.marker": "x",
+        "axes.prop_cycle": cycler(color=["r", "g"]),
+        "font.size": 20.0,
+    }
+    with matplotlib.rc_context(hostile):
+        assert plot(_variants(), "a fixed set of variants") == GOLDEN.read_bytes()
