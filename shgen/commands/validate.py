@@ -48,7 +48,7 @@ class SnippetRecipe:
 @dataclass(frozen=True)
 class Outcome:
     path: Path
-    recipe: SnippetRecipe | None
+    recipe: SnippetRecipe
     backend: str
     max_deviation: float | None
     rms_deviation: float | None
@@ -213,12 +213,8 @@ def check_snippet(path: Path, in_browser: bool = False) -> Outcome:
 
 
 def _row(outcome: Outcome) -> tuple[str, ...]:
-    options = outcome.recipe.options if outcome.recipe else None
-    described = (
-        (str(options.lang), str(options.order), options.form, options.precision, options.quantity)
-        if options
-        else ("?",) * 5
-    )
+    options = outcome.recipe.options
+    described = (str(options.lang), str(options.order), options.form, options.precision, options.quantity)
     verdict = "ok" if outcome.ok else f"FAIL: {outcome.problem or f'deviation above {outcome.tolerance:g}'}"
     return (
         str(outcome.path),
@@ -267,14 +263,14 @@ BROWSER_NOTE = (
 
 
 def as_dict(outcome: Outcome) -> dict[str, object]:
-    options = outcome.recipe.options if outcome.recipe else None
+    options = outcome.recipe.options
     return {
         "path": str(outcome.path),
-        "lang": options.lang if options else None,
-        "order": options.order if options else None,
-        "form": options.form if options else None,
-        "precision": options.precision if options else None,
-        "quantity": options.quantity if options else None,
+        "lang": options.lang,
+        "order": options.order,
+        "form": options.form,
+        "precision": options.precision,
+        "quantity": options.quantity,
         "ran_on": outcome.backend,
         "compared_with": outcome.compared_with,
         "max_deviation": outcome.max_deviation,
