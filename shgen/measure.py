@@ -41,7 +41,7 @@ from shgen.inputs import (
     turned,
 )
 from shgen.languages import LANGUAGES
-from shgen.layouts import EnvironmentMap
+from shgen.layouts import EnvironmentMap, Equirect
 from shgen.lights import AUTO_MOST, each_count, find_lights
 from shgen.model import EVALUATION_TYPES, EXPANDED_ORDER_LIMIT, light_values, make_function
 from shgen.projection import evaluate, texel_irradiance
@@ -209,8 +209,11 @@ def measuring_sets(
     if image.lights == 0:
         return [load_coefficients(inputs, highest_order, image)]
     found = find_lights(environment, AUTO_MOST if image.lights == "auto" else int(image.lights))
+    # What an engine's world depends on (profiles.texture_kind): the map as an equirect or a cube.
+    details = {"texture": "equirect" if isinstance(environment, Equirect) else "cube"}
     sets = [
-        CoefficientSet(highest_order, values, (), {}, kept.lights) for kept, values in each_count(found, highest_order)
+        CoefficientSet(highest_order, values, (), dict(details), kept.lights)
+        for kept, values in each_count(found, highest_order)
     ]
     if image.rotate is not None:  # the lights and the rest turn with the map
         sets = [turned(coefficients, image.rotate) for coefficients in sets]
