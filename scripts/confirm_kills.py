@@ -26,6 +26,8 @@ SMALL_EDGES = "tests/values/test_small_edges.py"
 MAIN_OUTCOMES = "tests/values/test_main_outcomes.py"
 API_EDGES = "tests/values/test_api_edges.py"
 PLOT_PICTURE = "tests/values/test_plot_picture.py"
+LIGHT_SEARCH = "tests/values/test_light_search_records.py"
+LIGHT_COUNTS = "tests/values/test_measured_light_counts.py"
 FITTED = "tests/test_fitted_forms.py"
 OPTION_RULES = "tests/test_option_rules.py"
 
@@ -1836,6 +1838,111 @@ CASES = [
         'axes.grid(True, which="both", linewidth=0.3)',
         'axes.grid(False, which="both", linewidth=0.3)',
         PLOT_PICTURE,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_13",
+        "shgen/lights.py",
+        "raise ValueError(\"must hold exactly 'requested', 'found', 'kept' and 'max_irradiance_error_by_count'\")",
+        "raise ValueError(None)",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_14",
+        "shgen/lights.py",
+        "raise ValueError(\"must hold exactly 'requested', 'found', 'kept' and 'max_irradiance_error_by_count'\")",
+        "raise ValueError(\"XXmust hold exactly 'requested', 'found', 'kept' and 'max_irradiance_error_by_count'XX\")",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_15",
+        "shgen/lights.py",
+        "raise ValueError(\"must hold exactly 'requested', 'found', 'kept' and 'max_irradiance_error_by_count'\")",
+        "raise ValueError(\"MUST HOLD EXACTLY 'REQUESTED', 'FOUND', 'KEPT' AND 'MAX_IRRADIANCE_ERROR_BY_COUNT'\")",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_35",
+        "shgen/lights.py",
+        'raise ValueError(f"\'requested\' must be \\"auto\\" or a whole number from 0 to {MOST}")',
+        "raise ValueError(None)",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_49",
+        "shgen/lights.py",
+        "raise ValueError(f\"'found' and 'kept' must be whole numbers, kept <= found <= {MOST}, kept = the lights\")",
+        "raise ValueError(None)",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_51",
+        "shgen/lights.py",
+        "if not isinstance(errors, list) or len(errors) != found + 1 or not all(_error(e) for e in errors):",
+        "if not isinstance(errors, list) and len(errors) != found + 1 or not all(_error(e) for e in errors):",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_59",
+        "shgen/lights.py",
+        "raise ValueError(\"'max_irradiance_error_by_count' must be found + 1 finite numbers from 0 up\")",
+        "raise ValueError(None)",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_60",
+        "shgen/lights.py",
+        "raise ValueError(\"'max_irradiance_error_by_count' must be found + 1 finite numbers from 0 up\")",
+        "raise ValueError(\"XX'max_irradiance_error_by_count' must be found + 1 finite numbers from 0 upXX\")",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.xǁLightSearchǁfrom_json__mutmut_61",
+        "shgen/lights.py",
+        "raise ValueError(\"'max_irradiance_error_by_count' must be found + 1 finite numbers from 0 up\")",
+        "raise ValueError(\"'MAX_IRRADIANCE_ERROR_BY_COUNT' MUST BE FOUND + 1 FINITE NUMBERS FROM 0 UP\")",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.x__count__mutmut_4",
+        "shgen/lights.py",
+        "return isinstance(value, int) and not isinstance(value, bool) and 0 <= value <= most",
+        "return isinstance(value, int) and not isinstance(value, bool) and 1 <= value <= most",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.x__count__mutmut_5",
+        "shgen/lights.py",
+        "return isinstance(value, int) and not isinstance(value, bool) and 0 <= value <= most",
+        "return isinstance(value, int) and not isinstance(value, bool) and 0 < value <= most",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.x__error__mutmut_5",
+        "shgen/lights.py",
+        "return isinstance(value, int | float) and not isinstance(value, bool) and 0.0 <= value < 1e300",
+        "return isinstance(value, int | float) and not isinstance(value, bool) and 0.0 < value < 1e300",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.lights.x__error__mutmut_6",
+        "shgen/lights.py",
+        "return isinstance(value, int | float) and not isinstance(value, bool) and 0.0 <= value < 1e300",
+        "return isinstance(value, int | float) and not isinstance(value, bool) and 0.0 <= value <= 1e300",
+        LIGHT_SEARCH,
+    ),
+    (
+        "shgen.forms.fits.x_lobes_summary__mutmut_5",
+        "shgen/forms/fits.py",
+        "fitted = lobes_of(values, fit)",
+        "fitted = lobes_of(values, )",
+        FITTED,
+    ),
+    (
+        "shgen.measure.x_measuring_sets__mutmut_15",
+        "shgen/measure.py",
+        'found = find_lights(environment, AUTO_MOST if image.lights == "auto" else int(image.lights))',
+        'found = find_lights(environment, AUTO_MOST if (image.lights == "auto") or True else int(image.lights))',
+        LIGHT_COUNTS,
     ),
 ]
 

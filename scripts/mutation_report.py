@@ -47,6 +47,19 @@ ADAPTER_INFO = (
     "get's default is never used"
 )
 EQUIVALENT: dict[str, Equivalent] = {
+    "shgen.lights.x__error__mutmut_7": Equivalent(
+        "return isinstance(value, int | float) and not isinstance(value, bool) and 0.0 <= value < 1e300",
+        "return isinstance(value, int | float) and not isinstance(value, bool) and 0.0 <= value < 1e+300",
+        "1e+300 and 1e300 are the same float literal",
+    ),
+    "shgen.measure.x_measuring_sets__mutmut_23": Equivalent(
+        "CoefficientSet(highest_order, values, (), {}, kept.lights)"
+        " for kept, values in each_count(found, highest_order)",
+        "CoefficientSet(highest_order, values, None, {}, kept.lights)"
+        " for kept, values in each_count(found, highest_order)",
+        "the sets measured are only built into functions and measured: their sources are never"
+        " read (emit's banner names the sources of the set it builds again from the files)",
+    ),
     "shgen.measure.x_plot__mutmut_54": Equivalent(
         'figure.savefig(buffer, format="png", metadata={"Software": None, "Creation Time": None})',
         'figure.savefig(buffer, format=None, metadata={"Software": None, "Creation Time": None})',

@@ -481,3 +481,18 @@ def test_max_error_measures_a_form_in_the_world_it_is_written_for(tmp_path) -> N
     error = float(np.abs(output - truth.values).max() / np.abs(truth.values).max())
     assert found["unreal"] == pytest.approx(error, rel=1e-4)
     assert abs(found["unreal"] - found["gl"]) > 1e-3 * found["gl"]  # another function, another error
+
+
+def test_the_banner_gives_the_sharpness_of_the_lobes_emitted(tmp_path) -> None:
+    """With 4 lobes fitted over the cube's texels of the courtyard (sharper than 12 lobes over the
+    sphere choose), the Fit: line's sharpness is the snippet's own (read from its exp2 rates)."""
+    courtyard = FOREST.parent / "courtyard.exr"
+    snippet = tmp_path / "sg.glsl"
+    words = ("--form", "sg", "--lobes", "4", "--fit-over", "cube", "-o", snippet)
+    assert run_cli("emit", courtyard, "--lang", "glsl", *words).code == 0
+    text = snippet.read_text()
+    fit_line = text.split("// Fit: ")[1].split("\n")[0]
+    found = re.search(r"^4 lobes on the golden-angle spiral, sharpness ([0-9.e+-]+) ", fit_line)
+    assert found is not None, fit_line
+    assert float(found.group(1)) == pytest.approx(_snippet_sharpness(text), rel=1e-3)
+    assert text.count("exp2(") == 4 and _snippet_sharpness(text) > 1.0
