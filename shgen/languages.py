@@ -18,8 +18,8 @@ from shgen.rendering import render, template_root
 from shgen.toolchain import browser, gl, webgpu
 from shgen.toolchain.runners import (
     Harness,
+    MetalRunner,
     Runner,
-    metal_runner,
     run_glsl,
     run_glsl_es,
     run_glsl_es_in_browser,
@@ -244,7 +244,7 @@ LANGUAGES: dict[str, Language] = {
             "metal",
             MetalPrinter,
             "harness/metal.j2",
-            metal_runner(template_root() / "harness"),
+            MetalRunner(template_root() / "harness"),
             True,  # the stand-in's half is IEEE binary16
             (".metal", ".h", ".hpp", ".inc"),
             _words(_METAL_WORDS),
