@@ -12,6 +12,7 @@ import os
 import signal
 import sys
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from typing import NamedTuple
 
 from shgen import diagnostics
@@ -33,23 +34,39 @@ def _options_class(where: str) -> type:
     return getattr(importlib.import_module(module), name)  # type: ignore[no-any-return]
 
 
+@dataclass(frozen=True)
+class _MapCommand:
+    """A command that reads INPUT... with one options class ("module:Class") and writes -o FILE
+    through the API function of its name (bake, emit, export, preview). A record whose methods
+    run the functions below, not closures made when the table of commands is."""
+
+    name: str
+    options: str
+
+    def add_arguments(self, parser: argparse.ArgumentParser) -> None:
+        add_map_arguments(parser, self.options)
+
+    def run(self, arguments: argparse.Namespace) -> int:
+        return run_map_command(self.name, self.options, arguments)
+
+
+def add_map_arguments(parser: argparse.ArgumentParser, options: str) -> None:
+    from shgen.options import add_command_arguments
+
+    add_command_arguments(parser, _options_class(options), output=True)
+
+
+def run_map_command(name: str, options: str, arguments: argparse.Namespace) -> int:
+    from shgen import api
+
+    chosen = _options_class(options).from_values(vars(arguments))  # type: ignore[attr-defined]
+    getattr(api, name)(arguments.inputs, output=arguments.output, options=chosen)
+    return 0
+
+
 def _map_command(name: str, summary: str, options: str) -> Command:
-    """A command that reads INPUT... with one options class and writes -o FILE through the API
-    function of its name (bake, emit, export, preview)."""
-
-    def add_arguments(parser: argparse.ArgumentParser) -> None:
-        from shgen.options import add_command_arguments
-
-        add_command_arguments(parser, _options_class(options), output=True)
-
-    def run(arguments: argparse.Namespace) -> int:
-        from shgen import api
-
-        chosen = _options_class(options).from_values(vars(arguments))  # type: ignore[attr-defined]
-        getattr(api, name)(arguments.inputs, output=arguments.output, options=chosen)
-        return 0
-
-    return Command(name, summary, add_arguments, run)
+    mapped = _MapCommand(name, options)
+    return Command(name, summary, mapped.add_arguments, mapped.run)
 
 
 def _formats(parser: argparse.ArgumentParser) -> None:
