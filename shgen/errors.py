@@ -10,6 +10,11 @@ class ShgenError(Exception):
         super().__init__(" ".join(message.split()))
 
 
+class VariantRefused(ShgenError):
+    """One variant (a form at an order and precision) cannot be written, though the map can: a
+    measurement of many variants leaves it out and says so; emit refuses it."""
+
+
 class Stopped(BaseException):
     """SIGTERM or SIGINT: unwind at once, as Ctrl-C would, so that nothing half-written is left
     and no `except Exception` on the way (a probe's own error handling) mistakes it for a failure.

@@ -111,11 +111,11 @@ def _levenberg_marquardt(parameters: np.ndarray, directions: np.ndarray, target:
         normal = jacobian.T @ jacobian
         gradient = jacobian.T @ residual
         while damping < 1e12:
+            damped = normal + damping * np.diag(np.diag(normal))
             try:
-                step = np.linalg.solve(normal + damping * np.diag(np.diag(normal)), gradient)
-            except np.linalg.LinAlgError:  # a parameter the residual does not move (a flat channel)
-                damping *= DAMPING_FACTOR
-                continue
+                step = np.linalg.solve(damped, gradient)
+            except np.linalg.LinAlgError:  # a parameter the residual does not move: fit the others
+                step = np.linalg.lstsq(damped, gradient, rcond=None)[0]
             trial = _within_mean(parameters - step)
             if trial[0] > 0.0:
                 trial_residual = _channel(trial, directions) - target

@@ -15,7 +15,7 @@ import numpy as np
 from shgen import diagnostics
 from shgen.coefficients import CoefficientSet
 from shgen.cost import MOBILE_TARGETS, TARGETS, CostTarget, Figures, check_targets
-from shgen.errors import ShgenError
+from shgen.errors import ShgenError, VariantRefused
 from shgen.expr import Construct, Function, Input, interpret
 from shgen.fitting import DEFAULT_FIT_GRID
 from shgen.forms import (
@@ -354,7 +354,11 @@ def _variants(
                     prepared = prepare(form_coefficients(values, form), quantity, prune, window, in_world)
                 for precision in precisions:
                     clamped = FORM_RECORDS[form].clamps(clamp)
-                    function = make_function(prepared, form, precision, fit=fit, clamp=clamped).function
+                    try:
+                        function = make_function(prepared, form, precision, fit=fit, clamp=clamped).function
+                    except VariantRefused as refused:  # another form or order may still hold it
+                        diagnostics.warn(f"left out of the measurement: {refused}")
+                        continue
                     yield lights, order, form, precision, function
 
 

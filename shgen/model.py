@@ -13,7 +13,7 @@ import numpy as np
 
 from shgen import ranges
 from shgen.basis import Y00, order_of
-from shgen.errors import ShgenError
+from shgen.errors import ShgenError, VariantRefused
 from shgen.expr import Function, interpret, with_full_precision_parts
 from shgen.fitting import DEFAULT_FIT_GRID, FIT_GRIDS
 from shgen.forms import (
@@ -92,6 +92,8 @@ class Built:
 # 20), and expanding it takes minutes: they are refused at once.
 EXPANDED_ORDER_LIMIT = 20
 FLOAT32_LIMIT = float(np.finfo(np.float32).max) / 4.0
+# The powers of two a body may be scaled by: 2^k a normal float32 (the scale is a literal).
+SCALE_EXPONENTS = (-126, 127)
 
 
 def variant_problem(order: int, variant: Variant) -> str | None:
@@ -249,6 +251,13 @@ def make_function(
         body = replace(prepared, values=values)
     function = build_function(body, form, fit)
     exponent = ranges.scale_exponent(function, precision, body.values)
+    if not SCALE_EXPONENTS[0] <= exponent <= SCALE_EXPONENTS[1]:
+        raise VariantRefused(
+            f"the {form} form at order {prepared.order} needs values of 2^{exponent}, beyond float32 even"
+            f" scaled by a power of two; use --form {UNEXPANDED_FORM}"
+            if form != UNEXPANDED_FORM
+            else f"the {form} form at order {prepared.order} needs values of 2^{exponent}, beyond float32"
+        )
     if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
         function = build_function(scaled(body, 2.0**-exponent), form, fit)
         ranges.check_range(function, precision)

@@ -43,3 +43,28 @@ def test_just_inside_float32_geomerics_is_fitted(tmp_path, monkeypatch) -> None:
     result = run_cli("emit", _file(tmp_path, 3e37), "--lang", "glsl", "--form", "l1-geomerics", "-o", "x.glsl")
     assert result.code == 0, result.stderr
     assert "pow(" in (tmp_path / "x.glsl").read_text()
+
+
+def _ringing(tmp_path) -> str:
+    """Order 9 with band 8 at 8e37: the folded polynomial's terms reach 2^128, past float32
+    however it is scaled (the scale is itself a float32 literal), while the recurrence holds."""
+    rows = [[0.0, 0.0, 0.0] for _ in range(81)]
+    rows[0] = [1e37] * 3
+    rows[64:] = [[8e37] * 3 for _ in range(17)]
+    path = tmp_path / "ring.json"
+    path.write_text(json.dumps({"order": 9, "coefficients": rows}))
+    return str(path)
+
+
+def test_a_variant_beyond_float32_is_left_out_of_a_measurement_and_refused_alone(tmp_path, monkeypatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    ring = _ringing(tmp_path)
+    refusal = "the folded form at order 9 needs values of 2^128, beyond float32 even scaled by a power of two"
+    measured = run_cli("tradeoff", ring, "--orders", "9", "--forms", "folded,recurrence", "--gpu", "spirv")
+    assert measured.code == 0, measured.stderr
+    assert f"shgen: warning: left out of the measurement: {refusal}; use --form recurrence\n" in measured.stderr
+    assert "recurrence" in measured.stdout and "internal error" not in measured.stderr
+    assert run_cli("emit", ring, "--lang", "glsl", "--max-error", "0.5", "-o", "chosen.glsl").code == 0
+    alone = run_cli("emit", ring, "--lang", "glsl", "--order", "9", "-o", "x.glsl")
+    assert (alone.code, alone.stderr) == (2, f"shgen: error: {refusal}; use --form recurrence\n")
+    assert not (tmp_path / "x.glsl").exists()
