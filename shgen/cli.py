@@ -325,10 +325,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         diagnostics.flush()
         return code
     except (Exception, Stopped, KeyboardInterrupt) as error:
-        diagnostics.discard()
-        if _received:  # whatever it became on the way, a stop
-            return Stopped(_received[0]).exit_code
-        return _failure(error, debug)
+        try:
+            diagnostics.discard()
+            if _received:  # whatever it became on the way, a stop (the first one's code)
+                return Stopped(_received[0]).exit_code
+            return _failure(error, debug)
+        except Stopped as stop:  # a stop while the failure is being said
+            return Stopped(_received[0]).exit_code if _received else stop.exit_code
     finally:
         sys.stdout = given_stdout  # type: ignore[assignment]
         for number, handler in previous.items():

@@ -73,3 +73,18 @@ def test_each_failure_ends_with_its_code_and_line(
     _raising(monkeypatch, error)
     assert cli.main(["import", "three.json", "--profile", "three", "-o", "x.json"]) == code
     assert capsys.readouterr().err == said
+
+
+def test_a_stop_while_a_failure_is_said_is_a_stop(monkeypatch, capsys) -> None:
+    """A signal that lands while main() is saying an error ends the run as that stop, with no
+    traceback, and with the code of the first stop where one came before."""
+    from shgen import diagnostics
+
+    _raising(monkeypatch, shgen.errors.ShgenError("a refusal"))
+
+    def interrupted() -> None:
+        os.kill(os.getpid(), signal.SIGTERM)
+
+    monkeypatch.setattr(diagnostics, "discard", interrupted)
+    assert cli.main(["import", "three.json", "--profile", "three", "-o", "x.json"]) == 128 + signal.SIGTERM
+    assert capsys.readouterr().err == ""
