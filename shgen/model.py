@@ -92,8 +92,9 @@ class Built:
 # 20), and expanding it takes minutes: they are refused at once.
 EXPANDED_ORDER_LIMIT = 20
 FLOAT32_LIMIT = float(np.finfo(np.float32).max) / 4.0
-# The powers of two a body may be scaled by: 2^k a normal float32 (the scale is a literal).
-SCALE_EXPONENTS = (-126, 127)
+# The powers of two a body may be scaled by: 2^k a float32 (the scale is a literal; below
+# 2^-126 a subnormal one, which a map that dim needs).
+SCALE_EXPONENTS = (-149, 127)
 
 
 def variant_problem(order: int, variant: Variant) -> str | None:
