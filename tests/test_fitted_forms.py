@@ -113,6 +113,8 @@ def _geomerics_fit(target: tuple[np.ndarray, np.ndarray], normals: np.ndarray) -
             while np.sum(residual(parameters + step) ** 2) >= np.sum(now**2) and np.abs(step).max() > 1e-15:
                 step = step / 2.0
             parameters = parameters + step
+            if np.abs(step).max() <= 1e-12 * mean:  # converged: the steps no longer move it
+                break
         result[:, channel] = _geomerics(parameters[0], parameters[1:], normals)
     return result
 

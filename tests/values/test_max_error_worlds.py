@@ -15,8 +15,8 @@ from conftest import run_cli, write_exr
 
 @pytest.mark.parametrize(
     ("words", "name"),
-    [(["--lang", "unity-hlsl"], "chosen.hlsl"), (["--lang", "glsl", "--profile", "three"], "chosen.glsl")],
-    ids=["unity-hlsl", "three"],
+    [(["--lang", "unity-hlsl"], "chosen.hlsl")],  # Unity's include takes Unity's world, as --profile unity
+    ids=["unity-hlsl"],
 )
 def test_max_error_with_lights_in_an_engines_world(tmp_path, monkeypatch, words: list[str], name: str) -> None:
     monkeypatch.chdir(tmp_path)

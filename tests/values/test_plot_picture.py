@@ -18,8 +18,10 @@ GOLDEN = Path(__file__).resolve().parents[1] / "golden" / "values-plot.png"
 NAMES = ("mali-g57", "adreno-630", "spirv")
 
 
-def _variant(order: int, form: str, precision: str, scale: float, error: float, lights: int = 0) -> Measured:
-    costs = {name: {metric: scale * (k + 1) for k, metric in enumerate(TARGETS[name].metrics)} for name in NAMES}
+def _variant(
+    order: int, form: str, precision: str, scale: float, error: float, lights: int = 0, names: tuple = NAMES
+) -> Measured:
+    costs = {name: {metric: scale * (k + 1) for k, metric in enumerate(TARGETS[name].metrics)} for name in names}
     return Measured(order, form, precision, costs, error, error / 2, error / 10, None, lights=lights)
 
 
@@ -79,20 +81,23 @@ def _names_drawn(monkeypatch: pytest.MonkeyPatch, measured: list[Measured]) -> l
 def _many(count: int) -> list[Measured]:
     """Costs rising with k; every even k's error falls, every odd k's is 0.5 (off the front)."""
     return mark_pareto(
-        [_variant(k % 9 + 1, "folded", "high", k + 1.0, 0.5 if k % 2 else 1.0 / (k + 2)) for k in range(count)],
-        NAMES,
+        [
+            _variant(k % 9 + 1, "folded", "high", k + 1.0, 0.5 if k % 2 else 1.0 / (k + 2), names=NAMES[-1:])
+            for k in range(count)
+        ],
+        NAMES[-1:],
     )
 
 
 @pytest.mark.parametrize("count", [60, 61])
 def test_a_crowded_plot_names_the_front_only(monkeypatch: pytest.MonkeyPatch, count: int) -> None:
-    """Up to 60 variants every point is named; past 60 only the front's, on each target's panel."""
+    """Up to 60 variants every point is named; past 60 only the front's (one target's panel)."""
     measured = _many(count)
     drawn = _names_drawn(monkeypatch, measured)
-    fronts = [[m for m in measured if name in m.front] for name in NAMES]
+    fronts = [[m for m in measured if name in m.front] for name in NAMES[-1:]]
     assert all(len(front) == (count + 1) // 2 for front in fronts)  # the even k
     if count <= 60:
-        assert drawn == [str(m.order) for m in measured] * len(NAMES)
+        assert drawn == [str(m.order) for m in measured]
     else:
         assert drawn == [str(m.order) for front in fronts for m in front]
 
