@@ -7,12 +7,12 @@ from __future__ import annotations
 
 import argparse
 import errno
+import functools
 import importlib
 import os
 import signal
 import sys
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from typing import NamedTuple
 
 from shgen import diagnostics
@@ -34,22 +34,6 @@ def _options_class(where: str) -> type:
     return getattr(importlib.import_module(module), name)  # type: ignore[no-any-return]
 
 
-@dataclass(frozen=True)
-class _MapCommand:
-    """A command that reads INPUT... with one options class ("module:Class") and writes -o FILE
-    through the API function of its name (bake, emit, export, preview). A record whose methods
-    run the functions below, not closures made when the table of commands is."""
-
-    name: str
-    options: str
-
-    def add_arguments(self, parser: argparse.ArgumentParser) -> None:
-        add_map_arguments(parser, self.options)
-
-    def run(self, arguments: argparse.Namespace) -> int:
-        return run_map_command(self.name, self.options, arguments)
-
-
 def add_map_arguments(parser: argparse.ArgumentParser, options: str) -> None:
     from shgen.options import add_command_arguments
 
@@ -65,8 +49,15 @@ def run_map_command(name: str, options: str, arguments: argparse.Namespace) -> i
 
 
 def _map_command(name: str, summary: str, options: str) -> Command:
-    mapped = _MapCommand(name, options)
-    return Command(name, summary, mapped.add_arguments, mapped.run)
+    """A command that reads INPUT... with one options class ("module:Class") and writes -o FILE
+    through the API function of its name (bake, emit, export, preview); partials of the two
+    functions above, not closures made when the table of commands is."""
+    return Command(
+        name,
+        summary,
+        functools.partial(add_map_arguments, options=options),
+        functools.partial(run_map_command, name, options),
+    )
 
 
 def _formats(parser: argparse.ArgumentParser) -> None:

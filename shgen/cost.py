@@ -14,6 +14,7 @@ tool's identity; an entry proves its shape and range before it is used, like eve
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -242,24 +243,15 @@ def mobile_sources(function: Function) -> tuple[str, str]:
     return render("harness/mobile.vert.j2"), fragment
 
 
-@dataclass(frozen=True)
-class _MobileFigures:
-    """One GPU's figures of a function (a record whose call runs mobile_figures, not a closure
-    made when the table of targets is)."""
-
-    name: str
-
-    def __call__(self, function: Function) -> Figures:
-        return mobile_figures(self.name, function)
-
-
 def mobile_figures(name: str, function: Function) -> Figures:
     return gpu_figures(mobile.GPUS[name], *mobile_sources(function))
 
 
 def _target(name: str, short: str, ranking: tuple[str, ...], columns: tuple[Column, ...], rule: str) -> CostTarget:
     gpu = mobile.GPUS[name]
-    return CostTarget(name, short, gpu.title, rule, gpu.metrics, ranking, columns, _MobileFigures(name), True)
+    return CostTarget(
+        name, short, gpu.title, rule, gpu.metrics, ranking, columns, functools.partial(mobile_figures, name), True
+    )
 
 
 _MESA = f"Mesa {mobile.MESA_VERSION}"

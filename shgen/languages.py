@@ -5,6 +5,7 @@ file endings in .pre-commit-hooks.yaml."""
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -18,12 +19,12 @@ from shgen.rendering import render, template_root
 from shgen.toolchain import browser, gl, webgpu
 from shgen.toolchain.runners import (
     Harness,
-    MetalRunner,
     Runner,
     run_glsl,
     run_glsl_es,
     run_glsl_es_in_browser,
     run_hlsl,
+    run_metal,
     run_wgsl,
 )
 
@@ -244,7 +245,7 @@ LANGUAGES: dict[str, Language] = {
             "metal",
             MetalPrinter,
             "harness/metal.j2",
-            MetalRunner(template_root() / "harness"),
+            functools.partial(run_metal, template_root() / "harness"),
             True,  # the stand-in's half is IEEE binary16
             (".metal", ".h", ".hpp", ".inc"),
             _words(_METAL_WORDS),

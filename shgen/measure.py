@@ -77,24 +77,21 @@ class Measured:
             base = f"fitted to order {self.order}"
             if self.lobes is not None:
                 base = f"{self.lobes} lobes {base}"
-            if self.fit_over is not None and self.fit_over != DEFAULT_FIT_GRID:
-                base = f"{base} over {self.fit_over}"
-        if self.clamped:
-            base = f"{base} clamped"
+        base = " ".join([base, *self._choices()])
         if not self.lights:
             return base
         return f"{base} + {self.lights} light{'s' if self.lights > 1 else ''}"
 
+    def _choices(self) -> list[str]:
+        """How it was fitted and clamped, where not by default: over latlong, clamped."""
+        over = [f"over {self.fit_over}"] if self.fit_over is not None and self.fit_over != DEFAULT_FIT_GRID else []
+        return over + (["clamped"] if self.clamped else [])
+
     @property
     def form_spelled(self) -> str:
         """The form, with what was chosen for it other than the defaults: sg (8 lobes, over latlong)."""
-        chosen = []
-        if self.lobes is not None and self.lobes != DEFAULT_FIT.lobes:
-            chosen.append(f"{self.lobes} lobes")
-        if self.fit_over is not None and self.fit_over != DEFAULT_FIT_GRID:
-            chosen.append(f"over {self.fit_over}")
-        if self.clamped:
-            chosen.append("clamped")
+        lobes = [f"{self.lobes} lobes"] if self.lobes is not None and self.lobes != DEFAULT_FIT.lobes else []
+        chosen = lobes + self._choices()
         return f"{self.form} ({', '.join(chosen)})" if chosen else self.form
 
     def as_dict(self) -> dict[str, object]:

@@ -109,7 +109,7 @@ def variant_problem(order: int, variant: Variant) -> str | None:
         return f"--prune is not for the {variant.form} form: it is fitted to the whole function, not a sum of SH terms"
     if variant.lobes not in LOBES:
         return f"--lobes takes {LOBES[0]} to {LOBES[-1]}, not {variant.lobes}"
-    if variant.clamp and not FORM_RECORDS[variant.form].clamps(variant.clamp):
+    if variant.clamp and FORM_RECORDS[variant.form].never_negative:
         return f"--clamp is not for the {variant.form} form: it never goes negative"
     if variant.fit_over not in FIT_GRIDS:
         return f"--fit-over takes {', '.join(FIT_GRIDS)}, not {variant.fit_over!r}"
@@ -253,12 +253,10 @@ def make_function(
     function = build_function(body, form, fit)
     exponent = ranges.scale_exponent(function, precision, body.values)
     if not SCALE_EXPONENTS[0] <= exponent <= SCALE_EXPONENTS[1]:
-        raise VariantRefused(
-            f"the {form} form at order {prepared.order} needs values of 2^{exponent}, beyond float32 even"
-            f" scaled by a power of two; use --form {UNEXPANDED_FORM}"
-            if form != UNEXPANDED_FORM
-            else f"the {form} form at order {prepared.order} needs values of 2^{exponent}, beyond float32"
-        )
+        beyond = f"the {form} form at order {prepared.order} needs values of 2^{exponent}, beyond float32"
+        if form != UNEXPANDED_FORM:
+            beyond += f" even scaled by a power of two; use --form {UNEXPANDED_FORM}"
+        raise VariantRefused(beyond)
     if exponent:  # evaluate 2^-k times the function, multiply by 2^k at full precision
         function = build_function(scaled(body, 2.0**-exponent), form, fit)
         ranges.check_range(function, precision)

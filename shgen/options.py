@@ -13,7 +13,7 @@ from shgen.fitting import DEFAULT_FIT_GRID, FIT_GRIDS
 from shgen.gaussians import DEFAULT_LOBES, LOBES
 from shgen.inputs import ImageOptions
 from shgen.kernels import QUANTITIES
-from shgen.optionset import IntegerIn, Option, OptionSet, nested, option, positive_integer
+from shgen.optionset import Option, OptionSet, integer_in, nested, option, positive_integer
 from shgen.windows import WINDOWS
 
 DEFAULT_NAMES = {"radiance": "shRadiance", "irradiance": "shIrradiance", "sky": "shSky"}
@@ -52,7 +52,7 @@ ORDER = Option(
 LOBES_OPTION = Option(
     "--lobes",
     f"the sg form's number of spherical Gaussians, {LOBES[0]} to {LOBES[-1]}",
-    parse=IntegerIn("the number of lobes", LOBES.__contains__, f"is {LOBES[0]} to {LOBES[-1]}"),
+    parse=integer_in("the number of lobes", LOBES.__contains__, f"is {LOBES[0]} to {LOBES[-1]}"),
     default=DEFAULT_LOBES,
     metavar="N",
     quiet_default=True,

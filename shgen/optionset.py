@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import functools
 import os
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field, fields, replace
@@ -97,18 +98,12 @@ class Rule:
     broken: Callable[[Any], str | None]
 
 
-@dataclass(frozen=True)
-class IntegerIn:
+def integer_in(noun: str, allowed: Callable[[int], bool], rule: str) -> Callable[[str], int]:
     """A parser for a whole number that `allowed` accepts, its messages naming what it counts
-    and, for a number refused, the `rule` it breaks ("must be at least 1"). A record, not a
-    closure made when an option is declared: each value is read by parse_integer itself."""
-
-    noun: str
-    allowed: Callable[[int], bool]
-    rule: str
-
-    def __call__(self, text: str) -> int:
-        return parse_integer(text, self.noun, self.allowed, self.rule)
+    and, for a number refused, the `rule` it breaks ("must be at least 1"). A partial of
+    parse_integer, not a closure made when an option is declared: each value is read by
+    parse_integer itself, which mutation testing reaches."""
+    return functools.partial(parse_integer, noun=noun, allowed=allowed, rule=rule)
 
 
 def parse_integer(text: str, noun: str, allowed: Callable[[int], bool], rule: str) -> int:
@@ -125,9 +120,9 @@ def at_least_one(value: int) -> bool:
     return value >= 1
 
 
-def positive_integer(noun: str) -> IntegerIn:
+def positive_integer(noun: str) -> Callable[[str], int]:
     """A parser for a whole number of at least 1, its messages naming what it counts."""
-    return IntegerIn(noun, at_least_one, "must be at least 1")
+    return integer_in(noun, at_least_one, "must be at least 1")
 
 
 def nearest(key: str, valid: list[str]) -> str:

@@ -13,7 +13,7 @@ from shgen.atomic import Output
 from shgen.coefficients import CoefficientSet
 from shgen.errors import ShgenError
 from shgen.inputs import ImageOptions, load_coefficients, load_map
-from shgen.optionset import IntegerIn, Option, OptionSet, Rule, nested, option
+from shgen.optionset import Option, OptionSet, Rule, integer_in, nested, option
 from shgen.profiles import GLTF_HANDEDNESS, LAMBERTIAN, PROFILE_NAMES, PROFILES
 from shgen.reading import read_text
 from shgen.specular import SPECULAR_SIZES
@@ -25,7 +25,7 @@ EXPORT_WINDOWS = ("none", "cmgen")
 GLTF_ONLY = ("specular_size", "specular_images", "gltf_scene", "gltf_handedness")
 
 
-parse_specular_size = IntegerIn(
+parse_specular_size = integer_in(
     "the specular size",
     SPECULAR_SIZES.__contains__,
     f"must be a power of two from {SPECULAR_SIZES[0]} to {SPECULAR_SIZES[-1]}",

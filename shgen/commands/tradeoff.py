@@ -4,7 +4,9 @@ a plot."""
 from __future__ import annotations
 
 import argparse
+import functools
 import json
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Protocol
@@ -36,17 +38,6 @@ def _order_list(text: str) -> tuple[int, ...]:
     return tuple(sorted(set(orders)))
 
 
-@dataclass(frozen=True)
-class _ChoiceList:
-    """A parser for a comma-separated list of some of `choices` (a record whose call runs
-    choice_list, not a closure made when the option is declared)."""
-
-    choices: tuple[str, ...]
-
-    def __call__(self, text: str) -> tuple[str, ...]:
-        return choice_list(text, self.choices)
-
-
 def choice_list(text: str, choices: tuple[str, ...]) -> tuple[str, ...]:
     """The distinct words of a comma-separated list, in order, each one of `choices`."""
     picked = tuple(dict.fromkeys(word.strip() for word in text.split(",") if word.strip()))
@@ -57,7 +48,9 @@ def choice_list(text: str, choices: tuple[str, ...]) -> tuple[str, ...]:
 
 
 ORDERS = Option("--orders", "orders to measure, e.g. 1-9 or 3,5,7 (default 1-9)", parse=_order_list, metavar="LIST")
-FORMS = Option("--forms", "forms to measure (default all)", parse=_ChoiceList(ALL_FORMS), metavar="LIST")
+FORMS = Option(
+    "--forms", "forms to measure (default all)", parse=functools.partial(choice_list, choices=ALL_FORMS), metavar="LIST"
+)
 
 
 GPU_LIST = Option(
@@ -68,7 +61,10 @@ GPU_LIST = Option(
     metavar="LIST",
 )
 PRECISION_LIST = Option(
-    "--precisions", "precisions to measure (default both)", parse=_ChoiceList(PRECISIONS), metavar="LIST"
+    "--precisions",
+    "precisions to measure (default both)",
+    parse=functools.partial(choice_list, choices=PRECISIONS),
+    metavar="LIST",
 )
 
 
@@ -86,12 +82,18 @@ def fit_choice(options: _Measured) -> FitChoice:
     return FitChoice(options.lobes, options.fit_over)
 
 
+def _for_none_measured(options: _Measured, given: bool, takes: Callable[[str], bool]) -> bool:
+    """Whether an option is given and no form --forms names takes it."""
+    return given and options.forms is not None and not any(takes(form) for form in options.forms)
+
+
+# The rules below are functions, not rules built by a function, so that they run, and are
+# tested, each time they are checked.
 def lobes_problem(options: _Measured) -> str | None:
-    """--lobes only where the forms measured include one that takes it (a function, not a rule
-    built by a function, so that it runs, and is tested, each time it is checked)."""
-    if options.lobes == LOBES_OPTION.default or options.forms is None or any(f in LOBED_FORMS for f in options.forms):
-        return None
-    return f"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out"
+    """--lobes only where the forms measured include one that takes it."""
+    if _for_none_measured(options, options.lobes != LOBES_OPTION.default, LOBED_FORMS.__contains__):
+        return f"--lobes is for the {' or '.join(LOBED_FORMS)} form, which --forms leaves out"
+    return None
 
 
 LOBES_RULE = Rule(("--lobes", "--forms"), lobes_problem)
@@ -99,11 +101,9 @@ LOBES_RULE = Rule(("--lobes", "--forms"), lobes_problem)
 
 def fit_over_problem(options: _Measured) -> str | None:
     """--fit-over only where the forms measured include a fitted one."""
-    if options.fit_over == FIT_OVER_OPTION.default or options.forms is None:
-        return None
-    if any(f in FITTED_FORMS for f in options.forms):
-        return None
-    return f"--fit-over is for the fitted forms ({', '.join(FITTED_FORMS)}), which --forms leaves out"
+    if _for_none_measured(options, options.fit_over != FIT_OVER_OPTION.default, FITTED_FORMS.__contains__):
+        return f"--fit-over is for the fitted forms ({', '.join(FITTED_FORMS)}), which --forms leaves out"
+    return None
 
 
 FIT_OVER_RULE = Rule(("--fit-over", "--forms"), fit_over_problem)
@@ -111,9 +111,9 @@ FIT_OVER_RULE = Rule(("--fit-over", "--forms"), fit_over_problem)
 
 def clamp_problem(options: _Measured) -> str | None:
     """--clamp only where the forms measured include one it applies to."""
-    if not options.clamp or options.forms is None or any(FORM_RECORDS[f].clamps(True) for f in options.forms):
-        return None
-    return f"--clamp is for the forms that can go negative; {', '.join(options.forms)} never do"
+    if _for_none_measured(options, options.clamp, lambda form: not FORM_RECORDS[form].never_negative):
+        return f"--clamp is for the forms that can go negative; {', '.join(options.forms or ())} never do"
+    return None
 
 
 CLAMP_RULE = Rule(("--clamp", "--forms"), clamp_problem)

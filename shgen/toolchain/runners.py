@@ -15,7 +15,6 @@ returns RGB per normal for each function: a batch compiles once and runs once.
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -52,19 +51,9 @@ def run_wgsl(harness: Harness, normals: np.ndarray, uploads: list[gl.Upload]) ->
     return webgpu.run_compute(harness(""), normals, uploads)
 
 
-@dataclass(frozen=True)
-class MetalRunner:
-    """Metal as C++ against the stand-in header in `standin`; the snippet carries its packed
-    defaults, so the constants are not passed. (A record whose call runs run_metal, not a
-    closure made when the table of languages is.)"""
-
-    standin: Path
-
-    def __call__(self, harness: Harness, normals: np.ndarray, uploads: list[gl.Upload]) -> list[np.ndarray]:
-        return run_metal(self.standin, harness, normals, uploads)
-
-
 def run_metal(standin: Path, harness: Harness, normals: np.ndarray, uploads: list[gl.Upload]) -> list[np.ndarray]:
+    """Metal as C++ against the stand-in header in `standin` (a language binds it with
+    functools.partial); the snippet carries its packed defaults, so the constants are not passed."""
     stdin = np.ascontiguousarray(normals, dtype=np.float32).tobytes()
     output = cpp.build_and_run(harness(""), standin, stdin)
     values = np.frombuffer(output, dtype=np.float32).reshape(max(len(uploads), 1), -1, 3)
